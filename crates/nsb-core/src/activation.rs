@@ -1,0 +1,203 @@
+//! When a distance task (obstacle avoidance) is active: the paper's geometric
+//! rule (eq. 16–18) and its variants.
+//!
+//! All rules look at one [`Approach`]: the robot's distance to the obstacle, the
+//! desired clearance `d`, the detection distance `thr` and the reference
+//! velocity `v_d` of eq. (17). The paper (text after eq. 16) expects the
+//! avoidance task to give a non-null velocity only when `σ1 < d`; the rules
+//! below make that explicit, so that `σ1 < d` is part of every rule but
+//! [`Rule::Always`].
+
+use crate::error::{Error, Param, positive};
+use crate::real::{Real, lit};
+
+/// Which velocity `v_d` the geometric test of eq. (17) compares with `r`.
+///
+/// The paper's figures 8–10 are reproduced with [`ReferenceVelocity::LowerPriority`]:
+/// for its two tasks that is the go-to-goal velocity of eq. (22).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum ReferenceVelocity {
+    /// The velocity that the lower-priority tasks propose at this step, composed
+    /// by the nested rule of eq. (8) (LCS and MSC compose it by their own rule).
+    #[default]
+    LowerPriority,
+    /// The velocity commanded at the previous step (zero at the first step).
+    Previous,
+}
+
+/// When an obstacle task is active.
+///
+/// # Example
+/// ```
+/// use nsb_core::activation::{Approach, Rule};
+/// // The paper's situation at t = 2.65 s: σ1 = 7.88 < d, heading at the obstacle.
+/// let a = Approach::new(7.88_f64, 0.0, 8.0, 10.0, 4.0, 25.0);
+/// assert_eq!(Rule::Geometric.level(&a, false), 1.0);
+/// // Inside the forbidden zone but moving away: θ > rng, so off.
+/// let away = Approach::new(7.88_f64, 0.0, 8.0, 10.0, -4.0, 25.0);
+/// assert_eq!(Rule::Geometric.level(&away, false), 0.0);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum Rule<T> {
+    /// Always active: the CLIK task keeps `σ = d` from both sides.
+    Always,
+    /// Active while inside the forbidden zone, `σ < d`, wherever the robot heads.
+    Inside,
+    /// Eq. (16): `‖r‖ < thr ∧ θ < rng`, and (text after eq. 16) `σ < d`.
+    ///
+    /// Hard switching: the robot chatters across `σ = d` (fig. 8 and 10).
+    #[default]
+    Geometric,
+    /// [`Rule::Geometric`] to switch on; once on, it stays on while `θ < rng`
+    /// and `σ < d + band`, so the small outward drift of each tangential step no
+    /// longer switches it off. Removes the chattering of fig. 10.
+    Hysteresis {
+        /// How far beyond `d` the task stays on once active (same unit as `d`).
+        band: T,
+    },
+    /// The level falls smoothly from 1 at `σ ≤ d` to 0 at `σ ≥ d + band`
+    /// (a C¹ smoothstep, in the spirit of Simetti & Casalino's iCAT), gated by
+    /// `‖r‖ < thr ∧ θ < rng`. Between 0 and 1 the projector is only partly
+    /// applied, so strict priority holds only where the level is 0 or 1.
+    Smooth {
+        /// Width of the transition beyond `d` (same unit as `d`).
+        band: T,
+    },
+}
+
+impl<T: Real> Rule<T> {
+    /// [`Rule::Hysteresis`] with a validated band (finite, `> 0`).
+    pub fn hysteresis(band: T) -> Result<Self, Error> {
+        Ok(Rule::Hysteresis {
+            band: positive(band, Param::Band)?,
+        })
+    }
+
+    /// [`Rule::Smooth`] with a validated band (finite, `> 0`).
+    pub fn smooth(band: T) -> Result<Self, Error> {
+        Ok(Rule::Smooth {
+            band: positive(band, Param::Band)?,
+        })
+    }
+
+    /// The activation level in `[0, 1]` for `approach`; `was_active` is whether
+    /// the task was active at the previous step (only [`Rule::Hysteresis`] reads it).
+    pub fn level(&self, a: &Approach<T>, was_active: bool) -> T {
+        let on = |b: bool| if b { T::one() } else { T::zero() };
+        match *self {
+            Rule::Always => T::one(),
+            Rule::Inside => on(a.forbidden()),
+            Rule::Geometric => on(a.eq16() && a.forbidden()),
+            Rule::Hysteresis { band } => {
+                let stays = was_active && a.heading_in() && a.clearance < a.desired + band;
+                on(stays || (a.eq16() && a.forbidden()))
+            }
+            Rule::Smooth { band } => {
+                if !a.eq16() {
+                    return T::zero();
+                }
+                let x = (a.desired + band - a.clearance) / band;
+                let x = x.clamp(T::zero(), T::one());
+                x * x * (lit::<T>(3.0) - lit::<T>(2.0) * x)
+            }
+        }
+    }
+}
+
+/// The geometry of eq. (16)–(18) at one step, for one obstacle.
+///
+/// Stores what the tests need without trigonometry; [`Approach::theta`] and
+/// [`Approach::rng`] compute the angles of fig. 9 on demand.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Approach<T> {
+    /// `‖r‖`: distance from the robot to the obstacle's centre.
+    pub distance: T,
+    /// `σ1`: distance to the obstacle's surface (`‖r‖ − R`; eq. 10 for a point).
+    pub clearance: T,
+    /// `d`: the desired (minimum) clearance, eq. (11).
+    pub desired: T,
+    /// `thr`: the detection distance.
+    pub detection: T,
+    /// `r̂_o · v_d`, where `r̂_o` is the unit vector from the robot towards the obstacle.
+    pub along: T,
+    /// `‖v_d‖²`.
+    pub speed_squared: T,
+    /// `(R + d) / ‖r‖`: the sine of `rng` before the real part of eq. (18) is taken.
+    pub tangent_ratio: T,
+}
+
+impl<T: Real> Approach<T> {
+    /// The approach of a robot at `distance` from the centre of an obstacle of
+    /// `radius`, with desired clearance `desired` and detection distance
+    /// `detection`, for a reference velocity `v_d` of squared norm
+    /// `speed_squared` whose component towards the obstacle is `along`.
+    pub fn new(
+        distance: T,
+        radius: T,
+        desired: T,
+        detection: T,
+        along: T,
+        speed_squared: T,
+    ) -> Self {
+        let reach = radius + desired;
+        let tangent_ratio = if distance > reach {
+            reach / distance
+        } else {
+            T::one()
+        };
+        Self {
+            distance,
+            clearance: distance - radius,
+            desired,
+            detection,
+            along,
+            speed_squared,
+            tangent_ratio,
+        }
+    }
+
+    /// `σ1 < thr`: inside the detection zone (first part of eq. 16).
+    pub fn detected(&self) -> bool {
+        self.clearance < self.detection
+    }
+
+    /// `σ1 < d`: inside the forbidden zone.
+    pub fn forbidden(&self) -> bool {
+        self.clearance < self.desired
+    }
+
+    /// `θ < rng` (second part of eq. 16), decided without trigonometry:
+    /// `cos θ > cos rng` with both angles in `[0, π]`, squared with signs kept.
+    /// A zero reference velocity heads nowhere, so this is `false` then.
+    pub fn heading_in(&self) -> bool {
+        if self.along <= T::zero() || self.speed_squared <= T::zero() {
+            return false;
+        }
+        let cos_rng_sq = T::one() - self.tangent_ratio * self.tangent_ratio;
+        self.along * self.along > self.speed_squared * cos_rng_sq
+    }
+
+    /// Eq. (16): `‖r‖ < thr ∧ θ < rng`.
+    pub fn eq16(&self) -> bool {
+        self.detected() && self.heading_in()
+    }
+
+    /// Eq. (17): `θ = acos(r·v_d / (‖r‖‖v_d‖))`, or `None` when `v_d = 0`.
+    pub fn theta(&self) -> Option<T> {
+        if self.speed_squared <= T::zero() {
+            return None;
+        }
+        let c = self.along / self.speed_squared.sqrt();
+        Some(c.clamp(-T::one(), T::one()).acos())
+    }
+
+    /// Eq. (18): `rng = Re[asin(d/‖r‖)]`, which is `π/2` inside the circle of radius `d`.
+    pub fn rng(&self) -> T {
+        self.tangent_ratio.asin()
+    }
+}

@@ -1,0 +1,172 @@
+//! The stepping controller: prioritised tasks, one scheme, one command per step.
+
+use heapless::Vec;
+use nalgebra::SVector;
+
+use crate::coordination::{Scheme, Tuning, lcs, msc, nsb};
+use crate::error::{Error, Param, positive};
+use crate::linalg::saturate;
+use crate::real::Real;
+use crate::task::{Context, Task, TaskOutput};
+
+/// A task in the controller, with its scheme settings and its latest output.
+#[derive(Clone, Debug)]
+pub struct Slot<T: Real, K, const N: usize> {
+    /// The task itself; mutable so that obstacles and goals can be moved.
+    pub task: K,
+    tuning: Tuning<T>,
+    output: TaskOutput<T, N>,
+}
+
+impl<T: Real, K, const N: usize> Slot<T, K, N> {
+    /// The MSC weight and LCS dead-band of this task.
+    pub fn tuning(&self) -> &Tuning<T> {
+        &self.tuning
+    }
+
+    /// What the task contributed at the latest step: its own velocity (eq. 6),
+    /// its activation level, its Jacobian and what it measured (σ, θ, rng).
+    pub fn output(&self) -> &TaskOutput<T, N> {
+        &self.output
+    }
+}
+
+/// A behaviour-based controller over at most `CAP` tasks of type `K` in an
+/// `N`-dimensional configuration space, with no heap allocation.
+///
+/// Tasks are pushed in priority order, highest first. Each [`Controller::step`]
+/// evaluates them from the lowest priority up, so every task sees the velocity
+/// the tasks below it propose (the reference of the geometric activation
+/// rule, eq. 17), then combines them by the [`Scheme`].
+///
+/// # Example: the paper's NSB controller (section IV)
+/// ```
+/// use nsb_core::prelude::*;
+/// use nsb_core::nalgebra::Vector2;
+///
+/// let mut c = Controller::<f64, Builtin<f64, 2>, 2, 2>::new(Scheme::Nsb)
+///     .with_speed_limit(5.0).unwrap();
+/// c.push(Obstacle::point(Vector2::new(20.0, -5.0), 8.0, 10.0).unwrap()
+///     .with_gain(10.0).unwrap().into()).unwrap();
+/// c.push(Goal::new(Vector2::new(40.0, -3.0), 1.0).unwrap()
+///     .with_max_speed(5.0).unwrap().into()).unwrap();
+///
+/// let v = c.step(&Vector2::new(0.0, 0.0));
+/// assert!((v.norm() - 5.0).abs() < 1e-12);        // far away: straight to the goal
+/// assert!(!c.slots()[0].output().is_active());    // avoidance off
+/// ```
+#[derive(Clone, Debug)]
+pub struct Controller<T: Real, K, const N: usize, const CAP: usize> {
+    scheme: Scheme,
+    slots: Vec<Slot<T, K, N>, CAP>,
+    speed_limit: Option<T>,
+    previous: SVector<T, N>,
+}
+
+impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, N, CAP> {
+    /// An empty controller; with no tasks it commands zero velocity.
+    pub fn new(scheme: Scheme) -> Self {
+        Self {
+            scheme,
+            slots: Vec::new(),
+            speed_limit: None,
+            previous: SVector::zeros(),
+        }
+    }
+
+    /// Saturates the commanded velocity's norm at `limit` (finite, `> 0`).
+    pub fn with_speed_limit(mut self, limit: T) -> Result<Self, Error> {
+        self.speed_limit = Some(positive(limit, Param::SpeedLimit)?);
+        Ok(self)
+    }
+
+    /// Adds a task below all current ones, with default [`Tuning`].
+    pub fn push(&mut self, task: K) -> Result<(), Error> {
+        self.push_tuned(task, Tuning::default())
+    }
+
+    /// Adds a task below all current ones, with its MSC weight and LCS dead-band.
+    pub fn push_tuned(&mut self, task: K, tuning: Tuning<T>) -> Result<(), Error> {
+        self.slots
+            .push(Slot {
+                task,
+                tuning,
+                output: TaskOutput::inactive(),
+            })
+            .map_err(|_| Error::CapacityExceeded { capacity: CAP })
+    }
+
+    /// The scheme in use.
+    pub fn scheme(&self) -> Scheme {
+        self.scheme
+    }
+
+    /// Switches scheme; the tasks and their state are kept.
+    pub fn set_scheme(&mut self, scheme: Scheme) {
+        self.scheme = scheme;
+    }
+
+    /// The speed limit, if any.
+    pub fn speed_limit(&self) -> Option<T> {
+        self.speed_limit
+    }
+
+    /// The tasks in priority order (highest first), with their latest outputs.
+    pub fn slots(&self) -> &[Slot<T, K, N>] {
+        &self.slots
+    }
+
+    /// Mutable access to the tasks, e.g. to move an obstacle between steps.
+    pub fn slots_mut(&mut self) -> &mut [Slot<T, K, N>] {
+        &mut self.slots
+    }
+
+    /// The velocity commanded at the latest step.
+    pub fn last_command(&self) -> SVector<T, N> {
+        self.previous
+    }
+
+    /// Forgets the previous command and every task's state (hysteresis memory).
+    pub fn reset(&mut self) {
+        self.previous = SVector::zeros();
+        for s in &mut self.slots {
+            s.task.reset();
+            s.output = TaskOutput::inactive();
+        }
+    }
+
+    /// One control step at configuration `p`: the commanded velocity.
+    ///
+    /// Each task's contribution is then in [`Controller::slots`]. A
+    /// configuration with a NaN or infinite entry is refused: the command is
+    /// zero and no task is evaluated.
+    pub fn step(&mut self, p: &SVector<T, N>) -> SVector<T, N> {
+        if !p.iter().all(|x| x.is_finite()) {
+            self.previous = SVector::zeros();
+            return self.previous;
+        }
+        let scheme = self.scheme;
+        let mut ctx = Context {
+            position: *p,
+            lower: SVector::zeros(),
+            previous: self.previous,
+        };
+        for slot in self.slots.iter_mut().rev() {
+            slot.output = slot.task.evaluate(&ctx);
+            ctx.lower = match scheme {
+                Scheme::Lcs => lcs::subsume(&slot.output, &slot.tuning, ctx.lower),
+                Scheme::Msc => msc::blend(&slot.output, &slot.tuning, ctx.lower),
+                Scheme::Nsb | Scheme::NsbStrict => nsb::nested(&slot.output, ctx.lower),
+            };
+        }
+        let v = match scheme {
+            Scheme::NsbStrict => nsb::strict(self.slots.iter().map(|s| &s.output)),
+            _ => ctx.lower,
+        };
+        self.previous = match self.speed_limit {
+            Some(limit) => saturate(v, limit),
+            None => v,
+        };
+        self.previous
+    }
+}

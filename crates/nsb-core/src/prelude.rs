@@ -1,0 +1,11 @@
+//! The names most programs need: `use nsb_core::prelude::*;`.
+
+pub use crate::activation::{Approach, ReferenceVelocity, Rule};
+pub use crate::controller::{Controller, Slot};
+pub use crate::coordination::{Scheme, Tuning};
+pub use crate::error::{Error, Param};
+pub use crate::linalg::Jacobian;
+pub use crate::real::Real;
+pub use crate::robot::{Holonomic, Robot};
+pub use crate::sim::{Sample, Settings, Simulation, Summary};
+pub use crate::task::{Builtin, Context, Goal, Measure, Obstacle, Task, TaskOutput};

@@ -1,0 +1,314 @@
+//! Closed-loop simulation: a controller driving a robot until it reaches the
+//! goal or runs out of time, with the summary metrics of the paper's section IV.
+//!
+//! **Time convention.** Sample `k` is taken at `t_k = k·Δt`, `k = 0` at the
+//! start. The paper's printed times are MATLAB's 1-based sample index × Δt,
+//! i.e. `(k + 1)·Δt`, one step later: its 2.25 s detection is our sample at
+//! 2.20 s. [`Summary::paper_time`] converts.
+
+use nalgebra::SVector;
+
+use crate::controller::Controller;
+use crate::error::{Error, Param, finite_vector, positive};
+use crate::real::{Real, to_f64};
+use crate::robot::Robot;
+use crate::task::Task;
+
+/// The fixed settings of a simulation run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Settings<T: Real, const N: usize> {
+    dt: T,
+    goal: SVector<T, N>,
+    tolerance: T,
+    duration: T,
+}
+
+impl<T: Real, const N: usize> Settings<T, N> {
+    /// Time step `dt`, the goal and the distance `tolerance` at which it counts
+    /// as reached, and the `duration` limit; all finite, times and tolerance `> 0`.
+    pub fn new(dt: T, goal: SVector<T, N>, tolerance: T, duration: T) -> Result<Self, Error> {
+        Ok(Self {
+            dt: positive(dt, Param::TimeStep)?,
+            goal: finite_vector(goal, Param::Position)?,
+            tolerance: positive(tolerance, Param::Tolerance)?,
+            duration: positive(duration, Param::Duration)?,
+        })
+    }
+
+    /// The time step Δt.
+    pub fn dt(&self) -> T {
+        self.dt
+    }
+
+    /// The goal position.
+    pub fn goal(&self) -> SVector<T, N> {
+        self.goal
+    }
+
+    /// The goal tolerance.
+    pub fn tolerance(&self) -> T {
+        self.tolerance
+    }
+
+    /// The duration limit.
+    pub fn duration(&self) -> T {
+        self.duration
+    }
+
+    /// The most steps a run takes: `⌈duration / dt⌉`.
+    pub fn max_steps(&self) -> usize {
+        let steps = to_f64((self.duration / self.dt).ceil());
+        if steps >= usize::MAX as f64 {
+            usize::MAX
+        } else {
+            steps as usize
+        }
+    }
+}
+
+/// One simulated step: the state the controller saw and what it commanded.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample<T: Real, const N: usize> {
+    /// The sample index `k`.
+    pub k: usize,
+    /// The sample time `k·Δt`.
+    pub t: T,
+    /// The robot's position `p_k`.
+    pub position: SVector<T, N>,
+    /// The commanded velocity `v_k`.
+    pub command: SVector<T, N>,
+}
+
+/// The metrics of one run, accumulated without allocation.
+///
+/// Obstacle metrics are kept per task slot (`None` for tasks that are not
+/// distance tasks); "forbidden" means `σ < d` for any obstacle and
+/// "detection" `σ < thr` for any obstacle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Summary<T: Real, const CAP: usize> {
+    dt: T,
+    steps: usize,
+    reached_goal: bool,
+    path_length: T,
+    min_clearance: [Option<T>; CAP],
+    forbidden_steps: usize,
+    forbidden_entries: usize,
+    first_detection: Option<usize>,
+    first_forbidden: Option<usize>,
+    was_forbidden: bool,
+}
+
+impl<T: Real, const CAP: usize> Summary<T, CAP> {
+    fn new(dt: T) -> Self {
+        Self {
+            dt,
+            steps: 0,
+            reached_goal: false,
+            path_length: T::zero(),
+            min_clearance: [None; CAP],
+            forbidden_steps: 0,
+            forbidden_entries: 0,
+            first_detection: None,
+            first_forbidden: None,
+            was_forbidden: false,
+        }
+    }
+
+    /// The time of sample `k`, `k·Δt`.
+    pub fn time(&self, k: usize) -> T {
+        self.dt * nalgebra::convert::<f64, T>(k as f64)
+    }
+
+    /// The paper's printed time of sample `k`, `(k + 1)·Δt` (see the module docs).
+    pub fn paper_time(&self, k: usize) -> T {
+        self.time(k + 1)
+    }
+
+    /// Control steps taken.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// Whether the goal was reached within the tolerance.
+    pub fn reached_goal(&self) -> bool {
+        self.reached_goal
+    }
+
+    /// The time at which the goal was reached, `steps·Δt`.
+    pub fn time_to_goal(&self) -> Option<T> {
+        self.reached_goal.then(|| self.time(self.steps))
+    }
+
+    /// The length of the travelled path.
+    pub fn path_length(&self) -> T {
+        self.path_length
+    }
+
+    /// The smallest clearance σ seen from the obstacle task in slot `i`.
+    pub fn min_clearance(&self, i: usize) -> Option<T> {
+        self.min_clearance.get(i).copied().flatten()
+    }
+
+    /// The smallest clearance to any obstacle.
+    pub fn min_clearance_any(&self) -> Option<T> {
+        self.min_clearance
+            .iter()
+            .flatten()
+            .copied()
+            .reduce(|a, b| a.min(b))
+    }
+
+    /// Samples spent inside a forbidden zone.
+    pub fn forbidden_steps(&self) -> usize {
+        self.forbidden_steps
+    }
+
+    /// Time spent inside a forbidden zone.
+    pub fn time_in_forbidden(&self) -> T {
+        self.time(self.forbidden_steps)
+    }
+
+    /// How many times the robot entered a forbidden zone.
+    pub fn forbidden_entries(&self) -> usize {
+        self.forbidden_entries
+    }
+
+    /// The first sample inside a detection zone.
+    pub fn first_detection(&self) -> Option<usize> {
+        self.first_detection
+    }
+
+    /// The first sample inside a forbidden zone.
+    pub fn first_forbidden(&self) -> Option<usize> {
+        self.first_forbidden
+    }
+
+    fn record<K, const N: usize>(&mut self, k: usize, slots: &[crate::controller::Slot<T, K, N>]) {
+        let mut forbidden = false;
+        for (i, slot) in slots.iter().enumerate() {
+            if let Some(a) = slot.output().approach() {
+                let m = &mut self.min_clearance[i];
+                *m = Some(m.map_or(a.clearance, |m| m.min(a.clearance)));
+                if a.detected() && self.first_detection.is_none() {
+                    self.first_detection = Some(k);
+                }
+                forbidden |= a.forbidden();
+            }
+        }
+        if forbidden {
+            self.forbidden_steps += 1;
+            self.first_forbidden.get_or_insert(k);
+            if !self.was_forbidden {
+                self.forbidden_entries += 1;
+            }
+        }
+        self.was_forbidden = forbidden;
+    }
+}
+
+/// A controller driving a robot, stepped one sample at a time.
+///
+/// # Example: the paper's NSB run
+/// ```
+/// use nsb_core::prelude::*;
+/// use nsb_core::nalgebra::Vector2;
+/// let mut c = Controller::<f64, Builtin<f64, 2>, 2, 2>::new(Scheme::Nsb)
+///     .with_speed_limit(5.0).unwrap();
+/// c.push(Obstacle::point(Vector2::new(20.0, -5.0), 8.0, 10.0).unwrap()
+///     .with_gain(10.0).unwrap().into()).unwrap();
+/// c.push(Goal::new(Vector2::new(40.0, -3.0), 1.0).unwrap()
+///     .with_max_speed(5.0).unwrap().into()).unwrap();
+/// let robot = Holonomic::new(Vector2::zeros()).unwrap();
+/// let settings = Settings::new(0.05, Vector2::new(40.0, -3.0), 0.8, 60.0).unwrap();
+/// let summary = Simulation::new(c, robot, settings).run();
+/// assert!(summary.reached_goal());
+/// assert_eq!(summary.first_detection(), Some(44)); // t = 2.20 s (paper: 2.25 s)
+/// assert_eq!(summary.first_forbidden(), Some(53)); // t = 2.65 s (paper: 2.7 s)
+/// ```
+#[derive(Clone, Debug)]
+pub struct Simulation<T: Real, K, R, const N: usize, const CAP: usize> {
+    controller: Controller<T, K, N, CAP>,
+    robot: R,
+    settings: Settings<T, N>,
+    summary: Summary<T, CAP>,
+    done: bool,
+}
+
+impl<T, K, R, const N: usize, const CAP: usize> Simulation<T, K, R, N, CAP>
+where
+    T: Real,
+    K: Task<T, N>,
+    R: Robot<T, N>,
+{
+    /// A run of `controller` on `robot` with `settings`.
+    pub fn new(controller: Controller<T, K, N, CAP>, robot: R, settings: Settings<T, N>) -> Self {
+        Self {
+            controller,
+            robot,
+            summary: Summary::new(settings.dt),
+            settings,
+            done: false,
+        }
+    }
+
+    /// Takes one step, or returns `None` once the goal is reached or time is up.
+    pub fn step(&mut self) -> Option<Sample<T, N>> {
+        if self.done {
+            return None;
+        }
+        let p = self.robot.position();
+        let k = self.summary.steps;
+        if (p - self.settings.goal).norm() < self.settings.tolerance {
+            self.summary.reached_goal = true;
+            self.done = true;
+            return None;
+        }
+        if k >= self.settings.max_steps() {
+            self.done = true;
+            return None;
+        }
+        let command = self.controller.step(&p);
+        self.summary.record(k, self.controller.slots());
+        self.robot.apply(&command, self.settings.dt);
+        self.summary.path_length += (self.robot.position() - p).norm();
+        self.summary.steps += 1;
+        Some(Sample {
+            k,
+            t: self.summary.time(k),
+            position: p,
+            command,
+        })
+    }
+
+    /// Runs to the end and returns the summary.
+    pub fn run(mut self) -> Summary<T, CAP> {
+        while self.step().is_some() {}
+        self.summary
+    }
+
+    /// The metrics so far.
+    pub fn summary(&self) -> &Summary<T, CAP> {
+        &self.summary
+    }
+
+    /// The controller, with each task's latest output.
+    pub fn controller(&self) -> &Controller<T, K, N, CAP> {
+        &self.controller
+    }
+
+    /// The robot.
+    pub fn robot(&self) -> &R {
+        &self.robot
+    }
+
+    /// The settings.
+    pub fn settings(&self) -> &Settings<T, N> {
+        &self.settings
+    }
+
+    /// Whether the run has ended.
+    pub fn is_done(&self) -> bool {
+        self.done
+    }
+}

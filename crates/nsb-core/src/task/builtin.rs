@@ -1,0 +1,57 @@
+//! The built-in tasks as one type, for controllers whose task list is read at run time.
+
+use crate::real::Real;
+use crate::task::{Context, Goal, Obstacle, Task, TaskOutput};
+
+/// Any built-in task. A controller over `Builtin` can hold goals and obstacles
+/// in any mix; dispatch is a `match`, not a virtual call.
+///
+/// # Example
+/// ```
+/// use nsb_core::prelude::*;
+/// use nsb_core::nalgebra::Vector2;
+/// let tasks: [Builtin<f64, 2>; 2] = [
+///     Obstacle::point(Vector2::new(20.0, -5.0), 8.0, 10.0).unwrap().into(),
+///     Goal::new(Vector2::new(40.0, -3.0), 1.0).unwrap().into(),
+/// ];
+/// assert!(matches!(tasks[1], Builtin::Goal(_)));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+#[non_exhaustive]
+pub enum Builtin<T: Real, const N: usize> {
+    /// Move to goal, eq. (19)–(22).
+    Goal(Goal<T, N>),
+    /// Obstacle avoidance, eq. (10)–(15).
+    Obstacle(Obstacle<T, N>),
+}
+
+impl<T: Real, const N: usize> Task<T, N> for Builtin<T, N> {
+    #[inline]
+    fn evaluate(&mut self, ctx: &Context<T, N>) -> TaskOutput<T, N> {
+        match self {
+            Builtin::Goal(g) => g.evaluate(ctx),
+            Builtin::Obstacle(o) => o.evaluate(ctx),
+        }
+    }
+
+    fn reset(&mut self) {
+        match self {
+            Builtin::Goal(g) => g.reset(),
+            Builtin::Obstacle(o) => o.reset(),
+        }
+    }
+}
+
+impl<T: Real, const N: usize> From<Goal<T, N>> for Builtin<T, N> {
+    fn from(g: Goal<T, N>) -> Self {
+        Builtin::Goal(g)
+    }
+}
+
+impl<T: Real, const N: usize> From<Obstacle<T, N>> for Builtin<T, N> {
+    fn from(o: Obstacle<T, N>) -> Self {
+        Builtin::Obstacle(o)
+    }
+}

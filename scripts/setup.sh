@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs what `make check` needs on a fresh machine. Safe to run again.
+set -euo pipefail
+
+if ! rustup target list --installed | grep -qx thumbv7em-none-eabihf; then
+  rustup target add thumbv7em-none-eabihf
+fi
+for c in rustfmt clippy; do
+  rustup component list --installed | grep -q "^$c" || rustup component add "$c"
+done
