@@ -7,6 +7,7 @@ pub mod controller;
 pub mod coordination;
 pub mod error;
 pub mod linalg;
+pub mod paper;
 pub mod prelude;
 pub mod real;
 pub mod robot;
