@@ -135,6 +135,13 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
         }
     }
 
+    /// Lets every task advance its own motion by `dt` (moving obstacles and goals).
+    pub fn advance(&mut self, dt: T) {
+        for s in &mut self.slots {
+            s.task.advance(dt);
+        }
+    }
+
     /// One control step at configuration `p`: the commanded velocity.
     ///
     /// Each task's contribution is then in [`Controller::slots`]. A

@@ -7,5 +7,7 @@ pub use crate::error::{Error, Param};
 pub use crate::linalg::Jacobian;
 pub use crate::real::Real;
 pub use crate::robot::{Holonomic, Robot};
-pub use crate::sim::{Sample, Settings, Simulation, Summary};
-pub use crate::task::{Builtin, Context, Goal, Measure, Obstacle, Task, TaskOutput};
+pub use crate::sim::{Outcome, Sample, Settings, Simulation, Stall, Summary};
+pub use crate::task::{
+    Builtin, Context, Escape, Goal, Measure, Obstacle, Polygon, Shape, Task, TaskOutput,
+};

@@ -22,6 +22,53 @@ pub struct Settings<T: Real, const N: usize> {
     goal: SVector<T, N>,
     tolerance: T,
     duration: T,
+    stall: Option<Stall<T>>,
+}
+
+/// The stall detector: a run that moves less than `min_displacement` over
+/// `window` consecutive steps is stuck (a local minimum) and ends there,
+/// instead of running to the time limit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Stall<T> {
+    window: usize,
+    min_displacement: T,
+}
+
+impl<T: Real> Stall<T> {
+    /// A detector over `window ≥ 1` steps with threshold `min_displacement > 0`.
+    pub fn new(window: usize, min_displacement: T) -> Result<Self, Error> {
+        if window == 0 {
+            return Err(Error::NotPositive(Param::Duration));
+        }
+        Ok(Self {
+            window,
+            min_displacement: positive(min_displacement, Param::Tolerance)?,
+        })
+    }
+
+    /// The window, in steps.
+    pub fn window(&self) -> usize {
+        self.window
+    }
+
+    /// The smallest displacement over a window that counts as progress.
+    pub fn min_displacement(&self) -> T {
+        self.min_displacement
+    }
+}
+
+/// How a run ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Outcome {
+    /// Still running.
+    Running,
+    /// The goal was reached within the tolerance.
+    Reached,
+    /// The stall detector fired: the robot stopped making progress.
+    Stuck,
+    /// The duration limit was hit.
+    TimedOut,
 }
 
 impl<T: Real, const N: usize> Settings<T, N> {
@@ -33,7 +80,19 @@ impl<T: Real, const N: usize> Settings<T, N> {
             goal: finite_vector(goal, Param::Position)?,
             tolerance: positive(tolerance, Param::Tolerance)?,
             duration: positive(duration, Param::Duration)?,
+            stall: None,
         })
+    }
+
+    /// Ends runs that stop making progress (see [`Stall`]).
+    pub fn with_stall(mut self, stall: Stall<T>) -> Self {
+        self.stall = Some(stall);
+        self
+    }
+
+    /// The stall detector, if any.
+    pub fn stall(&self) -> Option<Stall<T>> {
+        self.stall
     }
 
     /// The time step Δt.
@@ -89,7 +148,7 @@ pub struct Sample<T: Real, const N: usize> {
 pub struct Summary<T: Real, const CAP: usize> {
     dt: T,
     steps: usize,
-    reached_goal: bool,
+    outcome: Outcome,
     path_length: T,
     min_clearance: [Option<T>; CAP],
     forbidden_steps: usize,
@@ -104,7 +163,7 @@ impl<T: Real, const CAP: usize> Summary<T, CAP> {
         Self {
             dt,
             steps: 0,
-            reached_goal: false,
+            outcome: Outcome::Running,
             path_length: T::zero(),
             min_clearance: [None; CAP],
             forbidden_steps: 0,
@@ -130,14 +189,24 @@ impl<T: Real, const CAP: usize> Summary<T, CAP> {
         self.steps
     }
 
+    /// How the run ended (or [`Outcome::Running`]).
+    pub fn outcome(&self) -> Outcome {
+        self.outcome
+    }
+
     /// Whether the goal was reached within the tolerance.
     pub fn reached_goal(&self) -> bool {
-        self.reached_goal
+        self.outcome == Outcome::Reached
+    }
+
+    /// Whether the stall detector ended the run.
+    pub fn stuck(&self) -> bool {
+        self.outcome == Outcome::Stuck
     }
 
     /// The time at which the goal was reached, `steps·Δt`.
     pub fn time_to_goal(&self) -> Option<T> {
-        self.reached_goal.then(|| self.time(self.steps))
+        self.reached_goal().then(|| self.time(self.steps))
     }
 
     /// The length of the travelled path.
@@ -232,7 +301,7 @@ pub struct Simulation<T: Real, K, R, const N: usize, const CAP: usize> {
     robot: R,
     settings: Settings<T, N>,
     summary: Summary<T, CAP>,
-    done: bool,
+    checkpoint: SVector<T, N>,
 }
 
 impl<T, K, R, const N: usize, const CAP: usize> Simulation<T, K, R, N, CAP>
@@ -244,33 +313,42 @@ where
     /// A run of `controller` on `robot` with `settings`.
     pub fn new(controller: Controller<T, K, N, CAP>, robot: R, settings: Settings<T, N>) -> Self {
         Self {
+            checkpoint: robot.position(),
             controller,
             robot,
             summary: Summary::new(settings.dt),
             settings,
-            done: false,
         }
     }
 
     /// Takes one step, or returns `None` once the goal is reached or time is up.
     pub fn step(&mut self) -> Option<Sample<T, N>> {
-        if self.done {
+        if self.summary.outcome != Outcome::Running {
             return None;
         }
         let p = self.robot.position();
         let k = self.summary.steps;
         if (p - self.settings.goal).norm() < self.settings.tolerance {
-            self.summary.reached_goal = true;
-            self.done = true;
+            self.summary.outcome = Outcome::Reached;
             return None;
         }
+        if let Some(stall) = self.settings.stall {
+            if k > 0 && k % stall.window == 0 {
+                if (p - self.checkpoint).norm() < stall.min_displacement {
+                    self.summary.outcome = Outcome::Stuck;
+                    return None;
+                }
+                self.checkpoint = p;
+            }
+        }
         if k >= self.settings.max_steps() {
-            self.done = true;
+            self.summary.outcome = Outcome::TimedOut;
             return None;
         }
         let command = self.controller.step(&p);
         self.summary.record(k, self.controller.slots());
         self.robot.apply(&command, self.settings.dt);
+        self.controller.advance(self.settings.dt);
         self.summary.path_length += (self.robot.position() - p).norm();
         self.summary.steps += 1;
         Some(Sample {
@@ -309,6 +387,6 @@ where
 
     /// Whether the run has ended.
     pub fn is_done(&self) -> bool {
-        self.done
+        self.summary.outcome != Outcome::Running
     }
 }

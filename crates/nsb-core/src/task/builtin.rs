@@ -42,6 +42,13 @@ impl<T: Real, const N: usize> Task<T, N> for Builtin<T, N> {
             Builtin::Obstacle(o) => o.reset(),
         }
     }
+
+    fn advance(&mut self, dt: T) {
+        match self {
+            Builtin::Goal(g) => g.advance(dt),
+            Builtin::Obstacle(o) => o.advance(dt),
+        }
+    }
 }
 
 impl<T: Real, const N: usize> From<Goal<T, N>> for Builtin<T, N> {

@@ -88,4 +88,8 @@ impl<T: Real, const N: usize> Task<T, N> for Goal<T, N> {
             measure: Measure::Position(ctx.position),
         }
     }
+
+    fn advance(&mut self, dt: T) {
+        self.target += self.target_velocity * dt;
+    }
 }

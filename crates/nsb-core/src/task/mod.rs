@@ -1,17 +1,21 @@
 //! Task functions (behaviours), eq. (1)–(6): a value σ = f(p), its Jacobian,
 //! and the CLIK velocity `v_i = J_i† (σ̇_{i,d} + Λ_i σ̃_i)` each task proposes.
 //!
-//! Built-in tasks: [`Goal`] (eq. 19–22) and [`Obstacle`] (eq. 10–15, point or
-//! circular). Write your own by implementing [`Task`]; combine several kinds in
+//! Built-in tasks: [`Goal`] (eq. 19–22) and [`Obstacle`] (eq. 10–15: point,
+//! circle, segment or convex polygon). Write your own by implementing [`Task`]; combine several kinds in
 //! one controller with an enum, as [`Builtin`] does.
 
 mod builtin;
+pub mod escape;
 mod goal;
 mod obstacle;
+pub mod shape;
 
 pub use builtin::Builtin;
+pub use escape::Escape;
 pub use goal::Goal;
 pub use obstacle::Obstacle;
+pub use shape::{Polygon, Shape};
 
 use nalgebra::SVector;
 
@@ -134,4 +138,10 @@ pub trait Task<T: Real, const N: usize> {
 
     /// Forgets any state kept between steps.
     fn reset(&mut self) {}
+
+    /// Advances the task's own motion by `dt` after a step (a moving obstacle
+    /// or goal); the default does nothing.
+    fn advance(&mut self, dt: T) {
+        let _ = dt;
+    }
 }

@@ -1,25 +1,29 @@
-//! Obstacle avoidance, eq. (10)–(15), for a point or a circular obstacle.
+//! Obstacle avoidance, eq. (10)–(15), for points, circles, segments and convex polygons.
 
 use nalgebra::SVector;
 
 use crate::activation::{Approach, ReferenceVelocity, Rule};
-use crate::error::{Error, Param, finite_vector, non_negative, positive};
+use crate::error::{Error, Param, finite_vector, positive};
 use crate::linalg::Jacobian;
 use crate::real::{Real, to_f64, tolerance};
+use crate::task::escape::Escape;
+use crate::task::shape::{Polygon, Shape};
 use crate::task::{Context, Measure, Task, TaskOutput};
 
-/// Keep a clearance `d` from an obstacle of centre `p_o` and radius `R` (`R = 0`
-/// for the paper's point obstacle).
+/// Keep a clearance `d` from an obstacle [`Shape`] (a point in the paper).
 ///
-/// - σ1 = ‖p − p_o‖ − R (eq. 10 with `R = 0`), σ1,d = d (eq. 11);
-/// - J1 = r̂ᵀ with r̂ = (p − p_o)/‖p − p_o‖ (eq. 12–13);
-/// - eq. (14) with the eq. (4) feed-forward of a moving obstacle of velocity u:
-///   `v1 = r̂ (λ1 (d − σ1) + r̂·u)`;
+/// - σ1 = distance to the shape's surface (eq. 10: `‖p − p_o‖` for a point),
+///   σ1,d = d (eq. 11);
+/// - J1 = r̂ᵀ with r̂ the unit vector from the closest point to the robot
+///   (eq. 12–13: `(p − p_o)/‖p − p_o‖` for a point);
+/// - eq. (14) with the eq. (4) feed-forward of an obstacle moving at u:
+///   `v1 = r̂ (λ1 (d − σ1) + r̂·u)`, plus the optional [`Escape`] bias;
 /// - its projector is eq. (15), `N1 = I − r̂ r̂ᵀ`.
 ///
-/// When the robot is exactly at the centre r̂ is undefined; the task then takes
-/// r̂ opposite to the reference velocity (back the way the robot came) or, if
-/// that is zero too, along the first axis. Output stays finite either way.
+/// Where r̂ is undefined (the robot exactly on a point obstacle or a segment)
+/// the task takes r̂ opposite to the reference velocity (back the way the
+/// robot came) or, if that is zero too, along the first axis. Output stays
+/// finite either way.
 ///
 /// # Example
 /// ```
@@ -36,14 +40,14 @@ use crate::task::{Context, Measure, Task, TaskOutput};
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Obstacle<T: Real, const N: usize> {
-    centre: SVector<T, N>,
+    shape: Shape<T, N>,
     velocity: SVector<T, N>,
-    radius: T,
     desired: T,
     detection: T,
     gain: T,
     rule: Rule<T>,
     reference: ReferenceVelocity,
+    escape: Escape<T>,
     was_active: bool,
 }
 
@@ -57,6 +61,21 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
 
     /// A circular obstacle of `radius ≥ 0`; `d` and `thr` are measured from its surface.
     pub fn circle(centre: SVector<T, N>, radius: T, d: T, thr: T) -> Result<Self, Error> {
+        Self::new(Shape::circle(centre, radius)?, d, thr)
+    }
+
+    /// A wall from `a` to `b`.
+    pub fn segment(a: SVector<T, N>, b: SVector<T, N>, d: T, thr: T) -> Result<Self, Error> {
+        Self::new(Shape::segment(a, b)?, d, thr)
+    }
+
+    /// A convex polygon (a box).
+    pub fn polygon(polygon: Polygon<T, N>, d: T, thr: T) -> Result<Self, Error> {
+        Self::new(Shape::Polygon(polygon), d, thr)
+    }
+
+    /// An obstacle of any `shape`, with the defaults of [`Obstacle::point`].
+    pub fn new(shape: Shape<T, N>, d: T, thr: T) -> Result<Self, Error> {
         let desired = positive(d, Param::Desired)?;
         let detection = positive(thr, Param::Detection)?;
         if detection <= desired {
@@ -66,14 +85,14 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
             });
         }
         Ok(Self {
-            centre: finite_vector(centre, Param::Position)?,
+            shape,
             velocity: SVector::zeros(),
-            radius: non_negative(radius, Param::Radius)?,
             desired,
             detection,
             gain: T::one(),
             rule: Rule::Geometric,
             reference: ReferenceVelocity::LowerPriority,
+            escape: Escape::None,
             was_active: false,
         })
     }
@@ -96,21 +115,34 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
         self
     }
 
-    /// The obstacle's own velocity u, fed forward as σ̇_d (eq. 4).
+    /// Sets the local-minimum remedy.
+    pub fn with_escape(mut self, escape: Escape<T>) -> Self {
+        self.escape = escape;
+        self
+    }
+
+    /// The obstacle's own velocity u, fed forward as σ̇_d (eq. 4); the
+    /// simulation also moves the shape by it (see [`Task::advance`]).
     pub fn with_velocity(mut self, velocity: SVector<T, N>) -> Result<Self, Error> {
         self.velocity = finite_vector(velocity, Param::Velocity)?;
         Ok(self)
     }
 
-    /// Moves the obstacle (a moving obstacle tracked by the caller).
+    /// Moves the obstacle so that its representative point is at `centre`.
     pub fn set_centre(&mut self, centre: SVector<T, N>) -> Result<(), Error> {
-        self.centre = finite_vector(centre, Param::Position)?;
+        let delta = finite_vector(centre, Param::Position)? - self.shape.centre();
+        self.shape.translate(&delta);
         Ok(())
     }
 
-    /// The centre `p_o`.
+    /// The shape.
+    pub fn shape(&self) -> &Shape<T, N> {
+        &self.shape
+    }
+
+    /// The representative point: the centre `p_o` of a point or circle.
     pub fn centre(&self) -> SVector<T, N> {
-        self.centre
+        self.shape.centre()
     }
 
     /// The obstacle velocity u.
@@ -118,9 +150,12 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
         self.velocity
     }
 
-    /// The radius `R`.
+    /// The radius `R` of a circle (0 for other shapes).
     pub fn radius(&self) -> T {
-        self.radius
+        match self.shape {
+            Shape::Circle { radius, .. } => radius,
+            _ => T::zero(),
+        }
     }
 
     /// The desired clearance `d`.
@@ -147,17 +182,19 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
     pub fn reference(&self) -> ReferenceVelocity {
         self.reference
     }
+
+    /// The local-minimum remedy.
+    pub fn escape(&self) -> Escape<T> {
+        self.escape
+    }
 }
 
 impl<T: Real, const N: usize> Task<T, N> for Obstacle<T, N> {
     fn evaluate(&mut self, ctx: &Context<T, N>) -> TaskOutput<T, N> {
         let v_ref = ctx.reference(self.reference);
-        let offset = ctx.position - self.centre;
-        let distance = offset.norm();
-        // Eq. (13); at the centre, fall back to a documented finite direction.
-        let r_hat = if distance > tolerance::<T>() {
-            offset / distance
-        } else {
+        let near = self.shape.nearest(&ctx.position);
+        // Eq. (13); where it is undefined, a documented finite direction.
+        let r_hat = near.normal.unwrap_or_else(|| {
             let speed = v_ref.norm();
             if speed > tolerance::<T>() {
                 -v_ref / speed
@@ -166,10 +203,11 @@ impl<T: Real, const N: usize> Task<T, N> for Obstacle<T, N> {
                 e[0] = T::one();
                 e
             }
-        };
+        });
+        let (distance, radius) = near.reach;
         let approach = Approach::new(
             distance,
-            self.radius,
+            radius,
             self.desired,
             self.detection,
             -r_hat.dot(&v_ref),
@@ -180,7 +218,7 @@ impl<T: Real, const N: usize> Task<T, N> for Obstacle<T, N> {
         // Eq. (14) with the feed-forward of eq. (4): v1 = r̂ (λ1 (d − σ1) + r̂·u).
         let rate = self.gain * (self.desired - approach.clearance) + r_hat.dot(&self.velocity);
         TaskOutput {
-            velocity: r_hat * rate,
+            velocity: r_hat * rate + self.escape.bias(&r_hat, &v_ref),
             jacobian: Jacobian::from_row(r_hat),
             activation,
             measure: Measure::Distance(approach),
@@ -189,5 +227,9 @@ impl<T: Real, const N: usize> Task<T, N> for Obstacle<T, N> {
 
     fn reset(&mut self) {
         self.was_active = false;
+    }
+
+    fn advance(&mut self, dt: T) {
+        self.shape.translate(&(self.velocity * dt));
     }
 }

@@ -1,0 +1,84 @@
+//! A deterministic way out of the local minimum the paper's conclusion names:
+//! robot, obstacle and goal on one line.
+
+use nalgebra::SVector;
+
+use crate::error::{Error, Param, positive};
+use crate::real::{Real, tolerance};
+
+/// What an active obstacle task adds to escape a local minimum.
+///
+/// When the goal lies straight behind an obstacle, the goal velocity is
+/// parallel to r̂, NSB's projection `N1 v2` (eq. 15) is zero and the robot
+/// stops on the circle `σ1 = d`. [`Escape::Tangential`] adds a velocity along
+/// the tangent t̂ ⟂ r̂ (in the plane of the first two coordinates). It lies in
+/// the avoidance task's null space, so `J1 v` is unchanged and priority holds.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum Escape<T> {
+    /// Nothing: the paper's behaviour (the robot can stall, see `collinear.toml`).
+    #[default]
+    None,
+    /// A tangential bias of up to `speed`, full when the reference velocity is
+    /// collinear with r̂ and fading to zero as its tangential part grows, so it
+    /// only matters where NSB alone would stall. Its side is the side of the
+    /// reference velocity's tangential part, and counter-clockwise on a tie,
+    /// so runs are reproducible.
+    Tangential {
+        /// The largest bias speed (same unit as the velocities).
+        speed: T,
+    },
+}
+
+impl<T: Real> Escape<T> {
+    /// [`Escape::Tangential`] with a validated speed (finite, `> 0`).
+    pub fn tangential(speed: T) -> Result<Self, Error> {
+        Ok(Escape::Tangential {
+            speed: positive(speed, Param::Velocity)?,
+        })
+    }
+
+    /// The bias velocity for outward normal `r_hat` and reference velocity `v_ref`.
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::task::Escape;
+    /// use nsb_core::nalgebra::Vector2;
+    /// let e = Escape::tangential(2.0_f64).unwrap();
+    /// // Goal straight behind the obstacle: full bias, counter-clockwise.
+    /// let b = e.bias(&Vector2::new(-1.0, 0.0), &Vector2::new(5.0, 0.0));
+    /// assert!((b - Vector2::new(0.0, -2.0)).norm() < 1e-12);
+    /// ```
+    pub fn bias<const N: usize>(
+        &self,
+        r_hat: &SVector<T, N>,
+        v_ref: &SVector<T, N>,
+    ) -> SVector<T, N> {
+        let Escape::Tangential { speed } = *self else {
+            return SVector::zeros();
+        };
+        if N < 2 {
+            return SVector::zeros();
+        }
+        let mut t = SVector::<T, N>::zeros();
+        t[0] = -r_hat[1];
+        t[1] = r_hat[0];
+        let norm = t.norm();
+        if norm <= tolerance::<T>() {
+            return SVector::zeros();
+        }
+        t /= norm;
+        let v_norm = v_ref.norm();
+        let (side, fade) = if v_norm > tolerance::<T>() {
+            let s = t.dot(v_ref) / v_norm;
+            (
+                if s < T::zero() { -T::one() } else { T::one() },
+                T::one() - s.abs(),
+            )
+        } else {
+            (T::one(), T::one())
+        };
+        t * (side * fade * speed)
+    }
+}
