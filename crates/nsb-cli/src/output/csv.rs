@@ -1,0 +1,80 @@
+//! The per-step CSV of a run (one row per step), written from a [`Trace`].
+//!
+//! Floats use Rust's shortest round-trip formatting (`{}`), so reading the
+//! file back gives the very same `f64` values; `θ` is empty where it is
+//! undefined (zero reference velocity).
+
+use std::fmt::Write;
+
+use crate::scenario::Scenario;
+use crate::trace::Trace;
+
+/// The CSV header for `scenario`: `t,x,y,vx,vy`, then for every task
+/// `<name>_sigma,<name>_vx,<name>_vy,<name>_active`, plus
+/// `<name>_theta,<name>_rng` for obstacles.
+pub fn header(scenario: &Scenario) -> String {
+    let mut h = String::from("t,x,y,vx,vy");
+    for t in scenario.tasks() {
+        let n = &t.name;
+        let _ = write!(h, ",{n}_sigma,{n}_vx,{n}_vy,{n}_active");
+        if t.obstacle().is_some() {
+            let _ = write!(h, ",{n}_theta,{n}_rng");
+        }
+    }
+    h
+}
+
+/// Appends `x` in shortest round-trip form; non-finite values (which a valid
+/// scenario never produces) become an empty cell rather than `NaN`.
+fn cell(out: &mut String, x: f64) {
+    out.push(',');
+    if x.is_finite() {
+        let _ = write!(out, "{x}");
+    }
+}
+
+/// The whole CSV text of `trace`, header first.
+///
+/// # Example
+/// ```
+/// use nsb_cli::{scenario::Scenario, trace::simulate, output::csv};
+/// let s = Scenario::from_path("../../scenarios/paper.toml".as_ref()).unwrap();
+/// let text = csv::render(&s, &simulate(&s, nsb_core::Scheme::Nsb));
+/// let mut lines = text.lines();
+/// assert!(lines.next().unwrap().starts_with("t,x,y,vx,vy,obstacle_sigma"));
+/// assert!(lines.next().unwrap().starts_with("0,0,0,"));
+/// ```
+pub fn render(scenario: &Scenario, trace: &Trace) -> String {
+    let is_obstacle: Vec<bool> = scenario
+        .tasks()
+        .iter()
+        .map(|t| t.obstacle().is_some())
+        .collect();
+    let mut out = header(scenario);
+    out.push('\n');
+    for row in &trace.samples {
+        let _ = write!(out, "{}", row.t);
+        cell(&mut out, row.position[0]);
+        cell(&mut out, row.position[1]);
+        cell(&mut out, row.command[0]);
+        cell(&mut out, row.command[1]);
+        for (task, &obstacle) in row.tasks.iter().zip(&is_obstacle) {
+            cell(&mut out, task.sigma);
+            cell(&mut out, task.velocity[0]);
+            cell(&mut out, task.velocity[1]);
+            cell(&mut out, task.activation);
+            if obstacle {
+                out.push(',');
+                if let Some(th) = task.theta.filter(|x| x.is_finite()) {
+                    let _ = write!(out, "{th}");
+                }
+                out.push(',');
+                if let Some(r) = task.rng.filter(|x| x.is_finite()) {
+                    let _ = write!(out, "{r}");
+                }
+            }
+        }
+        out.push('\n');
+    }
+    out
+}

@@ -1,0 +1,239 @@
+//! Scenario files: a robot, a prioritised task list and the schemes to compare,
+//! read from TOML (format: `docs/scenario-format.md`), validated, and turned
+//! into nsb-core's [`Controller`](nsb_core::Controller) and
+//! [`Settings`](nsb_core::sim::Settings).
+//!
+//! # Example
+//! ```
+//! use nsb_cli::scenario::Scenario;
+//! use nsb_core::Scheme;
+//! let s = Scenario::from_toml_str(r#"
+//!     [robot]
+//!     start = [0.0, 0.0]
+//!     [[tasks]]
+//!     kind = "obstacle"
+//!     centre = [20.0, -5.0]
+//!     d = 8.0
+//!     thr = 10.0
+//!     [[tasks]]
+//!     kind = "goal"
+//!     position = [40.0, -3.0]
+//! "#, "<string>").unwrap();
+//! assert_eq!(s.schemes(), &[Scheme::Lcs, Scheme::Msc, Scheme::Nsb]);
+//! assert_eq!(s.obstacles().len(), 1);
+//! assert_eq!(s.goal(), [40.0, -3.0]);
+//! ```
+
+mod build;
+mod error;
+mod raw;
+
+use std::path::Path;
+
+use nsb_core::nalgebra::Vector2;
+use nsb_core::sim::Settings;
+use nsb_core::task::{Builtin, Goal, Obstacle};
+use nsb_core::{Controller, Scheme, Tuning};
+
+pub use error::{ErrorKind, ScenarioError};
+
+/// The most tasks a scenario may list (the capacity of [`PlanarController`]).
+pub const MAX_TASKS: usize = 64;
+
+/// The controller a scenario builds: any mix of built-in planar tasks.
+pub type PlanarController = Controller<f64, Builtin<f64, 2>, 2, MAX_TASKS>;
+
+/// The robot model of a scenario.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Model {
+    /// The paper's holonomic point robot, `ṗ = v` (section III).
+    #[default]
+    Holonomic,
+}
+
+impl Model {
+    /// The model's name in scenario files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Model::Holonomic => "holonomic",
+        }
+    }
+}
+
+/// One task of the list, in priority order (highest first).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TaskSpec {
+    /// The task's name: used in CSV column names, plot legends and messages.
+    pub name: String,
+    /// The task, built with nsb-core's validated constructors.
+    pub task: Builtin<f64, 2>,
+    /// Its MSC weight and LCS dead-band.
+    pub tuning: Tuning<f64>,
+}
+
+impl TaskSpec {
+    /// The obstacle, for an obstacle task.
+    pub fn obstacle(&self) -> Option<&Obstacle<f64, 2>> {
+        match &self.task {
+            Builtin::Obstacle(o) => Some(o),
+            _ => None,
+        }
+    }
+
+    /// The goal, for a goal task.
+    pub fn goal(&self) -> Option<&Goal<f64, 2>> {
+        match &self.task {
+            Builtin::Goal(g) => Some(g),
+            _ => None,
+        }
+    }
+}
+
+/// An obstacle's geometry, for plots and reports.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ObstacleInfo {
+    /// The task's name.
+    pub name: String,
+    /// The task's index in the priority list.
+    pub task: usize,
+    /// Centre `p_o`.
+    pub centre: [f64; 2],
+    /// Radius `R` (0 for a point obstacle).
+    pub radius: f64,
+    /// Desired clearance `d` from the surface (eq. 11): the forbidden zone is `σ < d`.
+    pub d: f64,
+    /// Detection distance `thr` from the surface (eq. 16).
+    pub thr: f64,
+}
+
+/// A parsed and validated scenario file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scenario {
+    /// The scenario's name: `[scenario].name`, else the file stem. Output files
+    /// are named `<name>-<scheme>.csv` and so on.
+    pub name: String,
+    /// `[scenario].description`, empty if not given.
+    pub description: String,
+    origin: String,
+    schemes: Vec<Scheme>,
+    model: Model,
+    start: [f64; 2],
+    speed_limit: Option<f64>,
+    dt: f64,
+    duration: f64,
+    goal_tolerance: f64,
+    tasks: Vec<TaskSpec>,
+    goal: [f64; 2],
+}
+
+impl Scenario {
+    /// Reads and validates the scenario file at `path`.
+    pub fn from_path(path: &Path) -> Result<Scenario, ScenarioError> {
+        let origin = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::io(&origin, &e))?;
+        Self::from_toml_str(&text, &origin)
+    }
+
+    /// Parses and validates a scenario; `origin` names the source in messages
+    /// (a path, or `"<string>"`) and, if it is a path, gives the default name.
+    pub fn from_toml_str(text: &str, origin: &str) -> Result<Scenario, ScenarioError> {
+        build::build(text, origin)
+    }
+
+    /// Where the scenario was read from.
+    pub fn origin(&self) -> &str {
+        &self.origin
+    }
+
+    /// The schemes the file asks to run (default: lcs, msc, nsb).
+    pub fn schemes(&self) -> &[Scheme] {
+        &self.schemes
+    }
+
+    /// The robot model.
+    pub fn model(&self) -> Model {
+        self.model
+    }
+
+    /// The robot's start position.
+    pub fn start(&self) -> [f64; 2] {
+        self.start
+    }
+
+    /// The saturation of the commanded speed, if any.
+    pub fn speed_limit(&self) -> Option<f64> {
+        self.speed_limit
+    }
+
+    /// The time step Δt.
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// The duration limit.
+    pub fn duration(&self) -> f64 {
+        self.duration
+    }
+
+    /// The distance to the goal at which a run ends.
+    pub fn goal_tolerance(&self) -> f64 {
+        self.goal_tolerance
+    }
+
+    /// The goal position (of the scenario's one goal task).
+    pub fn goal(&self) -> [f64; 2] {
+        self.goal
+    }
+
+    /// The tasks in priority order, highest first.
+    pub fn tasks(&self) -> &[TaskSpec] {
+        &self.tasks
+    }
+
+    /// The obstacle tasks, in priority order.
+    pub fn obstacles(&self) -> Vec<ObstacleInfo> {
+        self.tasks
+            .iter()
+            .enumerate()
+            .filter_map(|(i, t)| {
+                t.obstacle().map(|o| ObstacleInfo {
+                    name: t.name.clone(),
+                    task: i,
+                    centre: [o.centre().x, o.centre().y],
+                    radius: o.radius(),
+                    d: o.desired(),
+                    thr: o.detection(),
+                })
+            })
+            .collect()
+    }
+
+    /// Exactly the controller the file describes, for `scheme`.
+    pub fn controller(&self, scheme: Scheme) -> PlanarController {
+        let mut c = PlanarController::new(scheme);
+        if let Some(limit) = self.speed_limit {
+            // Validated when the file was read.
+            c = c
+                .with_speed_limit(limit)
+                .unwrap_or_else(|_| unreachable!("speed_limit was validated"));
+        }
+        for t in &self.tasks {
+            // At most MAX_TASKS tasks, checked when the file was read.
+            c.push_tuned(t.task, t.tuning)
+                .unwrap_or_else(|_| unreachable!("the task count was validated"));
+        }
+        c
+    }
+
+    /// The simulation settings: Δt, goal, goal tolerance, duration limit.
+    pub fn settings(&self) -> Settings<f64, 2> {
+        Settings::new(
+            self.dt,
+            Vector2::from(self.goal),
+            self.goal_tolerance,
+            self.duration,
+        )
+        .unwrap_or_else(|_| unreachable!("the settings were validated"))
+    }
+}
