@@ -6,8 +6,8 @@ pub use crate::coordination::{Scheme, Tuning};
 pub use crate::error::{Error, Param};
 pub use crate::linalg::Jacobian;
 pub use crate::real::Real;
-pub use crate::robot::{Holonomic, Robot};
+pub use crate::robot::{Holonomic, Robot, Unicycle};
 pub use crate::sim::{Outcome, Sample, Settings, Simulation, Stall, Summary};
 pub use crate::task::{
-    Builtin, Context, Escape, Goal, Measure, Obstacle, Polygon, Shape, Task, TaskOutput,
+    Builtin, Context, Escape, Goal, Measure, Obstacle, Polygon, Shape, Task, TaskOutput, WallFollow,
 };

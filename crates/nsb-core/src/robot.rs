@@ -1,5 +1,9 @@
 //! Robot models: what turns a commanded velocity into motion.
 
+mod unicycle;
+
+pub use unicycle::{Unicycle, Wheels};
+
 use nalgebra::SVector;
 
 use crate::error::{Error, Param, finite_vector};
@@ -7,9 +11,9 @@ use crate::real::Real;
 
 /// A robot whose controlled point `p ∈ R^N` follows a commanded velocity.
 ///
-/// The holonomic point robot of the paper (section III) is [`Holonomic`]; a
-/// non-holonomic model implements this trait by mapping the command of its
-/// controlled point to its own inputs.
+/// The holonomic point robot of the paper (section III) is [`Holonomic`]; the
+/// non-holonomic [`Unicycle`] maps the command of a point ahead of its axle to
+/// its wheels.
 pub trait Robot<T: Real, const N: usize> {
     /// The controlled point `p` the tasks are written for.
     fn position(&self) -> SVector<T, N>;

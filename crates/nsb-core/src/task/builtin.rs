@@ -1,7 +1,7 @@
 //! The built-in tasks as one type, for controllers whose task list is read at run time.
 
 use crate::real::Real;
-use crate::task::{Context, Goal, Obstacle, Task, TaskOutput};
+use crate::task::{Context, Goal, Obstacle, Task, TaskOutput, WallFollow};
 
 /// Any built-in task. A controller over `Builtin` can hold goals and obstacles
 /// in any mix; dispatch is a `match`, not a virtual call.
@@ -25,6 +25,8 @@ pub enum Builtin<T: Real, const N: usize> {
     Goal(Goal<T, N>),
     /// Obstacle avoidance, eq. (10)–(15).
     Obstacle(Obstacle<T, N>),
+    /// Wall following around an obstacle (a local-minimum remedy).
+    WallFollow(WallFollow<T, N>),
 }
 
 impl<T: Real, const N: usize> Task<T, N> for Builtin<T, N> {
@@ -33,6 +35,7 @@ impl<T: Real, const N: usize> Task<T, N> for Builtin<T, N> {
         match self {
             Builtin::Goal(g) => g.evaluate(ctx),
             Builtin::Obstacle(o) => o.evaluate(ctx),
+            Builtin::WallFollow(w) => w.evaluate(ctx),
         }
     }
 
@@ -40,6 +43,7 @@ impl<T: Real, const N: usize> Task<T, N> for Builtin<T, N> {
         match self {
             Builtin::Goal(g) => g.reset(),
             Builtin::Obstacle(o) => o.reset(),
+            Builtin::WallFollow(w) => w.reset(),
         }
     }
 
@@ -47,6 +51,7 @@ impl<T: Real, const N: usize> Task<T, N> for Builtin<T, N> {
         match self {
             Builtin::Goal(g) => g.advance(dt),
             Builtin::Obstacle(o) => o.advance(dt),
+            Builtin::WallFollow(w) => w.advance(dt),
         }
     }
 }
@@ -54,6 +59,12 @@ impl<T: Real, const N: usize> Task<T, N> for Builtin<T, N> {
 impl<T: Real, const N: usize> From<Goal<T, N>> for Builtin<T, N> {
     fn from(g: Goal<T, N>) -> Self {
         Builtin::Goal(g)
+    }
+}
+
+impl<T: Real, const N: usize> From<WallFollow<T, N>> for Builtin<T, N> {
+    fn from(w: WallFollow<T, N>) -> Self {
+        Builtin::WallFollow(w)
     }
 }
 

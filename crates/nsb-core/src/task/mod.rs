@@ -10,12 +10,14 @@ pub mod escape;
 mod goal;
 mod obstacle;
 pub mod shape;
+mod wall_follow;
 
 pub use builtin::Builtin;
 pub use escape::Escape;
 pub use goal::Goal;
 pub use obstacle::Obstacle;
 pub use shape::{Polygon, Shape};
+pub use wall_follow::WallFollow;
 
 use nalgebra::SVector;
 
