@@ -9,7 +9,7 @@
 //! [`Rule::Always`].
 
 use crate::error::{Error, Param, positive};
-use crate::real::{Real, lit};
+use crate::real::{Real, lit, sqrt};
 
 /// Which velocity `v_d` the geometric test of eq. (17) compares with `r`.
 ///
@@ -192,7 +192,7 @@ impl<T: Real> Approach<T> {
         if self.speed_squared <= T::zero() {
             return None;
         }
-        let c = self.along / self.speed_squared.sqrt();
+        let c = self.along / sqrt(self.speed_squared);
         Some(c.clamp(-T::one(), T::one()).acos())
     }
 

@@ -7,7 +7,7 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use crate::real::{Real, tolerance};
+use crate::real::{Real, norm, sqrt, tolerance};
 
 /// A task Jacobian `J ∈ R^{m×N}` (eq. 2) with `1 ≤ m ≤ N` rows.
 ///
@@ -109,9 +109,9 @@ impl<T: Real, const N: usize> Jacobian<T, N> {
             for q in &basis[..rank] {
                 w -= q * q.dot(&w);
             }
-            let norm = w.norm();
-            if norm > tolerance::<T>() * T::one().max(original.norm()) {
-                basis[rank] = w / norm;
+            let length = norm(&w);
+            if length > tolerance::<T>() * T::one().max(norm(&original)) {
+                basis[rank] = w / length;
                 rank += 1;
             }
         }
@@ -166,6 +166,27 @@ impl<T: Real, const N: usize> Jacobian<T, N> {
     }
 }
 
+/// The unit tangent `t̂ ⟂ r̂` obtained by turning `r̂` a quarter turn
+/// counter-clockwise in the plane of the first two coordinates, or `None`
+/// when `N < 2` or `r̂` has no component in that plane.
+///
+/// # Example
+/// ```
+/// use nsb_core::linalg::planar_tangent;
+/// use nsb_core::nalgebra::Vector2;
+/// assert_eq!(planar_tangent(&Vector2::new(1.0, 0.0)), Some(Vector2::new(0.0, 1.0)));
+/// ```
+pub fn planar_tangent<T: Real, const N: usize>(r_hat: &SVector<T, N>) -> Option<SVector<T, N>> {
+    if N < 2 {
+        return None;
+    }
+    let mut t = SVector::<T, N>::zeros();
+    t[0] = -r_hat[1];
+    t[1] = r_hat[0];
+    let length = t.norm();
+    (length > tolerance::<T>()).then(|| t / length)
+}
+
 /// Scales `v` down to norm `max` if it is longer; shorter vectors pass unchanged.
 ///
 /// This is the velocity saturation of the paper's section IV (5 cm/s), which
@@ -184,7 +205,7 @@ pub fn saturate<T: Real, const N: usize>(v: SVector<T, N>, max: T) -> SVector<T,
     }
     let n2 = v.norm_squared();
     if n2 > max * max {
-        v * (max / n2.sqrt())
+        v * (max / sqrt(n2))
     } else {
         v
     }

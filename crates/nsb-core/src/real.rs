@@ -1,6 +1,6 @@
 //! The scalar type the whole crate is generic over.
 
-use nalgebra::RealField;
+use nalgebra::{RealField, SVector};
 
 /// A real scalar usable by nsb: `f32` (Cortex-M4F) and `f64` share one implementation.
 ///
@@ -28,7 +28,70 @@ pub fn lit<T: Real>(x: f64) -> T {
 /// the square root of the type's machine epsilon (≈1.5e-8 for `f64`, ≈3.5e-4 for `f32`).
 #[inline(always)]
 pub fn tolerance<T: Real>() -> T {
-    T::default_epsilon().sqrt()
+    sqrt(T::default_epsilon())
+}
+
+/// The square root of `x`, correctly rounded as IEEE 754 requires (used by
+/// every norm of eq. 10–13 and by the speed saturation).
+///
+/// With the `hw-sqrt` feature on a hard-float ARM target (`thumbv7em-none-eabihf`,
+/// a Cortex-M4F) an `f32` goes to the FPU's `vsqrt.f32`, one instruction
+/// instead of libm's software `sqrtf`; both are correctly rounded, so the
+/// result is the same bit for bit. Everywhere else it is `T`'s own `sqrt`
+/// (libm without std).
+///
+/// # Example
+/// ```
+/// assert_eq!(nsb_core::real::sqrt(2.25_f32), 1.5);
+/// assert_eq!(nsb_core::real::sqrt(2.0_f64), 2.0_f64.sqrt());
+/// ```
+#[inline(always)]
+pub fn sqrt<T: Real>(x: T) -> T {
+    #[cfg(all(feature = "hw-sqrt", target_arch = "arm", target_abi = "eabihf"))]
+    {
+        use core::any::Any;
+        // `T` is a concrete type after monomorphisation, so this test folds away.
+        if let Some(&x) = (&x as &dyn Any).downcast_ref::<f32>() {
+            let root = hw::sqrtf(x);
+            if let Some(&root) = (&root as &dyn Any).downcast_ref::<T>() {
+                return root;
+            }
+        }
+    }
+    x.sqrt()
+}
+
+/// The Euclidean norm `‖v‖`, through [`sqrt`] (so `hw-sqrt` applies to it);
+/// the same bits as nalgebra's `v.norm()`, which is `sqrt(v.norm_squared())` too.
+///
+/// # Example
+/// ```
+/// use nsb_core::nalgebra::Vector2;
+/// assert_eq!(nsb_core::real::norm(&Vector2::new(3.0_f32, 4.0)), 5.0);
+/// ```
+#[inline(always)]
+pub fn norm<T: Real, const N: usize>(v: &SVector<T, N>) -> T {
+    sqrt(v.norm_squared())
+}
+
+#[cfg(all(feature = "hw-sqrt", target_arch = "arm", target_abi = "eabihf"))]
+mod hw {
+    /// `vsqrt.f32`: the FPU's IEEE-754 square root (round to nearest, as the
+    /// FPSCR is at reset).
+    #[inline(always)]
+    #[allow(unsafe_code)]
+    pub fn sqrtf(mut x: f32) -> f32 {
+        // SAFETY: one FPU instruction on a register; every eabihf target has
+        // the single-precision FPU, and it reads or writes no memory.
+        unsafe {
+            core::arch::asm!(
+                "vsqrt.f32 {x}, {x}",
+                x = inout(sreg) x,
+                options(pure, nomem, nostack)
+            );
+        }
+        x
+    }
 }
 
 /// Converts `x` to `f64` (exact for `f32` and `f64`), for error messages and reports.

@@ -10,7 +10,7 @@ use nalgebra::SVector;
 
 use crate::controller::Controller;
 use crate::error::{Error, Param, finite_vector, positive};
-use crate::real::{Real, to_f64};
+use crate::real::{Real, norm, to_f64};
 use crate::robot::Robot;
 use crate::task::Task;
 
@@ -328,13 +328,13 @@ where
         }
         let p = self.robot.position();
         let k = self.summary.steps;
-        if (p - self.settings.goal).norm() < self.settings.tolerance {
+        if norm(&(p - self.settings.goal)) < self.settings.tolerance {
             self.summary.outcome = Outcome::Reached;
             return None;
         }
         if let Some(stall) = self.settings.stall {
             if k > 0 && k % stall.window == 0 {
-                if (p - self.checkpoint).norm() < stall.min_displacement {
+                if norm(&(p - self.checkpoint)) < stall.min_displacement {
                     self.summary.outcome = Outcome::Stuck;
                     return None;
                 }
@@ -349,7 +349,7 @@ where
         self.summary.record(k, self.controller.slots());
         self.robot.apply(&command, self.settings.dt);
         self.controller.advance(self.settings.dt);
-        self.summary.path_length += (self.robot.position() - p).norm();
+        self.summary.path_length += norm(&(self.robot.position() - p));
         self.summary.steps += 1;
         Some(Sample {
             k,

@@ -44,6 +44,11 @@ pub fn nested<T: Real, const N: usize>(
         return below;
     }
     let a = out.activation;
+    // Nothing below to project (the lowest task, e.g. go-to-goal): `N·0 = 0`,
+    // so skip building the projector, the costliest part of a level.
+    if below.iter().all(|x| *x == T::zero()) {
+        return out.velocity * a + below;
+    }
     let projected = below - out.jacobian.row_space_projector() * below * a;
     out.velocity * a + projected
 }
@@ -77,12 +82,14 @@ pub fn strict<'a, T: Real, const N: usize>(
 ) -> SVector<T, N> {
     let mut projector = SMatrix::<T, N, N>::identity();
     let mut v = SVector::<T, N>::zeros();
-    for out in outputs {
-        if !out.is_active() {
-            continue;
-        }
+    let mut active = outputs.into_iter().filter(|o| o.is_active()).peekable();
+    while let Some(out) = active.next() {
         let a = out.activation;
         v += projector * out.velocity * a;
+        // The last active task's projector would project nothing: don't build it.
+        if active.peek().is_none() {
+            break;
+        }
         let restricted = out.jacobian.times(&projector);
         projector -= restricted.row_space_projector() * a;
     }

@@ -4,6 +4,7 @@
 use nalgebra::SVector;
 
 use crate::error::{Error, Param, positive};
+use crate::linalg::planar_tangent;
 use crate::real::{Real, tolerance};
 
 /// What an active obstacle task adds to escape a local minimum.
@@ -58,17 +59,9 @@ impl<T: Real> Escape<T> {
         let Escape::Tangential { speed } = *self else {
             return SVector::zeros();
         };
-        if N < 2 {
+        let Some(t) = planar_tangent(r_hat) else {
             return SVector::zeros();
-        }
-        let mut t = SVector::<T, N>::zeros();
-        t[0] = -r_hat[1];
-        t[1] = r_hat[0];
-        let norm = t.norm();
-        if norm <= tolerance::<T>() {
-            return SVector::zeros();
-        }
-        t /= norm;
+        };
         let v_norm = v_ref.norm();
         let (side, fade) = if v_norm > tolerance::<T>() {
             let s = t.dot(v_ref) / v_norm;

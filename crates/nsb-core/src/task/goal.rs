@@ -73,6 +73,11 @@ impl<T: Real, const N: usize> Goal<T, N> {
     pub fn max_speed(&self) -> Option<T> {
         self.max_speed
     }
+
+    /// The feed-forward goal velocity `ṗ_g` (zero unless set).
+    pub fn target_velocity(&self) -> SVector<T, N> {
+        self.target_velocity
+    }
 }
 
 impl<T: Real, const N: usize> Task<T, N> for Goal<T, N> {

@@ -5,7 +5,7 @@ use nalgebra::SVector;
 use crate::activation::{Approach, ReferenceVelocity, Rule};
 use crate::error::{Error, Param, finite_vector, positive};
 use crate::linalg::Jacobian;
-use crate::real::{Real, to_f64, tolerance};
+use crate::real::{Real, norm, to_f64, tolerance};
 use crate::task::escape::Escape;
 use crate::task::shape::{Polygon, Shape};
 use crate::task::{Context, Measure, Task, TaskOutput};
@@ -195,7 +195,7 @@ impl<T: Real, const N: usize> Task<T, N> for Obstacle<T, N> {
         let near = self.shape.nearest(&ctx.position);
         // Eq. (13); where it is undefined, a documented finite direction.
         let r_hat = near.normal.unwrap_or_else(|| {
-            let speed = v_ref.norm();
+            let speed = norm(&v_ref);
             if speed > tolerance::<T>() {
                 -v_ref / speed
             } else {

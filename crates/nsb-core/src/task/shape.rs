@@ -4,7 +4,7 @@
 use nalgebra::SVector;
 
 use crate::error::{Error, Param, finite_vector, non_negative};
-use crate::real::{Real, tolerance};
+use crate::real::{Real, norm, tolerance};
 
 /// The most vertices a [`Polygon`] holds (fixed, so no allocation).
 pub const MAX_VERTICES: usize = 8;
@@ -199,7 +199,7 @@ impl<T: Real, const N: usize> Shape<T, N> {
         match self {
             Shape::Circle { centre, radius } => {
                 let offset = p - centre;
-                let distance = offset.norm();
+                let distance = norm(&offset);
                 Nearest {
                     clearance: distance - *radius,
                     normal: (distance > tolerance::<T>()).then(|| offset / distance),
@@ -232,7 +232,7 @@ impl<T: Real, const N: usize> Shape<T, N> {
                     let mut n = SVector::<T, N>::zeros();
                     n[0] = b[1] - a[1];
                     n[1] = a[0] - b[0];
-                    let len = n.norm();
+                    let len = norm(&n);
                     if len > T::zero() {
                         let depth = side / len;
                         if depth < inner.0 {
@@ -291,7 +291,7 @@ impl<T: Real, const N: usize> Shape<T, N> {
 
 fn outside<T: Real, const N: usize>(p: &SVector<T, N>, c: SVector<T, N>) -> Nearest<T, N> {
     let offset = p - c;
-    let distance = offset.norm();
+    let distance = norm(&offset);
     Nearest {
         clearance: distance,
         normal: (distance > tolerance::<T>()).then(|| offset / distance),

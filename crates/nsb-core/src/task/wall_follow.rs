@@ -3,7 +3,7 @@
 use nalgebra::SVector;
 
 use crate::error::{Error, Param, finite_vector, positive};
-use crate::linalg::Jacobian;
+use crate::linalg::{Jacobian, planar_tangent};
 use crate::real::{Real, tolerance};
 use crate::task::shape::Shape;
 use crate::task::{Context, Measure, Task, TaskOutput};
@@ -85,21 +85,16 @@ impl<T: Real, const N: usize> WallFollow<T, N> {
 impl<T: Real, const N: usize> Task<T, N> for WallFollow<T, N> {
     fn evaluate(&mut self, ctx: &Context<T, N>) -> TaskOutput<T, N> {
         let near = self.shape.nearest(&ctx.position);
-        let (Some(r_hat), true) = (near.normal, N >= 2) else {
+        let v = ctx.lower;
+        let v_norm = v.norm();
+        let (Some(r_hat), true) = (near.normal, v_norm > tolerance::<T>()) else {
             self.side = None;
             return TaskOutput::inactive();
         };
-        let mut t = SVector::<T, N>::zeros();
-        t[0] = -r_hat[1];
-        t[1] = r_hat[0];
-        let t_norm = t.norm();
-        let v = ctx.lower;
-        let v_norm = v.norm();
-        if t_norm <= tolerance::<T>() || v_norm <= tolerance::<T>() {
+        let Some(t) = planar_tangent(&r_hat) else {
             self.side = None;
             return TaskOutput::inactive();
-        }
-        t /= t_norm;
+        };
         let into = -r_hat.dot(&v) / v_norm;
         let near_enough = near.clearance < self.engage;
         self.side = match self.side {
