@@ -1,0 +1,100 @@
+//! The building blocks of one step, `f64`: the null-space projector (eq. 9/15),
+//! the pseudo-inverse (eq. 3, exact and damped), each task's evaluation
+//! (eq. 10–14 and 19–22) and each scheme's combination of one task.
+
+mod common;
+
+use std::hint::black_box;
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use nsb::coordination::{Tuning, lcs, msc, nsb as nested};
+use nsb::nalgebra::Vector2;
+use nsb::prelude::*;
+
+/// The obstacle row r̂ᵀ (eq. 12) at the paper's inside point.
+fn r_hat() -> Vector2<f64> {
+    (common::inside::<f64>() - Vector2::new(20.0, -5.0)).normalize()
+}
+
+fn linalg(c: &mut Criterion) {
+    let mut group = c.benchmark_group("linalg");
+    let row = Jacobian::<f64, 2>::from_row(r_hat());
+    let identity = Jacobian::<f64, 2>::identity();
+    let y = Vector2::new(1.173, 0.0);
+    for (name, j) in [("row", row), ("identity", identity)] {
+        group.bench_function(BenchmarkId::new("projector", name), |b| {
+            b.iter(|| black_box(&j).null_space_projector());
+        });
+        group.bench_function(BenchmarkId::new("pinv_exact", name), |b| {
+            b.iter(|| black_box(&j).pseudo_inverse_apply(black_box(&y), 0.0));
+        });
+        group.bench_function(BenchmarkId::new("pinv_damped", name), |b| {
+            b.iter(|| black_box(&j).pseudo_inverse_apply(black_box(&y), 0.1));
+        });
+    }
+    group.finish();
+}
+
+fn tasks(c: &mut Criterion) {
+    let mut group = c.benchmark_group("task");
+    let goal_velocity = Vector2::new(4.98602, -0.37395);
+    let mut goal: Builtin<f64, 2> = Goal::new(Vector2::new(40.0, -3.0), 1.0)
+        .unwrap()
+        .with_max_speed(5.0)
+        .unwrap()
+        .into();
+    let point = Obstacle::point(Vector2::new(20.0, -5.0), 8.0, 10.0)
+        .unwrap()
+        .with_gain(10.0)
+        .unwrap();
+    let circle = Obstacle::circle(Vector2::new(20.0, -5.0), 2.0, 6.0, 8.0)
+        .unwrap()
+        .with_gain(10.0)
+        .unwrap();
+    for (place, p) in [("outside", common::outside()), ("inside", common::inside())] {
+        let mut ctx = Context::at(p);
+        ctx.lower = goal_velocity;
+        group.bench_function(BenchmarkId::new("goal", place), |b| {
+            b.iter(|| goal.evaluate(black_box(&ctx)));
+        });
+        for (name, obstacle) in [("obstacle_point", point), ("obstacle_circle", circle)] {
+            let mut task: Builtin<f64, 2> = obstacle.into();
+            assert_eq!(task.evaluate(&ctx).is_active(), place == "inside");
+            group.bench_function(BenchmarkId::new(name, place), |b| {
+                b.iter(|| task.evaluate(black_box(&ctx)));
+            });
+        }
+    }
+    group.finish();
+}
+
+fn combine(c: &mut Criterion) {
+    let mut group = c.benchmark_group("combine");
+    let mut avoid = TaskOutput::<f64, 2>::inactive();
+    avoid.activation = 1.0;
+    avoid.jacobian = Jacobian::from_row(r_hat());
+    avoid.velocity = r_hat() * 1.173;
+    let mut goal = TaskOutput::<f64, 2>::inactive();
+    goal.activation = 1.0;
+    goal.jacobian = Jacobian::identity();
+    goal.velocity = Vector2::new(4.98602, -0.37395);
+    let below = goal.velocity;
+    let tuning = Tuning::new(1.0, 0.3).unwrap();
+    group.bench_function("lcs_subsume", |b| {
+        b.iter(|| lcs::subsume(black_box(&avoid), &tuning, black_box(below)));
+    });
+    group.bench_function("msc_blend", |b| {
+        b.iter(|| msc::blend(black_box(&avoid), &tuning, black_box(below)));
+    });
+    group.bench_function("nsb_nested", |b| {
+        b.iter(|| nested::nested(black_box(&avoid), black_box(below)));
+    });
+    let outputs = [avoid, goal];
+    group.bench_function("nsb_strict_two", |b| {
+        b.iter(|| nested::strict(black_box(&outputs).iter()));
+    });
+    group.finish();
+}
+
+criterion_group!(benches, linalg, tasks, combine);
+criterion_main!(benches);
