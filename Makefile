@@ -1,12 +1,12 @@
 # One entry point for everything: `make check` is what the README and CI run.
 # Each target can also be run alone (e.g. `make test`).
 
-.PHONY: check setup lint test doc embedded paper
+.PHONY: check setup lint test doc embedded paper firmware firmware-count
 
 CARGO ?= cargo
 
 ## Everything CI checks, in order (installs what it needs first).
-check: setup lint test doc embedded
+check: setup lint test doc embedded firmware
 
 ## Installs the Rust target and system packages the other targets need (idempotent).
 setup:
@@ -28,3 +28,22 @@ doc:
 ## nsb-core builds for a Cortex-M4F with no std and no allocator.
 embedded:
 	$(CARGO) build -p nsb-core --no-default-features --target thumbv7em-none-eabihf --release
+
+## The Cortex-M4F firmware (examples/firmware, its own workspace): lint, run it
+## under QEMU (mps2-an386), then check its output bit for bit against the host.
+FIRMWARE := examples/firmware
+firmware:
+	$(CARGO) fmt --manifest-path $(FIRMWARE)/Cargo.toml -- --check
+	cd $(FIRMWARE) && $(CARGO) clippy --release -- -D warnings
+	cd $(FIRMWARE) && $(CARGO) run --release
+	$(CARGO) clippy -p nsb-firmware-report --all-targets --features libm-force -- -D warnings
+	$(CARGO) test -p nsb-firmware-report --features libm-force --test firmware -- --nocapture
+
+## Instructions per control step under QEMU, with and without `hw-sqrt` (BENCHMARKS.md).
+firmware-count:
+	cd $(FIRMWARE) && $(CARGO) build --release --features count \
+	  && cp target/thumbv7em-none-eabihf/release/nsb-firmware target/nsb-firmware-count-hw-sqrt.elf
+	cd $(FIRMWARE) && $(CARGO) build --release --no-default-features --features count \
+	  && cp target/thumbv7em-none-eabihf/release/nsb-firmware target/nsb-firmware-count-libm.elf
+	cd $(FIRMWARE) && ./count-instructions.sh target/nsb-firmware-count-hw-sqrt.elf
+	cd $(FIRMWARE) && ./count-instructions.sh target/nsb-firmware-count-libm.elf

@@ -8,3 +8,8 @@ fi
 for c in rustfmt clippy; do
   rustup component list --installed | grep -q "^$c" || rustup component add "$c"
 done
+# QEMU runs the Cortex-M4F firmware (`make firmware`).
+if ! command -v qemu-system-arm >/dev/null; then
+  apt-get update
+  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends qemu-system-arm
+fi

@@ -74,28 +74,43 @@ pub fn norm<T: Real, const N: usize>(v: &SVector<T, N>) -> T {
     sqrt(v.norm_squared())
 }
 
-#[cfg(all(feature = "hw-sqrt", target_arch = "arm", target_abi = "eabihf"))]
-mod hw {
-    /// `vsqrt.f32`: the FPU's IEEE-754 square root (round to nearest, as the
-    /// FPSCR is at reset).
-    #[inline(always)]
-    #[allow(unsafe_code)]
-    pub fn sqrtf(mut x: f32) -> f32 {
-        // SAFETY: one FPU instruction on a register; every eabihf target has
-        // the single-precision FPU, and it reads or writes no memory.
-        unsafe {
-            core::arch::asm!(
-                "vsqrt.f32 {x}, {x}",
-                x = inout(sreg) x,
-                options(pure, nomem, nostack)
-            );
-        }
-        x
-    }
-}
-
 /// Converts `x` to `f64` (exact for `f32` and `f64`), for error messages and reports.
 #[inline]
 pub fn to_f64<T: Real>(x: T) -> f64 {
     nalgebra::try_convert::<T, f64>(x).unwrap_or(f64::NAN)
+}
+
+#[cfg(all(feature = "hw-sqrt", target_arch = "arm", target_abi = "eabihf"))]
+#[allow(unsafe_code)]
+mod hw {
+    // `vsqrt.f32` as a two-instruction leaf function: stable Rust cannot name the
+    // FPU's `s` registers in inline `asm!` on this target (the `sreg` class wants
+    // the unstable `vfp2` feature), but the hard-float ABI passes and returns an
+    // `f32` in `s0`, so an assembly function needs no register operands at all.
+    core::arch::global_asm!(
+        ".section .text.nsb_core_vsqrtf,\"ax\",%progbits",
+        ".global nsb_core_vsqrtf",
+        ".type nsb_core_vsqrtf,%function",
+        // The assembler's FPU for these two lines: FPv4-SP-D16 is the least of the
+        // FPUs eabihf cores have (Cortex-M4F), and `vsqrt.f32` encodes the same on all.
+        ".fpu fpv4-sp-d16",
+        ".thumb_func",
+        "nsb_core_vsqrtf:",
+        "vsqrt.f32 s0, s0",
+        "bx lr",
+        ".size nsb_core_vsqrtf, . - nsb_core_vsqrtf",
+    );
+
+    unsafe extern "C" {
+        fn nsb_core_vsqrtf(x: f32) -> f32;
+    }
+
+    /// The FPU's IEEE-754 square root, round to nearest (the FPSCR's reset mode).
+    #[inline(always)]
+    pub fn sqrtf(x: f32) -> f32 {
+        // SAFETY: the function above follows the AAPCS-VFP: it reads `s0`,
+        // writes the root to `s0` and returns; it touches no memory. Every
+        // eabihf target has the single-precision FPU it runs on.
+        unsafe { nsb_core_vsqrtf(x) }
+    }
 }
