@@ -176,7 +176,9 @@ impl<T: Real, const CAP: usize> Summary<T, CAP> {
 
     /// The time of sample `k`, `k·Δt`.
     pub fn time(&self, k: usize) -> T {
-        self.dt * nalgebra::convert::<f64, T>(k as f64)
+        // `k as T`, rounded once, as `convert(k as f64)` would round it; but with
+        // no `f64` on the way, which a Cortex-M4F only has in software.
+        self.dt * T::from_usize(k).unwrap_or_else(|| nalgebra::convert::<f64, T>(k as f64))
     }
 
     /// The paper's printed time of sample `k`, `(k + 1)·Δt` (see the module docs).
@@ -302,6 +304,9 @@ pub struct Simulation<T: Real, K, R, const N: usize, const CAP: usize> {
     settings: Settings<T, N>,
     summary: Summary<T, CAP>,
     checkpoint: SVector<T, N>,
+    /// `settings.max_steps()`, computed once: it goes through `f64`, which a
+    /// Cortex-M4F only has in software (≈120 instructions a step).
+    max_steps: usize,
 }
 
 impl<T, K, R, const N: usize, const CAP: usize> Simulation<T, K, R, N, CAP>
@@ -317,6 +322,7 @@ where
             controller,
             robot,
             summary: Summary::new(settings.dt),
+            max_steps: settings.max_steps(),
             settings,
         }
     }
@@ -341,7 +347,7 @@ where
                 self.checkpoint = p;
             }
         }
-        if k >= self.settings.max_steps() {
+        if k >= self.max_steps {
             self.summary.outcome = Outcome::TimedOut;
             return None;
         }
