@@ -6,7 +6,7 @@
 CARGO ?= cargo
 
 ## Everything CI checks, in order (installs what it needs first).
-check: setup lint test doc embedded firmware
+check: setup lint test doc embedded firmware bench-test
 
 ## Installs the Rust target and system packages the other targets need (idempotent).
 setup:
@@ -47,3 +47,30 @@ firmware-count:
 	  && cp target/thumbv7em-none-eabihf/release/nsb-firmware target/nsb-firmware-count-libm.elf
 	cd $(FIRMWARE) && ./count-instructions.sh target/nsb-firmware-count-hw-sqrt.elf
 	cd $(FIRMWARE) && ./count-instructions.sh target/nsb-firmware-count-libm.elf
+
+.PHONY: bench bench-test bench-python-test
+
+## Benchmarks (not part of `check`): criterion, Python vs NumPy, CLI process;
+## rewrites the core/Python/CLI section of BENCHMARKS.md and benches/growth.svg.
+bench:
+	command -v hyperfine >/dev/null || { apt-get update && apt-get install -y hyperfine; }
+	bash scripts/setup-python.sh
+	.venv/bin/python -m pip install --quiet threadpoolctl
+	$(CARGO) bench -p nsb --bench '*' -- --noplot
+	$(CARGO) build --release -p nsb-cli
+	mkdir -p target/bench
+	env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE \
+	  .venv/bin/python benches/python/compare.py --json target/bench/python.json
+	hyperfine --warmup 5 --runs 50 --export-json target/bench/cli.json \
+	  'target/release/nsb run scenarios/paper.toml --scheme all'
+	.venv/bin/python benches/report.py
+
+## Compiles every bench and runs each benchmark once, untimed, so they cannot rot.
+bench-test:
+	$(CARGO) bench -p nsb --bench '*' -- --test
+
+## The NumPy comparison once, quickly: checks the baseline still agrees with
+## nsb (same commands, same trajectories) and that the script runs. Needs the
+## venv of `make python`.
+bench-python-test:
+	.venv/bin/python benches/python/compare.py --quick --n 10000

@@ -195,6 +195,10 @@ impl<T: Real, const N: usize> Shape<T, N> {
     /// r̂ never jumps between edges and the task does not chatter there.
     /// Inside a polygon, σ1 is minus the distance to the nearest edge and r̂
     /// that edge's outward normal.
+    // Always inlined (LLVM declines otherwise): the circle case is a few
+    // instructions and most of its result is unused by the caller; measured
+    // with callgrind, about 12 % fewer instructions per paper-scenario step.
+    #[inline(always)]
     pub fn nearest(&self, p: &SVector<T, N>) -> Nearest<T, N> {
         match self {
             Shape::Circle { centre, radius } => {
@@ -212,50 +216,8 @@ impl<T: Real, const N: usize> Shape<T, N> {
                 }
             }
             Shape::Segment { a, b } => outside(p, closest_on_segment(p, a, b)),
-            Shape::Polygon(poly) => {
-                let mut best = poly.vertices()[0];
-                let mut best_d2 = T::max_value().unwrap_or(T::one() / T::default_epsilon());
-                let mut inside = true;
-                let mut inner = (best_d2, SVector::<T, N>::zeros(), best);
-                for (a, b) in poly.edges() {
-                    let c = closest_on_segment(p, &a, &b);
-                    let d2 = (p - c).norm_squared();
-                    if d2 < best_d2 {
-                        best_d2 = d2;
-                        best = c;
-                    }
-                    let side = cross(&a, &b, p);
-                    if side <= T::zero() {
-                        inside = false;
-                    }
-                    // Distance to the edge's line and its outward normal, for the inside case.
-                    let mut n = SVector::<T, N>::zeros();
-                    n[0] = b[1] - a[1];
-                    n[1] = a[0] - b[0];
-                    let len = norm(&n);
-                    if len > T::zero() {
-                        let depth = side / len;
-                        if depth < inner.0 {
-                            inner = (depth, n / len, c);
-                        }
-                    }
-                }
-                if inside {
-                    let (depth, normal, _) = inner;
-                    let mut on_edge = *p + normal * depth;
-                    for i in 2..N {
-                        on_edge[i] = p[i];
-                    }
-                    Nearest {
-                        clearance: -depth,
-                        normal: Some(normal),
-                        point: on_edge,
-                        reach: (-depth, T::zero()),
-                    }
-                } else {
-                    outside(p, best)
-                }
-            }
+            // Out of line: keeps the circle (the common case) small enough to inline.
+            Shape::Polygon(poly) => nearest_on_polygon(poly, p),
         }
     }
 
@@ -297,5 +259,55 @@ fn outside<T: Real, const N: usize>(p: &SVector<T, N>, c: SVector<T, N>) -> Near
         normal: (distance > tolerance::<T>()).then(|| offset / distance),
         point: c,
         reach: (distance, T::zero()),
+    }
+}
+
+/// [`Shape::nearest`] for a convex polygon: the closest boundary point outside,
+/// the nearest edge's outward normal inside.
+fn nearest_on_polygon<T: Real, const N: usize>(
+    poly: &Polygon<T, N>,
+    p: &SVector<T, N>,
+) -> Nearest<T, N> {
+    let mut best = poly.vertices()[0];
+    let mut best_d2 = T::max_value().unwrap_or(T::one() / T::default_epsilon());
+    let mut inside = true;
+    let mut inner = (best_d2, SVector::<T, N>::zeros(), best);
+    for (a, b) in poly.edges() {
+        let c = closest_on_segment(p, &a, &b);
+        let d2 = (p - c).norm_squared();
+        if d2 < best_d2 {
+            best_d2 = d2;
+            best = c;
+        }
+        let side = cross(&a, &b, p);
+        if side <= T::zero() {
+            inside = false;
+        }
+        // Distance to the edge's line and its outward normal, for the inside case.
+        let mut n = SVector::<T, N>::zeros();
+        n[0] = b[1] - a[1];
+        n[1] = a[0] - b[0];
+        let len = norm(&n);
+        if len > T::zero() {
+            let depth = side / len;
+            if depth < inner.0 {
+                inner = (depth, n / len, c);
+            }
+        }
+    }
+    if inside {
+        let (depth, normal, _) = inner;
+        let mut on_edge = *p + normal * depth;
+        for i in 2..N {
+            on_edge[i] = p[i];
+        }
+        Nearest {
+            clearance: -depth,
+            normal: Some(normal),
+            point: on_edge,
+            reach: (-depth, T::zero()),
+        }
+    } else {
+        outside(p, best)
     }
 }
