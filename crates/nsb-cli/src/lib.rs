@@ -11,7 +11,11 @@
 //! - `cli` (feature `cli`): the command line.
 #![deny(missing_docs)]
 
+#[cfg(feature = "cli")]
+pub mod cli;
 pub mod output;
+#[cfg(feature = "plot")]
+pub mod plot;
 pub mod scenario;
 pub mod summary;
 pub mod trace;

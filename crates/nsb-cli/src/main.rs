@@ -1,1 +1,5 @@
-fn main() {}
+//! `nsb`: run NSB / LCS / MSC scenarios from TOML files. See `nsb --help`.
+
+fn main() -> std::process::ExitCode {
+    nsb_cli::cli::main()
+}

@@ -1,0 +1,235 @@
+//! The `nsb` command line: `nsb run` and `nsb check`.
+//!
+//! Exit codes: 0 success; 1 a run-time failure (an output file or directory
+//! could not be written, a plot could not be drawn); 2 bad input (a usage
+//! error, an unreadable or invalid scenario file).
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand, ValueEnum};
+use nsb_core::Scheme;
+
+use crate::output::{csv, table, write_atomic};
+use crate::scenario::Scenario;
+use crate::summary::RunSummary;
+use crate::trace::{Trace, simulate};
+
+const EXAMPLES: &str = "\
+Examples:
+  nsb run scenarios/paper.toml                 # LCS, MSC, NSB: table, CSV, JSON, SVG in out/
+  nsb run scenarios/paper.toml --scheme nsb    # one scheme only
+  nsb run scenarios/field.toml --out results --format json
+  nsb check scenarios/chatter.toml             # validate only
+
+Exit codes: 0 ok, 1 run-time error (cannot write output), 2 bad input (usage, invalid scenario).
+The scenario format is documented in docs/scenario-format.md.";
+
+const RUN_EXAMPLES: &str = "\
+Examples:
+  nsb run scenarios/paper.toml
+  nsb run scenarios/paper.toml --scheme nsb-strict --out /tmp/nsb
+  nsb run scenarios/collinear.toml --format csv > table.csv
+
+Writes to DIR (default out/): <scenario>-<scheme>.csv (one row per step),
+<scenario>-summary.json (the table), <scenario>-<figure>.svg (trajectory, zoom,
+velocity, distance, angles, activation). Every file is written whole or not at all.
+
+Exit codes: 0 ok, 1 run-time error (cannot write output), 2 bad input.";
+
+const CHECK_EXAMPLES: &str = "\
+Examples:
+  nsb check scenarios/paper.toml
+
+Prints `<file>: ok (...)` and exits 0 if the file is valid; otherwise prints
+`<file>:<line>:<col>: <field>: <problem>` to stderr and exits 2.";
+
+/// Simulate behaviour-based controllers (NSB, LCS, MSC) on scenario files.
+#[derive(Debug, Parser)]
+#[command(name = "nsb", version, after_help = EXAMPLES)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Simulate a scenario, print the results table, write CSV, JSON and SVG plots.
+    #[command(after_help = RUN_EXAMPLES)]
+    Run(RunArgs),
+    /// Validate a scenario file without running it.
+    #[command(after_help = CHECK_EXAMPLES)]
+    Check {
+        /// The scenario file (TOML).
+        file: PathBuf,
+    },
+}
+
+/// Options of `nsb run`.
+#[derive(Debug, clap::Args)]
+pub struct RunArgs {
+    /// The scenario file (TOML).
+    pub file: PathBuf,
+    /// Which scheme to run; `all` runs those listed in the file's `[scenario].schemes`.
+    #[arg(long, value_enum, default_value_t = SchemeChoice::All)]
+    pub scheme: SchemeChoice,
+    /// Directory for the CSV, JSON and SVG files (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "out")]
+    pub out: PathBuf,
+    /// How to print the results table on stdout.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+    /// Do not draw the SVG plots.
+    #[arg(long)]
+    pub no_plots: bool,
+}
+
+/// `--scheme`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SchemeChoice {
+    /// Layered Control System (subsumption).
+    Lcs,
+    /// Motor Schema Control (weighted sum).
+    Msc,
+    /// Null-Space-based Behavioural control, eq. (8).
+    Nsb,
+    /// NSB with augmented (strict) projectors.
+    NsbStrict,
+    /// The schemes the scenario file lists.
+    All,
+}
+
+/// `--format`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// An aligned text table.
+    Table,
+    /// A JSON array of objects with the fields of `RunSummary`.
+    Json,
+    /// CSV, one row per scheme.
+    Csv,
+}
+
+/// A failure with its exit code.
+struct Failure {
+    code: u8,
+    message: String,
+}
+
+fn runtime(message: String) -> Failure {
+    Failure { code: 1, message }
+}
+
+fn read(path: &Path) -> Result<Scenario, Failure> {
+    Scenario::from_path(path).map_err(|e| Failure {
+        code: 2,
+        message: e.to_string(),
+    })
+}
+
+/// Runs the command line and returns the process exit code.
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Check { file } => check(&file),
+        Command::Run(args) => run(&args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(f) => {
+            eprintln!("error: {}", f.message);
+            ExitCode::from(f.code)
+        }
+    }
+}
+
+fn check(file: &Path) -> Result<(), Failure> {
+    let s = read(file)?;
+    let schemes: Vec<&str> = s.schemes().iter().map(|k| k.name()).collect();
+    println!(
+        "{}: ok (scenario `{}`: {} tasks, {} obstacles; schemes {})",
+        file.display(),
+        s.name,
+        s.tasks().len(),
+        s.obstacles().len(),
+        schemes.join(", ")
+    );
+    Ok(())
+}
+
+fn schemes(s: &Scenario, choice: SchemeChoice) -> Vec<Scheme> {
+    match choice {
+        SchemeChoice::Lcs => vec![Scheme::Lcs],
+        SchemeChoice::Msc => vec![Scheme::Msc],
+        SchemeChoice::Nsb => vec![Scheme::Nsb],
+        SchemeChoice::NsbStrict => vec![Scheme::NsbStrict],
+        SchemeChoice::All => s.schemes().to_vec(),
+    }
+}
+
+fn run(args: &RunArgs) -> Result<(), Failure> {
+    let scenario = read(&args.file)?;
+    let traces: Vec<Trace> = schemes(&scenario, args.scheme)
+        .into_iter()
+        .map(|k| simulate(&scenario, k))
+        .collect();
+    let summaries: Vec<RunSummary> = traces.iter().map(|t| t.summary.clone()).collect();
+
+    // Render everything first, so a plotting failure writes nothing.
+    let name = &scenario.name;
+    let mut files: Vec<(String, String)> = traces
+        .iter()
+        .map(|t| {
+            (
+                format!("{name}-{}.csv", t.scheme.name()),
+                csv::render(&scenario, t),
+            )
+        })
+        .collect();
+    files.push((
+        format!("{name}-summary.json"),
+        table::render_json(&summaries),
+    ));
+    if !args.no_plots {
+        let figures =
+            crate::plot::render_all(&scenario, &traces).map_err(|e| runtime(e.to_string()))?;
+        files.extend(
+            figures
+                .into_iter()
+                .map(|f| (format!("{name}-{}.svg", f.kind), f.svg)),
+        );
+    }
+
+    std::fs::create_dir_all(&args.out).map_err(|e| {
+        runtime(format!(
+            "{}: cannot create the output directory: {e}",
+            args.out.display()
+        ))
+    })?;
+    for (file, contents) in &files {
+        let path = args.out.join(file);
+        write_atomic(&path, contents.as_bytes())
+            .map_err(|e| runtime(format!("{}: cannot write: {e}", path.display())))?;
+    }
+
+    let text = match args.format {
+        Format::Table => {
+            let mut t = format!("scenario `{}` ({})\n\n", scenario.name, args.file.display());
+            t.push_str(&table::render(&scenario, &traces));
+            t
+        }
+        Format::Json => table::render_json(&summaries),
+        Format::Csv => table::render_csv(&scenario, &summaries),
+    };
+    let mut stdout = std::io::stdout().lock();
+    stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+        .map_err(|e| runtime(format!("cannot write to stdout: {e}")))?;
+    // The file list goes to stderr so that stdout stays machine-readable.
+    eprintln!("wrote {} files to {}", files.len(), args.out.display());
+    Ok(())
+}

@@ -1,0 +1,206 @@
+//! The time-series figures of the paper, for every scheme of a scenario:
+//! velocities (fig. 7b), distance to the obstacles (fig. 8), θ and rng
+//! (fig. 9) and activation (fig. 10).
+
+use super::error::PlotError;
+use super::panels::{HLine, Panel, Series, render};
+use super::style::{COMMAND, DETECTION, FORBIDDEN, scheme_colour, task_colour};
+use crate::scenario::Scenario;
+use crate::trace::{Row, Trace};
+
+/// The time axis description.
+const TIME: &str = "time t [s]";
+
+fn t_end(traces: &[Trace]) -> f64 {
+    traces
+        .iter()
+        .filter_map(|t| t.samples.last().map(|r| r.t))
+        .fold(0.0, f64::max)
+}
+
+fn curve(trace: &Trace, f: impl Fn(&Row) -> Option<f64>) -> Vec<Option<(f64, f64)>> {
+    trace
+        .samples
+        .iter()
+        .map(|r| f(r).map(|y| (r.t, y)))
+        .collect()
+}
+
+fn norm(v: [f64; 2]) -> f64 {
+    v[0].hypot(v[1])
+}
+
+/// Fig. 7b: each task's velocity norm while it is active, `level · ‖v_i‖`
+/// (an inactive obstacle task contributes nothing, as in the paper's figure),
+/// and the commanded ‖v‖, one panel per scheme.
+pub(crate) fn velocities(scenario: &Scenario, traces: &[Trace]) -> Result<String, PlotError> {
+    let panels: Vec<Panel> = traces
+        .iter()
+        .map(|t| {
+            let mut series: Vec<Series> = scenario
+                .tasks()
+                .iter()
+                .enumerate()
+                .map(|(i, task)| {
+                    Series::new(
+                        format!("‖v {}‖ (task {}), while active", task.name, i + 1),
+                        task_colour(i),
+                        curve(t, |r| {
+                            Some(r.tasks[i].activation * norm(r.tasks[i].velocity))
+                        }),
+                    )
+                })
+                .collect();
+            series.push(
+                Series::new(
+                    "‖v‖ commanded",
+                    COMMAND,
+                    curve(t, |r| Some(norm(r.command))),
+                )
+                .thin(),
+            );
+            Panel {
+                caption: format!("{}: task and commanded velocities", t.summary.scheme),
+                y_label: "speed [cm/s]".into(),
+                series,
+                hlines: Vec::new(),
+                y_range: None,
+            }
+        })
+        .collect();
+    render(
+        "Velocity norms over time (cf. fig. 7b)",
+        TIME,
+        t_end(traces),
+        &panels,
+    )
+}
+
+/// Fig. 8: clearance σ to each obstacle for every scheme, with `d` and `thr` marked.
+pub(crate) fn distances(scenario: &Scenario, traces: &[Trace]) -> Result<String, PlotError> {
+    let panels: Vec<Panel> = scenario
+        .obstacles()
+        .iter()
+        .map(|o| Panel {
+            caption: format!("distance to {} (σ: from its surface)", o.name),
+            y_label: "σ [cm]".into(),
+            series: traces
+                .iter()
+                .map(|t| {
+                    Series::new(
+                        t.summary.scheme.clone(),
+                        scheme_colour(t.scheme),
+                        curve(t, |r| Some(r.tasks[o.task].sigma)),
+                    )
+                })
+                .collect(),
+            hlines: vec![
+                HLine {
+                    label: format!("d = {} cm", o.d),
+                    colour: FORBIDDEN,
+                    y: o.d,
+                },
+                HLine {
+                    label: format!("thr = {} cm", o.thr),
+                    colour: DETECTION,
+                    y: o.thr,
+                },
+            ],
+            y_range: None,
+        })
+        .collect();
+    render(
+        "Distance to the obstacles (cf. fig. 8)",
+        TIME,
+        t_end(traces),
+        &panels,
+    )
+}
+
+/// Fig. 9: θ (eq. 17) and rng (eq. 18) of each obstacle, one panel per scheme.
+pub(crate) fn angles(scenario: &Scenario, traces: &[Trace]) -> Result<String, PlotError> {
+    let obstacles = scenario.obstacles();
+    let panels: Vec<Panel> = traces
+        .iter()
+        .map(|t| {
+            let mut series = Vec::new();
+            for (j, o) in obstacles.iter().enumerate() {
+                let c = task_colour(j);
+                series.push(Series::new(
+                    format!("θ {}", o.name),
+                    c,
+                    curve(t, |r| r.tasks[o.task].theta),
+                ));
+                series.push(
+                    Series::new(
+                        format!("rng {}", o.name),
+                        c,
+                        curve(t, |r| r.tasks[o.task].rng),
+                    )
+                    .dashed(),
+                );
+            }
+            Panel {
+                caption: format!(
+                    "{}: θ (angle between r and v_d) and rng; active needs θ < rng",
+                    t.summary.scheme
+                ),
+                y_label: "angle [rad]".into(),
+                series,
+                hlines: Vec::new(),
+                y_range: Some((0.0, 4.2)),
+            }
+        })
+        .collect();
+    render(
+        "θ and rng over time (cf. fig. 9)",
+        TIME,
+        t_end(traces),
+        &panels,
+    )
+}
+
+/// Fig. 10: each obstacle task's activation level, one panel per scheme.
+pub(crate) fn activation(scenario: &Scenario, traces: &[Trace]) -> Result<String, PlotError> {
+    let obstacles = scenario.obstacles();
+    let panels: Vec<Panel> = traces
+        .iter()
+        .map(|t| {
+            let series = obstacles
+                .iter()
+                .enumerate()
+                .map(|(j, o)| {
+                    // Hold each level for its sample period: a staircase.
+                    let mut pts = Vec::with_capacity(2 * t.samples.len());
+                    for w in t.samples.windows(2) {
+                        let a = w[0].tasks[o.task].activation;
+                        pts.push(Some((w[0].t, a)));
+                        pts.push(Some((w[1].t, a)));
+                    }
+                    if let Some(last) = t.samples.last() {
+                        pts.push(Some((last.t, last.tasks[o.task].activation)));
+                    }
+                    let switches = t.activation_switches(o.task);
+                    Series::new(
+                        format!("{} ({switches} switches)", o.name),
+                        task_colour(j),
+                        pts,
+                    )
+                })
+                .collect();
+            Panel {
+                caption: format!("{}: obstacle activation (1 on, 0 off)", t.summary.scheme),
+                y_label: "activation level [-]".into(),
+                series,
+                hlines: Vec::new(),
+                y_range: Some((-0.05, 1.25)),
+            }
+        })
+        .collect();
+    render(
+        "Activation over time (cf. fig. 10)",
+        TIME,
+        t_end(traces),
+        &panels,
+    )
+}

@@ -1,0 +1,84 @@
+//! The paper's figures as SVG, for any scenario: trajectories over the
+//! obstacles (fig. 5a–7a) with a zoom on the first obstacle, velocities
+//! (fig. 7b), distance to the obstacles (fig. 8), θ and rng (fig. 9) and
+//! activation (fig. 10). Every scheme of the run appears in each figure.
+//!
+//! No font file is needed: text is written as SVG `<text>` in the generic
+//! `sans-serif` family and laid out with plotters' built-in size estimate.
+
+mod error;
+mod figures;
+mod panels;
+mod style;
+mod trajectory;
+
+pub use error::PlotError;
+
+use crate::scenario::Scenario;
+use crate::trace::Trace;
+
+/// One rendered figure: `kind` names it (`trajectory`, `zoom`, `velocity`,
+/// `distance`, `angles`, `activation`); files are `<scenario>-<kind>.svg`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Figure {
+    /// What the figure shows, used in its file name.
+    pub kind: &'static str,
+    /// The SVG document.
+    pub svg: String,
+}
+
+/// Renders every figure for `traces` of `scenario`. Figures that need an
+/// obstacle (zoom, distance, angles, activation) are left out when there is none.
+///
+/// # Example
+/// ```
+/// use nsb_cli::{scenario::Scenario, trace::simulate, plot};
+/// let s = Scenario::from_path("../../scenarios/paper.toml".as_ref()).unwrap();
+/// let traces: Vec<_> = s.schemes().iter().map(|&k| simulate(&s, k)).collect();
+/// let figs = plot::render_all(&s, &traces).unwrap();
+/// assert_eq!(figs.len(), 6);
+/// assert!(figs[0].svg.contains("<text") && figs[0].svg.contains("x [cm]"));
+/// ```
+pub fn render_all(scenario: &Scenario, traces: &[Trace]) -> Result<Vec<Figure>, PlotError> {
+    let mut out = vec![Figure {
+        kind: "trajectory",
+        svg: trajectory::render(
+            scenario,
+            traces,
+            "Trajectories of the schemes (cf. figs. 5a, 6a, 7a)",
+            trajectory::overall_window(scenario, traces),
+            620,
+        )?,
+    }];
+    if let Some(w) = trajectory::zoom_window(scenario, traces, 0) {
+        out.push(Figure {
+            kind: "zoom",
+            svg: trajectory::render(
+                scenario,
+                traces,
+                "Zoom: the runs inside the first obstacle's detection zone",
+                w,
+                620,
+            )?,
+        });
+    }
+    out.push(Figure {
+        kind: "velocity",
+        svg: figures::velocities(scenario, traces)?,
+    });
+    if !scenario.obstacles().is_empty() {
+        out.push(Figure {
+            kind: "distance",
+            svg: figures::distances(scenario, traces)?,
+        });
+        out.push(Figure {
+            kind: "angles",
+            svg: figures::angles(scenario, traces)?,
+        });
+        out.push(Figure {
+            kind: "activation",
+            svg: figures::activation(scenario, traces)?,
+        });
+    }
+    Ok(out)
+}

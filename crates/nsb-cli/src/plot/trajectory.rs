@@ -1,0 +1,375 @@
+//! Trajectories of every scheme over the obstacles, with their forbidden
+//! (σ < d) and detection (σ < thr) circles: the paper's figures 5a–7a,
+//! overlaid, and a zoom on one obstacle. Both axes use the same scale, so
+//! circles look like circles.
+
+use plotters::prelude::*;
+
+use super::error::PlotError;
+use super::style::{CAPTION, DETECTION, FONT, FORBIDDEN, LABEL, TITLE, WIDTH, scheme_colour};
+use crate::scenario::Scenario;
+use crate::trace::Trace;
+
+/// A rectangle of the plane.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Window {
+    pub x: (f64, f64),
+    pub y: (f64, f64),
+}
+
+impl Window {
+    fn around(points: impl IntoIterator<Item = (f64, f64)>) -> Self {
+        let mut w = Window {
+            x: (f64::INFINITY, f64::NEG_INFINITY),
+            y: (f64::INFINITY, f64::NEG_INFINITY),
+        };
+        for (x, y) in points {
+            if x.is_finite() && y.is_finite() {
+                w.x = (w.x.0.min(x), w.x.1.max(x));
+                w.y = (w.y.0.min(y), w.y.1.max(y));
+            }
+        }
+        w
+    }
+
+    fn padded(self, frac: f64) -> Self {
+        let px = ((self.x.1 - self.x.0) * frac).max(0.5);
+        let py = ((self.y.1 - self.y.0) * frac).max(0.5);
+        Window {
+            x: (self.x.0 - px, self.x.1 + px),
+            y: (self.y.0 - py, self.y.1 + py),
+        }
+    }
+
+    /// Grows the shorter side so that the window has the pixel aspect `w/h`.
+    fn with_aspect(self, w: f64, h: f64) -> Self {
+        let (dx, dy) = (self.x.1 - self.x.0, self.y.1 - self.y.0);
+        let (cx, cy) = ((self.x.0 + self.x.1) / 2.0, (self.y.0 + self.y.1) / 2.0);
+        if dx / dy > w / h {
+            let dy = dx * h / w;
+            Window {
+                x: self.x,
+                y: (cy - dy / 2.0, cy + dy / 2.0),
+            }
+        } else {
+            let dx = dy * w / h;
+            Window {
+                x: (cx - dx / 2.0, cx + dx / 2.0),
+                y: self.y,
+            }
+        }
+    }
+}
+
+impl Window {
+    fn contains(&self, p: (f64, f64)) -> bool {
+        (self.x.0..=self.x.1).contains(&p.0) && (self.y.0..=self.y.1).contains(&p.1)
+    }
+
+    /// The runs of `path` inside the window: plotters does not clip lines to
+    /// the plotting area, so a zoom must drop what lies outside.
+    fn clip(&self, path: &[(f64, f64)]) -> Vec<Vec<(f64, f64)>> {
+        let mut out: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+        for &p in path {
+            if self.contains(p) {
+                if let Some(last) = out.last_mut() {
+                    last.push(p);
+                }
+            } else if out.last().is_some_and(|l| !l.is_empty()) {
+                out.push(Vec::new());
+            }
+        }
+        out.retain(|r| r.len() > 1);
+        out
+    }
+}
+
+/// The corner of `window` where the legend hides the fewest of `points`.
+fn quietest_corner(window: &Window, points: &[(f64, f64)]) -> SeriesLabelPosition {
+    // The legend covers roughly a third of the width and height.
+    let (w, h) = (window.x.1 - window.x.0, window.y.1 - window.y.0);
+    let corners = [
+        (
+            SeriesLabelPosition::UpperRight,
+            window.x.1 - 0.35 * w,
+            window.y.1 - 0.35 * h,
+            true,
+            true,
+        ),
+        (
+            SeriesLabelPosition::UpperLeft,
+            window.x.0 + 0.35 * w,
+            window.y.1 - 0.35 * h,
+            false,
+            true,
+        ),
+        (
+            SeriesLabelPosition::LowerRight,
+            window.x.1 - 0.35 * w,
+            window.y.0 + 0.35 * h,
+            true,
+            false,
+        ),
+        (
+            SeriesLabelPosition::LowerLeft,
+            window.x.0 + 0.35 * w,
+            window.y.0 + 0.35 * h,
+            false,
+            false,
+        ),
+    ];
+    let mut best = (usize::MAX, SeriesLabelPosition::UpperRight);
+    for (pos, x, y, right, upper) in corners {
+        let hidden = points
+            .iter()
+            .filter(|p| window.contains(**p))
+            .filter(|p| (p.0 > x) == right && (p.1 > y) == upper)
+            .count();
+        if hidden < best.0 {
+            best = (hidden, pos);
+        }
+    }
+    best.1
+}
+
+fn circle(c: [f64; 2], r: f64) -> Vec<(f64, f64)> {
+    (0..=180)
+        .map(|i| {
+            let a = i as f64 * std::f64::consts::TAU / 180.0;
+            (c[0] + r * a.cos(), c[1] + r * a.sin())
+        })
+        .collect()
+}
+
+/// The window showing the start, the goal, every trajectory and every detection circle.
+pub(crate) fn overall_window(scenario: &Scenario, traces: &[Trace]) -> Window {
+    let mut pts: Vec<(f64, f64)> = vec![
+        (scenario.start()[0], scenario.start()[1]),
+        (scenario.goal()[0], scenario.goal()[1]),
+    ];
+    for o in scenario.obstacles() {
+        let r = o.radius + o.thr;
+        pts.push((o.centre[0] - r, o.centre[1] - r));
+        pts.push((o.centre[0] + r, o.centre[1] + r));
+    }
+    for t in traces {
+        pts.extend(t.samples.iter().map(|r| (r.position[0], r.position[1])));
+        pts.push((t.final_position[0], t.final_position[1]));
+    }
+    Window::around(pts).padded(0.04)
+}
+
+/// The window around the part of the runs inside obstacle `index`'s detection
+/// zone (where the schemes differ), or around that zone if no run enters it.
+pub(crate) fn zoom_window(scenario: &Scenario, traces: &[Trace], index: usize) -> Option<Window> {
+    let o = scenario.obstacles().into_iter().nth(index)?;
+    let inside: Vec<(f64, f64)> = traces
+        .iter()
+        .flat_map(|t| t.samples.iter())
+        .filter(|r| r.tasks.get(o.task).is_some_and(|t| t.sigma < o.thr))
+        .map(|r| (r.position[0], r.position[1]))
+        .collect();
+    if inside.len() < 2 {
+        let r = (o.radius + o.thr) * 1.25;
+        return Some(Window {
+            x: (o.centre[0] - r, o.centre[0] + r),
+            y: (o.centre[1] - r, o.centre[1] + r),
+        });
+    }
+    Some(Window::around(inside).padded(0.12))
+}
+
+type Chart<'a, DB> = ChartContext<
+    'a,
+    DB,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+fn build_chart<'a, DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    caption: &str,
+    w: Window,
+) -> Result<Chart<'a, DB>, PlotError>
+where
+    DB::ErrorType: 'static,
+{
+    Ok(ChartBuilder::on(area)
+        .caption(caption, (FONT, CAPTION))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(60)
+        .build_cartesian_2d(w.x.0..w.x.1, w.y.0..w.y.1)?)
+}
+
+/// Draws the trajectories in `window` on a canvas `height` px tall.
+pub(crate) fn render(
+    scenario: &Scenario,
+    traces: &[Trace],
+    title: &str,
+    window: Window,
+    height: u32,
+) -> Result<String, PlotError> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (WIDTH, height)).into_drawing_area();
+        root.fill(&WHITE)?;
+        let root = root.titled(title, (FONT, TITLE))?;
+        let caption = format!("scenario `{}`; both axes to the same scale", scenario.name);
+        let build = |w: Window| build_chart(&root, &caption, w);
+        // Measure the plotting area, then widen the window to its aspect.
+        let (pw, ph) = {
+            let probe = build(window)?;
+            let (x, y) = probe.plotting_area().dim_in_pixel();
+            (f64::from(x.max(1)), f64::from(y.max(1)))
+        };
+        let window = window.with_aspect(pw, ph);
+        let px_per_unit = pw / (window.x.1 - window.x.0);
+        let mut chart = build(window)?;
+        chart
+            .configure_mesh()
+            .x_desc("x [cm]")
+            .y_desc("y [cm]")
+            .axis_desc_style((FONT, LABEL))
+            .label_style((FONT, 13))
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()?;
+
+        for (i, o) in scenario.obstacles().iter().enumerate() {
+            let forbidden = circle(o.centre, o.radius + o.d);
+            let mut anno = None;
+            if forbidden.iter().all(|&p| window.contains(p)) {
+                // Whole: an SVG <circle> (the axes share one scale), smoother
+                // than a polyline on plotters' integer pixel grid.
+                let c = (o.centre[0], o.centre[1]);
+                let r = ((o.radius + o.d) * px_per_unit).round() as i32;
+                chart.draw_series([Circle::new(c, r, FORBIDDEN.mix(0.12).filled())])?;
+                anno = Some(chart.draw_series([Circle::new(c, r, FORBIDDEN.stroke_width(1))])?);
+            } else {
+                // Circle ∩ window, near enough: clamping a convex curve to the
+                // rectangle is exact except where it leaves past a corner.
+                let clamped: Vec<(f64, f64)> = forbidden
+                    .iter()
+                    .map(|&(x, y)| {
+                        (
+                            x.clamp(window.x.0, window.x.1),
+                            y.clamp(window.y.0, window.y.1),
+                        )
+                    })
+                    .collect();
+                chart.draw_series([Polygon::new(clamped, FORBIDDEN.mix(0.12).filled())])?;
+                for run in window.clip(&forbidden) {
+                    anno =
+                        Some(chart.draw_series(LineSeries::new(run, FORBIDDEN.stroke_width(1)))?);
+                }
+            }
+            if let (0, Some(anno)) = (i, anno) {
+                anno.label("forbidden zone σ < d").legend(|(x, y)| {
+                    Rectangle::new([(x, y - 5), (x + 20, y + 5)], FORBIDDEN.mix(0.3).filled())
+                });
+            }
+            let detection = circle(o.centre, o.radius + o.thr);
+            let mut anno = None;
+            for run in window.clip(&detection) {
+                anno = Some(chart.draw_series(DashedLineSeries::new(
+                    run,
+                    6,
+                    4,
+                    DETECTION.stroke_width(1),
+                ))?);
+            }
+            if let (0, Some(anno)) = (i, anno) {
+                anno.label("detection zone σ < thr").legend(|(x, y)| {
+                    PathElement::new([(x, y), (x + 8, y)], DETECTION.stroke_width(1))
+                });
+            }
+            if !window.contains((o.centre[0], o.centre[1])) {
+                continue;
+            }
+            let body = circle(o.centre, o.radius);
+            if o.radius > 0.0 && body.iter().all(|&p| window.contains(p)) {
+                let r = (o.radius * px_per_unit).round() as i32;
+                let c = (o.centre[0], o.centre[1]);
+                chart.draw_series([Circle::new(c, r, RGBColor(90, 90, 90).filled())])?;
+            } else if o.radius == 0.0 {
+                chart.draw_series([Cross::new(
+                    (o.centre[0], o.centre[1]),
+                    5,
+                    BLACK.stroke_width(2),
+                )])?;
+            }
+            let label = (o.centre[0], o.centre[1] - o.radius);
+            chart
+                .draw_series([EmptyElement::at(label)
+                    + Text::new(o.name.clone(), (6, 4), (FONT, 12).into_font())])?;
+        }
+
+        for t in traces {
+            let colour = scheme_colour(t.scheme);
+            let mut path: Vec<(f64, f64)> = t
+                .samples
+                .iter()
+                .map(|r| (r.position[0], r.position[1]))
+                .collect();
+            path.push((t.final_position[0], t.final_position[1]));
+            let outcome = if t.summary.reached_goal {
+                ""
+            } else {
+                " (goal not reached)"
+            };
+            let mut labelled = false;
+            for run in window.clip(&path) {
+                let anno = chart.draw_series(LineSeries::new(run, colour.stroke_width(2)))?;
+                if !labelled {
+                    anno.label(format!("{}{outcome}", t.summary.scheme))
+                        .legend(move |(x, y)| {
+                            PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2))
+                        });
+                    labelled = true;
+                }
+            }
+        }
+
+        let s = scenario.start();
+        if window.contains((s[0], s[1])) {
+            chart
+                .draw_series([Circle::new((s[0], s[1]), 5, BLACK.filled())])?
+                .label("start")
+                .legend(|(x, y)| Circle::new((x + 10, y), 4, BLACK.filled()));
+        }
+        let g = scenario.goal();
+        if window.contains((g[0], g[1])) {
+            chart
+                .draw_series([TriangleMarker::new(
+                    (g[0], g[1]),
+                    7,
+                    RGBColor(0, 100, 0).filled(),
+                )])?
+                .label("goal")
+                .legend(|(x, y)| TriangleMarker::new((x + 10, y), 5, RGBColor(0, 100, 0).filled()));
+            chart.draw_series(LineSeries::new(
+                circle(g, scenario.goal_tolerance()),
+                RGBColor(0, 100, 0).stroke_width(1),
+            ))?;
+        }
+
+        let mut drawn: Vec<(f64, f64)> = traces
+            .iter()
+            .flat_map(|t| t.samples.iter().map(|r| (r.position[0], r.position[1])))
+            .collect();
+        for o in scenario.obstacles() {
+            drawn.extend(circle(o.centre, o.radius + o.thr));
+            drawn.extend(circle(o.centre, o.radius + o.d));
+        }
+        drawn.push((scenario.goal()[0], scenario.goal()[1]));
+        drawn.push((scenario.start()[0], scenario.start()[1]));
+        chart
+            .configure_series_labels()
+            .position(quietest_corner(&window, &drawn))
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font((FONT, 13))
+            .draw()?;
+        root.present()?;
+    }
+    Ok(svg)
+}
