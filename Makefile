@@ -6,7 +6,7 @@
 CARGO ?= cargo
 
 ## Everything CI checks, in order (installs what it needs first).
-check: setup lint test doc embedded firmware bench-test
+check: setup lint test doc embedded firmware bench-test python
 
 ## Installs the Rust target and system packages the other targets need (idempotent).
 setup:
@@ -47,6 +47,17 @@ firmware-count:
 	  && cp target/thumbv7em-none-eabihf/release/nsb-firmware target/nsb-firmware-count-libm.elf
 	cd $(FIRMWARE) && ./count-instructions.sh target/nsb-firmware-count-hw-sqrt.elf
 	cd $(FIRMWARE) && ./count-instructions.sh target/nsb-firmware-count-libm.elf
+
+.PHONY: python
+
+## The Python module: `.venv` with `pip install ./crates/nsb-py` (a PEP 517
+## build, maturin backend), then pytest (against the CLI's CSV too) and the
+## stub check.
+python:
+	bash scripts/setup-python.sh
+	$(CARGO) build --release -q -p nsb-cli
+	NSB_CLI=$(CURDIR)/target/release/nsb .venv/bin/python -m pytest crates/nsb-py/tests -q
+	.venv/bin/python -m mypy.stubtest nsb
 
 .PHONY: bench bench-test bench-python-test
 

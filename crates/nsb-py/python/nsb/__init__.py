@@ -1,0 +1,52 @@
+"""nsb: Null-Space-based Behavioural control for mobile robots, from Python.
+
+The Rust core (``nsb-core``) and scenario library (``nsb_cli``) behind a thin
+NumPy interface:
+
+- :class:`Goal`, :class:`Obstacle`: the built-in tasks (eq. 10-22 of the paper);
+- :class:`Controller`: prioritised tasks combined by ``"nsb"``, ``"nsb-strict"``,
+  ``"lcs"`` or ``"msc"``; ``step``, ``step_detailed``, ``step_many``;
+- :class:`Scenario`: the TOML scenario files of the ``nsb`` command line;
+- :func:`simulate`: one closed-loop run as NumPy arrays (:class:`Result`);
+- :func:`plot`: the paper's figures with matplotlib (``pip install nsb[plot]``).
+
+Example:
+    >>> import nsb
+    >>> c = nsb.Controller(
+    ...     [nsb.Obstacle((20, -5), d=8, thr=10, gain=10), nsb.Goal((40, -3), max_speed=5)],
+    ...     scheme="nsb", speed_limit=5)
+    >>> c.step([0.0, 0.0]).round(3)
+    array([ 4.986, -0.374])
+"""
+
+from ._nsb import (
+    Controller,
+    Goal,
+    NsbError,
+    Obstacle,
+    Result,
+    Scenario,
+    ScenarioError,
+    Step,
+    TaskStep,
+    TaskTrace,
+    __version__,
+    simulate,
+)
+from ._plot import plot
+
+__all__ = [
+    "Controller",
+    "Goal",
+    "NsbError",
+    "Obstacle",
+    "Result",
+    "Scenario",
+    "ScenarioError",
+    "Step",
+    "TaskStep",
+    "TaskTrace",
+    "__version__",
+    "plot",
+    "simulate",
+]

@@ -1,0 +1,376 @@
+//! `nsb.Controller`: the core's stepping controller over built-in tasks, and
+//! what one step reports about each task (`nsb.Step`, `nsb.TaskStep`).
+
+use nsb_core::nalgebra::Vector2;
+use nsb_core::task::Builtin;
+use nsb_core::{Scheme, Slot};
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray1, PyArray2};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+
+use crate::convert::{point, points, vector};
+use crate::error::{core, invalid, unknown_scheme, wrong_type};
+use crate::scenario::PyScenario;
+use crate::task::{extract_task, task_object};
+
+pub use nsb_cli::{MAX_TASKS, PlanarController as Planar};
+
+/// Parses a scheme name: "lcs", "msc", "nsb" or "nsb-strict".
+pub fn scheme_from(name: &str) -> PyResult<Scheme> {
+    name.parse().map_err(|_| unknown_scheme(name))
+}
+
+/// What one task contributed at one step, in plain numbers.
+#[derive(Clone, Copy, Debug)]
+pub struct Contribution {
+    /// "goal" or "obstacle".
+    pub kind: &'static str,
+    /// The task's own velocity `v_i` (eq. 6).
+    pub velocity: Vector2<f64>,
+    /// The activation level in [0, 1].
+    pub activation: f64,
+    /// Obstacle: the clearance σ1 (eq. 10); goal: the distance to the goal.
+    pub sigma: f64,
+    /// Obstacle: θ of eq. (17), None when the reference velocity is zero.
+    pub theta: Option<f64>,
+    /// Obstacle: rng of eq. (18).
+    pub rng: Option<f64>,
+}
+
+impl Contribution {
+    /// Reads a slot's latest output.
+    pub fn of(slot: &Slot<f64, Builtin<f64, 2>, 2>, position: &Vector2<f64>) -> Self {
+        let out = slot.output();
+        let (kind, sigma) = match &slot.task {
+            Builtin::Goal(g) => ("goal", (g.target() - position).norm()),
+            Builtin::Obstacle(_) => ("obstacle", out.approach().map_or(f64::NAN, |a| a.clearance)),
+            _ => ("other", f64::NAN),
+        };
+        let approach = out.approach();
+        Self {
+            kind,
+            velocity: out.velocity,
+            activation: out.activation,
+            sigma,
+            theta: approach.and_then(|a| a.theta()),
+            rng: approach.map(|a| a.rng()),
+        }
+    }
+}
+
+/// One task's contribution at one step of `Controller.step_detailed`.
+#[pyclass(name = "TaskStep", module = "nsb", frozen)]
+pub struct PyTaskStep {
+    c: Contribution,
+}
+
+#[pymethods]
+impl PyTaskStep {
+    /// "goal" or "obstacle".
+    #[getter]
+    fn kind(&self) -> &'static str {
+        self.c.kind
+    }
+
+    /// The velocity the task proposes on its own, `v_i` (eq. 6), shape (2,).
+    #[getter]
+    fn velocity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vector(py, &self.c.velocity)
+    }
+
+    /// Whether the task is active (activation level above zero).
+    #[getter]
+    fn active(&self) -> bool {
+        self.c.activation > 0.0
+    }
+
+    /// The activation level in [0, 1] (0 or 1 except for the "smooth" rule).
+    #[getter]
+    fn activation(&self) -> f64 {
+        self.c.activation
+    }
+
+    /// Obstacle: the clearance σ1 (eq. 10); goal: the distance to the goal.
+    #[getter]
+    fn sigma(&self) -> f64 {
+        self.c.sigma
+    }
+
+    /// Obstacle: θ of eq. (17) in radians; None for goals or a zero reference velocity.
+    #[getter]
+    fn theta(&self) -> Option<f64> {
+        self.c.theta
+    }
+
+    /// Obstacle: rng of eq. (18) in radians; None for goals.
+    #[getter]
+    fn rng(&self) -> Option<f64> {
+        self.c.rng
+    }
+
+    fn __repr__(&self) -> String {
+        let c = &self.c;
+        let opt = |x: Option<f64>| x.map_or("None".to_owned(), |v| v.to_string());
+        format!(
+            "TaskStep(kind={:?}, velocity=({}, {}), active={}, sigma={}, theta={}, rng={})",
+            c.kind,
+            c.velocity.x,
+            c.velocity.y,
+            if c.activation > 0.0 { "True" } else { "False" },
+            c.sigma,
+            opt(c.theta),
+            opt(c.rng)
+        )
+    }
+}
+
+/// The result of `Controller.step_detailed`: the command and each task's part.
+#[pyclass(name = "Step", module = "nsb", frozen)]
+pub struct PyStep {
+    command: Vector2<f64>,
+    tasks: Vec<Py<PyTaskStep>>,
+}
+
+#[pymethods]
+impl PyStep {
+    /// The commanded velocity, shape (2,).
+    #[getter]
+    fn command<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vector(py, &self.command)
+    }
+
+    /// Each task's contribution, in priority order (highest first).
+    #[getter]
+    fn tasks<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        PyList::new(py, self.tasks.iter().map(|t| t.clone_ref(py)))
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Step(command=({}, {}), tasks=<{} tasks>)",
+            self.command.x,
+            self.command.y,
+            self.tasks.len()
+        )
+    }
+}
+
+/// A behaviour-based controller: prioritised tasks combined by one scheme.
+///
+/// Tasks are given highest priority first. Each `step` evaluates them from
+/// the lowest up, so that each obstacle's geometric test (eq. 16–18) sees the
+/// velocity the tasks below it propose, then combines them by the scheme:
+/// "nsb" (eq. 8/10), "nsb-strict" (augmented projectors), "lcs"
+/// (subsumption) or "msc" (motor schemas).
+///
+/// The controller keeps state between steps: the previous command (the
+/// "previous" reference velocity) and each hysteresis rule's memory.
+///
+/// Args:
+///     tasks: The tasks, a sequence of `nsb.Goal` and `nsb.Obstacle`,
+///         highest priority first (at most 64).
+///     scheme: "nsb", "nsb-strict", "lcs" or "msc".
+///     speed_limit: Saturation of the commanded speed (> 0), or None.
+#[pyclass(name = "Controller", module = "nsb")]
+#[derive(Clone)]
+pub struct PyController {
+    pub(crate) inner: Planar,
+}
+
+impl PyController {
+    fn contributions(&self, p: &Vector2<f64>) -> impl Iterator<Item = Contribution> + '_ {
+        let p = *p;
+        self.inner
+            .slots()
+            .iter()
+            .map(move |s| Contribution::of(s, &p))
+    }
+}
+
+#[pymethods]
+impl PyController {
+    #[new]
+    #[pyo3(signature = (tasks, scheme = "nsb", speed_limit = None))]
+    fn new(tasks: &Bound<'_, PyAny>, scheme: &str, speed_limit: Option<f64>) -> PyResult<Self> {
+        let scheme = scheme_from(scheme)?;
+        let mut inner = Planar::new(scheme);
+        if let Some(limit) = speed_limit {
+            inner = inner
+                .with_speed_limit(limit)
+                .map_err(|e| core("Controller", e))?;
+        }
+        let iter = tasks
+            .try_iter()
+            .map_err(|_| wrong_type("tasks", "a sequence of nsb.Goal and nsb.Obstacle", tasks))?;
+        for (i, item) in iter.enumerate() {
+            let (task, tuning) = extract_task(&item?, i)?;
+            if inner.push_tuned(task, tuning).is_err() {
+                return Err(invalid(
+                    "tasks",
+                    format!("a controller holds at most {MAX_TASKS} tasks"),
+                ));
+            }
+        }
+        Ok(Self { inner })
+    }
+
+    /// The controller a scenario describes, exactly as the command line builds it.
+    ///
+    /// Args:
+    ///     scenario: An `nsb.Scenario`.
+    ///     scheme: "nsb", "nsb-strict", "lcs" or "msc".
+    ///
+    /// Returns:
+    ///     A new controller with the scenario's tasks and speed limit.
+    #[staticmethod]
+    #[pyo3(signature = (scenario, scheme = "nsb"))]
+    fn from_scenario(scenario: &Bound<'_, PyScenario>, scheme: &str) -> PyResult<Self> {
+        Ok(Self {
+            inner: scenario.get().inner.controller(scheme_from(scheme)?),
+        })
+    }
+
+    /// One control step at position `p`: the commanded velocity.
+    ///
+    /// Args:
+    ///     p: The robot position, an array-like of shape (2,), finite.
+    ///
+    /// Returns:
+    ///     The commanded velocity, a float64 array of shape (2,).
+    fn step<'py>(
+        &mut self,
+        py: Python<'py>,
+        p: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let p = point(p, "p")?;
+        Ok(vector(py, &self.inner.step(&p)))
+    }
+
+    /// One control step at `p`, with what each task contributed.
+    ///
+    /// Advances the controller exactly as `step` does.
+    ///
+    /// Args:
+    ///     p: The robot position, an array-like of shape (2,), finite.
+    ///
+    /// Returns:
+    ///     An `nsb.Step`: `command` (shape (2,)) and `tasks`, one
+    ///     `nsb.TaskStep` per task in priority order (velocity, active,
+    ///     activation, sigma, theta, rng).
+    fn step_detailed(&mut self, py: Python<'_>, p: &Bound<'_, PyAny>) -> PyResult<PyStep> {
+        let p = point(p, "p")?;
+        let command = self.inner.step(&p);
+        let tasks = self
+            .contributions(&p)
+            .map(|c| Py::new(py, PyTaskStep { c }))
+            .collect::<PyResult<Vec<_>>>()?;
+        Ok(PyStep { command, tasks })
+    }
+
+    /// The command at each of many positions, in one call with the GIL released.
+    ///
+    /// Each row is evaluated independently, as if it were the next `step`
+    /// from the controller's current state: every row sees the same previous
+    /// command (the "previous" reference velocity) and the same hysteresis
+    /// memory, and the controller itself is left unchanged. So
+    /// `c.step_many(P)[i]` equals `copy.copy(c).step(P[i])`; for controllers
+    /// without state (the default "geometric" rule and "lower_priority"
+    /// reference) it equals a loop of `c.step(P[i])`. Use it for velocity
+    /// fields, not to simulate a trajectory.
+    ///
+    /// Args:
+    ///     P: Robot positions, an array-like of shape (N, 2), finite.
+    ///
+    /// Returns:
+    ///     The commanded velocities, a float64 array of shape (N, 2).
+    #[pyo3(signature = (P))]
+    #[allow(non_snake_case)]
+    fn step_many<'py>(
+        &self,
+        py: Python<'py>,
+        P: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let ps = points(P, "P")?;
+        let base = self.inner.clone();
+        let n = ps.len();
+        let flat = py.detach(move || {
+            let mut out = Vec::with_capacity(2 * ps.len());
+            for p in &ps {
+                let v = base.clone().step(p);
+                out.push(v.x);
+                out.push(v.y);
+            }
+            out
+        });
+        let array = Array2::from_shape_vec((n, 2), flat).map_err(|e| invalid("P", e))?;
+        Ok(array.into_pyarray(py))
+    }
+
+    /// Forgets the previous command and every task's state (hysteresis memory).
+    fn reset(&mut self) {
+        self.inner.reset();
+    }
+
+    /// The scheme: "lcs", "msc", "nsb" or "nsb-strict". Settable; the tasks
+    /// and their state are kept.
+    #[getter]
+    fn scheme(&self) -> &'static str {
+        self.inner.scheme().name()
+    }
+
+    #[setter]
+    fn set_scheme(&mut self, scheme: &str) -> PyResult<()> {
+        self.inner.set_scheme(scheme_from(scheme)?);
+        Ok(())
+    }
+
+    /// The speed limit of the command, or None.
+    #[getter]
+    fn speed_limit(&self) -> Option<f64> {
+        self.inner.speed_limit()
+    }
+
+    /// The tasks in priority order (highest first), as `nsb.Goal` / `nsb.Obstacle` values.
+    #[getter]
+    fn tasks<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        let items = self
+            .inner
+            .slots()
+            .iter()
+            .map(|s| task_object(py, &s.task, *s.tuning()))
+            .collect::<PyResult<Vec<_>>>()?;
+        PyList::new(py, items)
+    }
+
+    /// The velocity commanded at the latest step, shape (2,) (zero before the first).
+    #[getter]
+    fn last_command<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vector(py, &self.inner.last_command())
+    }
+
+    fn __len__(&self) -> usize {
+        self.inner.slots().len()
+    }
+
+    fn __copy__(&self) -> Self {
+        self.clone()
+    }
+
+    fn __deepcopy__(&self, _memo: &Bound<'_, PyDict>) -> Self {
+        self.clone()
+    }
+
+    fn __repr__(&self) -> String {
+        let limit = self
+            .inner
+            .speed_limit()
+            .map_or("None".to_owned(), |l| l.to_string());
+        format!(
+            "Controller(<{} tasks>, scheme={:?}, speed_limit={})",
+            self.inner.slots().len(),
+            self.inner.scheme().name(),
+            limit
+        )
+    }
+}

@@ -1,0 +1,37 @@
+//! Python bindings of nsb: the module `nsb._nsb`, re-exported by the pure
+//! Python package `nsb` (see `python/nsb/__init__.py` and `_nsb.pyi`).
+//!
+//! Every class here is a thin wrapper: it converts Python values to the
+//! core's types, calls `nsb-core` (or the scenario library `nsb_cli`), and
+//! converts the result back to NumPy arrays. All error mapping is in
+//! [`error`].
+#![deny(missing_docs)]
+
+pub mod controller;
+pub mod convert;
+pub mod error;
+pub mod scenario;
+pub mod simulate;
+pub mod task;
+
+use pyo3::prelude::*;
+
+/// The extension module `nsb._nsb`.
+#[pymodule]
+#[pyo3(name = "_nsb")]
+fn nsb_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("NsbError", py.get_type::<error::NsbError>())?;
+    m.add("ScenarioError", py.get_type::<error::ScenarioError>())?;
+    m.add_class::<task::PyGoal>()?;
+    m.add_class::<task::PyObstacle>()?;
+    m.add_class::<controller::PyController>()?;
+    m.add_class::<controller::PyStep>()?;
+    m.add_class::<controller::PyTaskStep>()?;
+    m.add_class::<scenario::PyScenario>()?;
+    m.add_class::<simulate::PyRunResult>()?;
+    m.add_class::<simulate::PyTaskTrace>()?;
+    m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
+    Ok(())
+}

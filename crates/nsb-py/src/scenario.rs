@@ -1,0 +1,179 @@
+//! `nsb.Scenario`: a scenario file read and validated by the same library as
+//! the `nsb` command line, so both accept and refuse exactly the same files.
+
+use std::path::PathBuf;
+
+use nsb_cli::Scenario;
+use nsb_core::nalgebra::Vector2;
+use numpy::PyArray1;
+use pyo3::exceptions::PyOSError;
+use pyo3::prelude::*;
+use pyo3::types::PyList;
+
+use crate::controller::{PyController, scheme_from};
+use crate::convert::vector;
+use crate::error::scenario as scenario_error;
+use crate::task::task_object;
+
+/// A parsed and validated scenario: robot, prioritised tasks, simulation
+/// settings and the schemes to compare (format: `docs/scenario-format.md`).
+///
+/// Build one with `Scenario.from_toml(path)` or `Scenario.from_str(text)`.
+#[pyclass(name = "Scenario", module = "nsb", frozen)]
+pub struct PyScenario {
+    pub(crate) inner: Scenario,
+}
+
+#[pymethods]
+impl PyScenario {
+    /// Reads and validates the scenario file at `path`.
+    ///
+    /// Args:
+    ///     path: The TOML file, a `str` or `os.PathLike`.
+    ///
+    /// Returns:
+    ///     The scenario.
+    ///
+    /// Raises:
+    ///     ScenarioError: The file is not valid TOML or a value is wrong; the
+    ///         message is "<file>:<line>:<col>: <field>: <problem>".
+    ///     OSError: The file cannot be read (FileNotFoundError if missing).
+    #[staticmethod]
+    fn from_toml(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
+        let origin = path.display().to_string();
+        // Read here rather than in the library so that a missing file is
+        // Python's usual FileNotFoundError, naming the path.
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            PyOSError::new_err((e.raw_os_error().unwrap_or(0), e.to_string(), origin.clone()))
+        })?;
+        let inner = py
+            .detach(|| Scenario::from_toml_str(&text, &origin))
+            .map_err(scenario_error)?;
+        Ok(Self { inner })
+    }
+
+    /// Parses and validates a scenario from TOML text.
+    ///
+    /// Args:
+    ///     text: The TOML text.
+    ///     origin: How messages name the source (default "<string>").
+    ///
+    /// Returns:
+    ///     The scenario.
+    ///
+    /// Raises:
+    ///     ScenarioError: The text is not valid TOML or a value is wrong.
+    #[staticmethod]
+    #[pyo3(signature = (text, origin = "<string>"))]
+    fn from_str(text: &str, origin: &str) -> PyResult<Self> {
+        let inner = Scenario::from_toml_str(text, origin).map_err(scenario_error)?;
+        Ok(Self { inner })
+    }
+
+    /// The controller the scenario describes, for `scheme`.
+    ///
+    /// Args:
+    ///     scheme: "nsb", "nsb-strict", "lcs" or "msc".
+    ///
+    /// Returns:
+    ///     A new `nsb.Controller`, same as `Controller.from_scenario(self, scheme)`.
+    #[pyo3(signature = (scheme = "nsb"))]
+    fn controller(&self, scheme: &str) -> PyResult<PyController> {
+        Ok(PyController {
+            inner: self.inner.controller(scheme_from(scheme)?),
+        })
+    }
+
+    /// The scenario's name: `[scenario].name`, else the file stem.
+    #[getter]
+    fn name(&self) -> &str {
+        &self.inner.name
+    }
+
+    /// `[scenario].description`, empty if not given.
+    #[getter]
+    fn description(&self) -> &str {
+        &self.inner.description
+    }
+
+    /// Where the scenario was read from (a path, or the `origin` given).
+    #[getter]
+    fn origin(&self) -> &str {
+        self.inner.origin()
+    }
+
+    /// The schemes the file asks to run, e.g. ["lcs", "msc", "nsb"].
+    #[getter]
+    fn schemes(&self) -> Vec<&'static str> {
+        self.inner.schemes().iter().map(|s| s.name()).collect()
+    }
+
+    /// The robot model's name ("holonomic").
+    #[getter]
+    fn model(&self) -> &'static str {
+        self.inner.model().name()
+    }
+
+    /// The robot's start position, shape (2,).
+    #[getter]
+    fn start<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vector(py, &Vector2::from(self.inner.start()))
+    }
+
+    /// The goal position, shape (2,).
+    #[getter]
+    fn goal<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vector(py, &Vector2::from(self.inner.goal()))
+    }
+
+    /// The saturation of the commanded speed, or None.
+    #[getter]
+    fn speed_limit(&self) -> Option<f64> {
+        self.inner.speed_limit()
+    }
+
+    /// The time step Δt, s.
+    #[getter]
+    fn dt(&self) -> f64 {
+        self.inner.dt()
+    }
+
+    /// The duration limit, s.
+    #[getter]
+    fn duration(&self) -> f64 {
+        self.inner.duration()
+    }
+
+    /// The distance to the goal at which a run ends.
+    #[getter]
+    fn goal_tolerance(&self) -> f64 {
+        self.inner.goal_tolerance()
+    }
+
+    /// The tasks in priority order, as `nsb.Goal` / `nsb.Obstacle` values.
+    #[getter]
+    fn tasks<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        let items = self
+            .inner
+            .tasks()
+            .iter()
+            .map(|t| task_object(py, &t.task, t.tuning))
+            .collect::<PyResult<Vec<_>>>()?;
+        PyList::new(py, items)
+    }
+
+    /// The tasks' names, in priority order (the CSV column prefixes).
+    #[getter]
+    fn task_names(&self) -> Vec<String> {
+        self.inner.tasks().iter().map(|t| t.name.clone()).collect()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Scenario(name={:?}, origin={:?}, <{} tasks>)",
+            self.inner.name,
+            self.inner.origin(),
+            self.inner.tasks().len()
+        )
+    }
+}
