@@ -146,7 +146,9 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
     ///
     /// Each task's contribution is then in [`Controller::slots`]. A
     /// configuration with a NaN or infinite entry is refused: the command is
-    /// zero and no task is evaluated.
+    /// zero and no task is evaluated. A combined command that is not finite
+    /// (a task returned NaN or overflowed) is replaced by zero as well; the
+    /// offending output stays visible in the slots.
     pub fn step(&mut self, p: &SVector<T, N>) -> SVector<T, N> {
         if !p.iter().all(|x| x.is_finite()) {
             self.previous = SVector::zeros();
@@ -170,9 +172,16 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
             Scheme::NsbStrict => nsb::strict(self.slots.iter().map(|s| &s.output)),
             _ => ctx.lower,
         };
-        self.previous = match self.speed_limit {
+        let v = match self.speed_limit {
             Some(limit) => saturate(v, limit),
             None => v,
+        };
+        // A task whose output overflowed or was NaN (a user task's bug, an absurd
+        // gain) must not reach the motors: such a command is replaced by zero.
+        self.previous = if v.iter().all(|x| x.is_finite()) {
+            v
+        } else {
+            SVector::zeros()
         };
         self.previous
     }

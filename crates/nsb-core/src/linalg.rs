@@ -97,15 +97,48 @@ impl<T: Real, const N: usize> Jacobian<T, N> {
     /// result is therefore symmetric and idempotent to rounding, whatever the
     /// rank, and a zero Jacobian gives the zero projector.
     pub fn row_space_projector(&self) -> SMatrix<T, N, N> {
+        self.projector_onto(|row| row)
+    }
+
+    /// The orthogonal projector onto the row space of `J N̄`, for an orthogonal
+    /// projector `N̄` (the augmented null-space projector of the strict NSB).
+    ///
+    /// Two details keep strict priority to rounding where the plain
+    /// `self.times(n).row_space_projector()` loses it:
+    /// - each row is restricted again after it is orthogonalised against the
+    ///   task's earlier rows: when a row is nearly in the span of the higher
+    ///   tasks (or of its own earlier rows), what is left is short and its
+    ///   rounding error (relative to `‖Jᵢ‖`, not to its own length) leaks back
+    ///   into that span; the second product with `N̄` removes the leak;
+    /// - the rank threshold is relative to the unrestricted row `‖Jᵢ‖`, so
+    ///   what is left of a dependent row is treated as dependent whatever the
+    ///   Jacobian's scale.
+    pub(crate) fn restricted_row_space_projector(
+        &self,
+        projector: &SMatrix<T, N, N>,
+    ) -> SMatrix<T, N, N> {
+        self.projector_onto(|row| projector * row)
+    }
+
+    /// Modified Gram–Schmidt with one re-orthogonalisation pass on the rows
+    /// mapped by `restrict` (applied before each pass), thresholded against
+    /// each row's original length.
+    fn projector_onto(
+        &self,
+        restrict: impl Fn(SVector<T, N>) -> SVector<T, N>,
+    ) -> SMatrix<T, N, N> {
         let mut basis = [SVector::<T, N>::zeros(); N];
         let mut rank = 0;
         for i in 0..self.dim {
             let original = self.row(i);
-            let mut w = original;
+            let mut w = restrict(original);
             for q in &basis[..rank] {
                 w -= q * q.dot(&w);
             }
-            // Second pass: re-orthogonalise, which keeps MGS accurate for nearly dependent rows.
+            // Second pass: restrict and re-orthogonalise again. For nearly dependent
+            // rows the first pass cancels most of `w`, and its rounding error (relative
+            // to the original row) would otherwise dominate what is left.
+            w = restrict(w);
             for q in &basis[..rank] {
                 w -= q * q.dot(&w);
             }
@@ -191,6 +224,9 @@ pub fn planar_tangent<T: Real, const N: usize>(r_hat: &SVector<T, N>) -> Option<
 ///
 /// This is the velocity saturation of the paper's section IV (5 cm/s), which
 /// keeps the direction of `v`. A non-positive `max` gives the zero vector.
+/// Squared norms are compared, so the limit is exact for `max` above
+/// `√T::MIN_POSITIVE` (≈1.5e-154 for `f64`, 1.1e-19 for `f32`); a `v` whose
+/// squared norm overflows is scaled with the overflow-free [`norm`].
 ///
 /// # Example
 /// ```
@@ -206,7 +242,12 @@ pub fn saturate<T: Real, const N: usize>(v: SVector<T, N>, max: T) -> SVector<T,
     let n2 = v.norm_squared();
     if n2 > max * max {
         v * (max / sqrt(n2))
-    } else {
+    } else if n2.is_finite() {
         v
+    } else {
+        // ‖v‖² overflowed (huge entries): scale by the overflow-free norm, so the
+        // direction is kept instead of collapsing to `v · (max/∞) = 0`.
+        let length = norm(&v);
+        if length > max { v * (max / length) } else { v }
     }
 }

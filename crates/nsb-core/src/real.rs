@@ -62,16 +62,39 @@ pub fn sqrt<T: Real>(x: T) -> T {
 }
 
 /// The Euclidean norm `‖v‖`, through [`sqrt`] (so `hw-sqrt` applies to it);
-/// the same bits as nalgebra's `v.norm()`, which is `sqrt(v.norm_squared())` too.
+/// the same bits as nalgebra's `v.norm()`, which is `sqrt(v.norm_squared())` too,
+/// whenever `‖v‖²` is finite.
+///
+/// When `‖v‖²` overflows (entries beyond `√T::MAX`, ≈1.8e19 for `f32` and
+/// ≈1.3e154 for `f64`) the norm is computed from `v / max|vᵢ|` instead, so a
+/// finite vector always has a finite norm (an infinite one only if the norm
+/// itself exceeds `T::MAX`), and `v / ‖v‖` stays a unit vector rather than zero.
 ///
 /// # Example
 /// ```
 /// use nsb_core::nalgebra::Vector2;
 /// assert_eq!(nsb_core::real::norm(&Vector2::new(3.0_f32, 4.0)), 5.0);
+/// assert_eq!(nsb_core::real::norm(&Vector2::new(3e30_f32, 4e30)), 5e30);
 /// ```
 #[inline(always)]
 pub fn norm<T: Real, const N: usize>(v: &SVector<T, N>) -> T {
-    sqrt(v.norm_squared())
+    let n2 = v.norm_squared();
+    if n2.is_finite() {
+        sqrt(n2)
+    } else {
+        scaled_norm(v)
+    }
+}
+
+/// `‖v‖` as `m·‖v/m‖` with `m = max|vᵢ|`: the overflow-free path of [`norm`].
+#[cold]
+fn scaled_norm<T: Real, const N: usize>(v: &SVector<T, N>) -> T {
+    let m = v.iter().fold(T::zero(), |m, x| m.max(x.abs()));
+    if m.is_finite() && m > T::zero() {
+        m * sqrt((v / m).norm_squared())
+    } else {
+        m
+    }
 }
 
 /// Converts `x` to `f64` (exact for `f32` and `f64`), for error messages and reports.

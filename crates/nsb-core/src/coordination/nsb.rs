@@ -57,7 +57,9 @@ pub fn nested<T: Real, const N: usize>(
 ///
 /// The augmented projector is built recursively without stacking Jacobians:
 /// `N̄k = N̄k−1 − a (Jk N̄k−1)†(Jk N̄k−1)`, which is exact because the row space
-/// of `Jk N̄k−1` lies in the range of the symmetric projector `N̄k−1`.
+/// of `Jk N̄k−1` lies in the range of the symmetric projector `N̄k−1`. A row of
+/// `Jk` shorter than `√ε‖Jk,i‖` once restricted counts as dependent on the
+/// higher tasks, so levels hold to that relative tolerance.
 ///
 /// # Example
 /// ```
@@ -90,8 +92,7 @@ pub fn strict<'a, T: Real, const N: usize>(
         if active.peek().is_none() {
             break;
         }
-        let restricted = out.jacobian.times(&projector);
-        projector -= restricted.row_space_projector() * a;
+        projector -= out.jacobian.restricted_row_space_projector(&projector) * a;
     }
     v
 }
