@@ -6,7 +6,7 @@
 CARGO ?= cargo
 
 ## Everything CI checks, in order (installs what it needs first).
-check: setup lint test doc embedded firmware bench-test python
+check: setup lint test doc embedded firmware bench-test python bench-python-test
 
 ## Installs the Rust target and system packages the other targets need (idempotent).
 setup:
@@ -39,8 +39,12 @@ firmware:
 	$(CARGO) clippy -p nsb-firmware-report --all-targets --features libm-force -- -D warnings
 	$(CARGO) test -p nsb-firmware-report --features libm-force --test firmware -- --nocapture
 
-## Instructions per control step under QEMU, with and without `hw-sqrt` (BENCHMARKS.md).
+## Flash use and instructions per control step under QEMU, with and without
+## `hw-sqrt` (the figures of BENCHMARKS.md; needs llvm-size and llvm-nm).
 firmware-count:
+	cd $(FIRMWARE) && $(CARGO) build --release \
+	  && cp target/thumbv7em-none-eabihf/release/nsb-firmware target/nsb-firmware.elf \
+	  && ./flash-size.sh target/nsb-firmware.elf
 	cd $(FIRMWARE) && $(CARGO) build --release --features count \
 	  && cp target/thumbv7em-none-eabihf/release/nsb-firmware target/nsb-firmware-count-hw-sqrt.elf
 	cd $(FIRMWARE) && $(CARGO) build --release --no-default-features --features count \

@@ -29,8 +29,12 @@ fn qemu_available() -> bool {
 /// returns its report lines (the output lines that are not `#` comments).
 fn firmware_lines(extra: &[&str]) -> Vec<String> {
     let cargo = env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let dir = firmware_dir();
     let out = Command::new(&cargo)
-        .current_dir(firmware_dir())
+        // The firmware's own target dir, whatever CARGO_TARGET_DIR says: the
+        // outer `cargo test` may still hold the lock on the workspace's.
+        .env("CARGO_TARGET_DIR", dir.join("target"))
+        .current_dir(&dir)
         .args(["run", "--release", "--quiet"])
         .args(extra)
         .output()
