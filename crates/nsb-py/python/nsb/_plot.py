@@ -97,12 +97,13 @@ def _trajectory(ax: Axes, runs: list[Result]) -> None:
 
 
 def _velocity(ax: Axes, runs: list[Result]) -> None:
-    """Fig. 7b: the speed each task proposes and the commanded speed."""
+    """Fig. 7b: the speed each active task proposes and the commanded speed."""
     for run in runs:
         prefix = f"{run.scheme.upper()} " if len(runs) > 1 else ""
         for t in run.tasks:
-            ax.plot(run.t, np.linalg.norm(t.velocity, axis=1), lw=1,
-                    label=f"{prefix}{t.name} ‖v_i‖")
+            # An inactive task's proposal is not used: leave a gap there.
+            speed = np.where(t.active, np.linalg.norm(t.velocity, axis=1), np.nan)
+            ax.plot(run.t, speed, lw=1, label=f"{prefix}{t.name} ‖v_i‖ (active)")
         ax.plot(run.t, np.linalg.norm(run.v, axis=1), lw=2, label=f"{prefix}command ‖v‖")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("speed [cm/s]")
