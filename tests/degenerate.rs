@@ -337,6 +337,14 @@ fn extreme_magnitudes_stay_finite() {
                 "{}: speed limit",
                 c.scheme()
             );
+            // Far away, goal and obstacle lie in the same direction: whichever task
+            // wins, the robot heads back at full speed (not 0, as when ‖p‖²
+            // overflowed and the saturation divided by ∞).
+            let length = nsb::real::norm(&p);
+            if length >= 1e20 {
+                let home = -p / length * 5.0;
+                assert!((v - home).norm() < 1e-6, "{} at {p}: {v}", c.scheme());
+            }
             for s in c.slots() {
                 assert!(
                     finite_output(s.output()),

@@ -1,7 +1,8 @@
 //! The control loop never touches the heap: a counting global allocator sees
 //! zero allocations over 10 000 control steps for every scheme, for the
-//! paper's controller, for a bigger one (8 obstacles, every activation rule)
-//! and for `Simulation::step`.
+//! paper's controller, for a bigger one (8 obstacles of every shape and
+//! activation rule, wall following) and for `Simulation::step` with the
+//! holonomic and the unicycle robot.
 //!
 //! The test harness allocates on its own threads (output capture, result
 //! reporting), so only allocations made on the measuring thread while its
@@ -91,8 +92,10 @@ fn paper_steps(scheme: Scheme, rule: Rule<f64>) -> Vector2<f64> {
     acc
 }
 
-/// Eight circular obstacles (every activation rule) above a goal.
-type Big = Controller<f64, Builtin<f64, 2>, 2, 9>;
+/// Eight obstacles (circles, segments, convex polygons; every activation rule,
+/// both reference velocities, some with the tangential escape), a wall-following
+/// task and a goal.
+type Big = Controller<f64, Builtin<f64, 2>, 2, 10>;
 
 fn big_controller(scheme: Scheme) -> Big {
     let rules = [
@@ -114,15 +117,40 @@ fn big_controller(scheme: Scheme) -> Big {
         } else {
             ReferenceVelocity::Previous
         };
-        let o = Obstacle::circle(centre, 1.0 + 0.25 * i as f64, 2.0, 4.0)
-            .unwrap()
-            .with_gain(10.0)
-            .unwrap()
-            .with_rule(rule)
-            .with_reference(reference);
+        let o = match i % 3 {
+            0 => Obstacle::circle(centre, 1.0 + 0.25 * i as f64, 2.0, 4.0),
+            1 => Obstacle::segment(centre, centre + Vector2::new(1.5, -1.0), 2.0, 4.0),
+            _ => {
+                let square = [
+                    centre + Vector2::new(-1.0, -1.0),
+                    centre + Vector2::new(1.0, -1.0),
+                    centre + Vector2::new(1.0, 1.0),
+                    centre + Vector2::new(-1.0, 1.0),
+                ];
+                Obstacle::polygon(Polygon::new(&square).unwrap(), 2.0, 4.0)
+            }
+        }
+        .unwrap()
+        .with_gain(10.0)
+        .unwrap()
+        .with_rule(rule)
+        .with_reference(reference);
+        let o = if i % 4 == 1 {
+            o.with_escape(Escape::tangential(2.0).unwrap())
+        } else {
+            o
+        };
         c.push_tuned(o.into(), Tuning::new(1.0, 0.3).unwrap())
             .unwrap();
     }
+    let wall = WallFollow::new(
+        Shape::circle(Vector2::new(20.0, -5.0), 3.0).unwrap(),
+        6.0,
+        3.0,
+        0.5,
+    )
+    .unwrap();
+    c.push(wall.into()).unwrap();
     let goal = Goal::new(Vector2::new(40.0, -3.0), 1.0)
         .unwrap()
         .with_max_speed(5.0)
@@ -156,7 +184,7 @@ fn simulation_steps(scheme: Scheme) -> usize {
 /// local minimum the paper's conclusions mention, so the robot never arrives.
 fn stuck_simulation(scheme: Scheme) -> (usize, bool) {
     let mut c = big_controller(scheme);
-    c.slots_mut()[8].task = Goal::new(Vector2::new(60.0, -5.0), 1.0)
+    c.slots_mut()[9].task = Goal::new(Vector2::new(60.0, -5.0), 1.0)
         .unwrap()
         .with_max_speed(5.0)
         .unwrap()
@@ -169,6 +197,26 @@ fn stuck_simulation(scheme: Scheme) -> (usize, bool) {
         n += 1;
     }
     (n, sim.summary().reached_goal())
+}
+
+/// The unicycle (non-holonomic) robot driven by the big controller, with stall
+/// detection on, restarted until `STEPS` steps ran.
+fn unicycle_steps(scheme: Scheme) -> usize {
+    let mut done = 0;
+    while done < STEPS {
+        let robot = Unicycle::with_point_at(Vector2::new(0.0, 0.0), 0.3, 2.0, 10.0)
+            .unwrap()
+            .with_max_wheel_speed(6.0)
+            .unwrap();
+        let settings = Settings::new(0.05, Vector2::new(40.0, -3.0), 0.8, 60.0)
+            .unwrap()
+            .with_stall(Stall::new(40, 0.05).unwrap());
+        let mut sim = Simulation::new(big_controller(scheme), robot, settings);
+        while done < STEPS && sim.step().is_some() {
+            done += 1;
+        }
+    }
+    done
 }
 
 #[test]
@@ -196,6 +244,10 @@ fn control_steps_never_allocate() {
 
         let (n, done) = allocations_in(|| simulation_steps(scheme));
         assert_eq!(n, 0, "Simulation::step, {scheme}");
+        assert_eq!(done, STEPS);
+
+        let (n, done) = allocations_in(|| unicycle_steps(scheme));
+        assert_eq!(n, 0, "unicycle Simulation::step, {scheme}");
         assert_eq!(done, STEPS);
 
         let (n, (steps, reached)) = allocations_in(|| stuck_simulation(scheme));

@@ -240,6 +240,53 @@ where
         })
 }
 
+/// The f32 (Cortex-M4F) build: the same projector properties at f32's rank
+/// threshold √ε_f32 ≈ 3.5e-4, and a damped inverse that stays finite and bounded.
+fn check_f32<const N: usize>(spec: &JacobianSpec, mu: f32, y: &[f64]) -> Result<(), TestCaseError> {
+    let rows: Vec<SVector<f32, N>> = spec.rows::<N>().iter().map(|r| r.cast::<f32>()).collect();
+    let j = Jacobian::<f32, N>::from_rows(&rows).unwrap();
+    let n = j.null_space_projector();
+    let jm = *j.padded();
+    let scale = 1.0 + jm.norm();
+    prop_assert!((n - n.transpose()).norm() < 1e-5, "not symmetric: {n}");
+    prop_assert!((n * n - n).norm() < 1e-5, "not idempotent: {n}");
+    prop_assert!(
+        (jm * n).norm() <= 4.0 * 3.5e-4 * scale * N as f32,
+        "J N = {}",
+        jm * n
+    );
+    let mut y = SVector::<f32, N>::from_fn(|i, _| y[i] as f32);
+    for i in j.dim()..N {
+        y[i] = 0.0;
+    }
+    let x = j.pseudo_inverse_apply(&y, mu);
+    prop_assert!(x.iter().all(|v| v.is_finite()));
+    prop_assert!(
+        x.norm() <= y.norm() / (2.0 * mu) * 1.001 + 1e-6,
+        "|x| = {}",
+        x.norm()
+    );
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn f32_projector_and_damped_inverse_n2(
+        spec in jacobian_spec(2), mu in 1e-2..1.0_f32, y in prop::collection::vec(-10.0..10.0_f64, 2)
+    ) {
+        check_f32::<2>(&spec, mu, &y)?;
+    }
+
+    #[test]
+    fn f32_projector_and_damped_inverse_n3(
+        spec in jacobian_spec(3), mu in 1e-2..1.0_f32, y in prop::collection::vec(-10.0..10.0_f64, 3)
+    ) {
+        check_f32::<3>(&spec, mu, &y)?;
+    }
+}
+
 proptest! {
     #![proptest_config(config())]
 
@@ -345,6 +392,12 @@ struct ObstacleSpec {
     band: f64,
     previous: bool,
     velocity: Vec<f64>,
+    /// 0: circle of `radius`; 1: segment from the centre to centre + `extent`;
+    /// 2: regular convex polygon with `sides` vertices (first two coordinates).
+    shape: usize,
+    extent: Vec<f64>,
+    sides: usize,
+    escape: Option<f64>,
 }
 
 fn obstacle_spec(n: usize) -> impl Strategy<Value = ObstacleSpec> {
@@ -358,9 +411,15 @@ fn obstacle_spec(n: usize) -> impl Strategy<Value = ObstacleSpec> {
         0.05..2.0_f64,
         any::<bool>(),
         prop_oneof![Just(vec![0.0; n]), prop::collection::vec(-2.0..2.0_f64, n)],
+        (
+            0..3_usize,
+            prop::collection::vec(-3.0..3.0_f64, n),
+            3..=6_usize,
+            prop::option::weighted(0.3, 0.1..3.0_f64),
+        ),
     )
         .prop_map(
-            |(centre, radius, d, gap, gain, rule, band, previous, velocity)| ObstacleSpec {
+            |(
                 centre,
                 radius,
                 d,
@@ -370,6 +429,23 @@ fn obstacle_spec(n: usize) -> impl Strategy<Value = ObstacleSpec> {
                 band,
                 previous,
                 velocity,
+                (shape, extent, sides, escape),
+            )| {
+                ObstacleSpec {
+                    centre,
+                    radius,
+                    d,
+                    gap,
+                    gain,
+                    rule,
+                    band,
+                    previous,
+                    velocity,
+                    shape,
+                    extent,
+                    sides,
+                    escape,
+                }
             },
         )
 }
@@ -396,8 +472,40 @@ impl ObstacleSpec {
         } else {
             ReferenceVelocity::LowerPriority
         };
-        Obstacle::circle(self.centre(), self.radius, self.d, self.d + self.gap)
-            .unwrap()
+        let centre = self.centre::<N>();
+        let (d, thr) = (self.d, self.d + self.gap);
+        let obstacle = match self.shape {
+            0 => Obstacle::circle(centre, self.radius, d, thr),
+            1 => Obstacle::segment(
+                centre,
+                centre + SVector::from_fn(|i, _| self.extent[i]),
+                d,
+                thr,
+            ),
+            _ => {
+                let size = self.radius.max(0.5);
+                let turn = self.extent[0];
+                let vertices: Vec<SVector<f64, N>> = (0..self.sides)
+                    .map(|k| {
+                        let a = turn + k as f64 * std::f64::consts::TAU / self.sides as f64;
+                        let mut v = centre;
+                        v[0] += size * a.cos();
+                        v[1] += size * a.sin();
+                        v
+                    })
+                    .collect();
+                Obstacle::polygon(Polygon::new(&vertices).unwrap(), d, thr)
+            }
+        };
+        // The escape bias reads the reference velocity (the tasks below), like the
+        // geometric rule, so it is left out where only position may matter.
+        let obstacle = match self.escape {
+            Some(speed) if !position_only => obstacle
+                .unwrap()
+                .with_escape(Escape::tangential(speed).unwrap()),
+            _ => obstacle.unwrap(),
+        };
+        obstacle
             .with_gain(self.gain)
             .unwrap()
             .with_rule(self.rule(position_only))
@@ -560,10 +668,13 @@ proptest! {
 /// Strict NSB, every level: `Jk v = Jk v(tasks 1..k)` for every k, where the
 /// second controller holds only the first k tasks.
 ///
-/// Obstacles use position-only rules here (always-on or inside-distance): the
-/// geometric rule reads the velocity of the tasks *below*, which the truncated
-/// controller does not have, so its activation — not the projection — would
-/// differ. The user tasks use a damped inverse for their own velocity (μ ≥ 0.05),
+/// Obstacles use position-only rules here (always-on or inside-distance) and no
+/// escape bias: the geometric rule and the tangential escape read the velocity
+/// of the tasks *below*, which the truncated controller does not have, so the
+/// obstacle's own activation or velocity — not the projection — would differ.
+/// (The escape bias lies in the obstacle's own null space, so it never breaks
+/// the top-task property below, but through it a lower task does shift what a
+/// level under the obstacle sees.) The user tasks use a damped inverse for their own velocity (μ ≥ 0.05),
 /// as the core's docs recommend near singularities; the projectors stay exact.
 fn check_every_level<const N: usize>(
     tasks: &[Mixed<N>],

@@ -240,14 +240,55 @@ pub fn saturate<T: Real, const N: usize>(v: SVector<T, N>, max: T) -> SVector<T,
         return SVector::zeros();
     }
     let n2 = v.norm_squared();
-    if n2 > max * max {
-        v * (max / sqrt(n2))
-    } else if n2.is_finite() {
-        v
-    } else {
+    if !n2.is_finite() {
         // ‖v‖² overflowed (huge entries): scale by the overflow-free norm, so the
         // direction is kept instead of collapsing to `v · (max/∞) = 0`.
         let length = norm(&v);
         if length > max { v * (max / length) } else { v }
+    } else if n2 > max * max {
+        v * (max / sqrt(n2))
+    } else {
+        v
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Matrix2, Vector2};
+
+    /// Entries whose squares overflow: the norm and the saturation keep the
+    /// direction (before, `‖v‖² = ∞` made `saturate` return the zero vector and
+    /// an obstacle's r̂ = offset/∞ = 0, hence 0·∞ = NaN in its velocity).
+    #[test]
+    fn huge_vectors_keep_their_direction() {
+        let v = Vector2::new(3e200_f64, -4e200);
+        assert!((norm(&v) / 5e200 - 1.0).abs() < 1e-15);
+        let s = saturate(v, 5.0);
+        assert!((s - Vector2::new(3.0, -4.0)).norm() < 1e-12, "{s}");
+        let v32 = Vector2::new(3e30_f32, 4e30);
+        assert!((saturate(v32, 5.0) - Vector2::new(3.0, 4.0)).norm() < 1e-5);
+        // An infinite entry has an infinite norm, a NaN entry a NaN one.
+        assert_eq!(norm(&Vector2::new(f64::INFINITY, 1.0)), f64::INFINITY);
+        assert!(norm(&Vector2::new(f64::NAN, 1.0)).is_nan());
+        // A limit whose square overflows still passes shorter vectors unchanged.
+        assert_eq!(
+            saturate(Vector2::new(1e100, 0.0), 1e300),
+            Vector2::new(1e100, 0.0)
+        );
+    }
+
+    /// `restricted_row_space_projector(I)` is `row_space_projector`, and with a
+    /// projector it spans exactly the restricted rows.
+    #[test]
+    fn restricted_projector() {
+        let j = Jacobian::<f64, 2>::from_row(Vector2::new(1.0, 1.0));
+        let identity = SMatrix::<f64, 2, 2>::identity();
+        assert!(
+            (j.restricted_row_space_projector(&identity) - j.row_space_projector()).norm() < 1e-15
+        );
+        let n = Jacobian::from_row(Vector2::new(1.0, 0.0)).null_space_projector();
+        let p = j.restricted_row_space_projector(&n);
+        assert!((p - Matrix2::new(0.0, 0.0, 0.0, 1.0)).norm() < 1e-15, "{p}");
     }
 }

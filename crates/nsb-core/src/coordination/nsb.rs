@@ -96,3 +96,78 @@ pub fn strict<'a, T: Real, const N: usize>(
     }
     v
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::linalg::Jacobian;
+    use crate::task::Measure;
+    use nalgebra::Vector2;
+
+    fn task(row: Vector2<f64>, velocity: Vector2<f64>) -> TaskOutput<f64, 2> {
+        TaskOutput {
+            velocity,
+            jacobian: Jacobian::from_row(row),
+            activation: 1.0,
+            measure: Measure::None,
+        }
+    }
+
+    /// Regression (found by `tests/properties.rs`): two obstacle rows 1e-7 rad
+    /// apart above a large goal velocity. Restricting the second row leaves a
+    /// vector of length 1e-7 whose rounding error, relative to it, is 1e-9; built
+    /// from it, the augmented projector leaked ~1e-9 of the goal velocity into
+    /// task 1 (J1 v − J1 v1 ≈ 1e-7 here). With the second restriction it is rounding.
+    #[test]
+    fn strict_keeps_the_top_task_with_nearly_parallel_rows() {
+        let r1 = Vector2::new(0.6, 0.8);
+        let (s, c) = 1e-7_f64.sin_cos();
+        let r2 = Vector2::new(c * r1.x - s * r1.y, s * r1.x + c * r1.y);
+        let tasks = [
+            task(r1, r1 * 0.3),
+            task(r2, r2 * -0.2),
+            TaskOutput {
+                velocity: Vector2::new(100.0, -100.0),
+                jacobian: Jacobian::identity(),
+                activation: 1.0,
+                measure: Measure::None,
+            },
+        ];
+        let v = strict(tasks.iter());
+        assert!(
+            (r1.dot(&v) - 0.3).abs() < 1e-13,
+            "J1 v − J1 v1 = {}",
+            r1.dot(&v) - 0.3
+        );
+        // And the nested form holds level 1 as well.
+        let nested_v = tasks
+            .iter()
+            .rev()
+            .fold(Vector2::zeros(), |below, t| nested(t, below));
+        assert!((r1.dot(&nested_v) - 0.3).abs() < 1e-13);
+    }
+
+    /// A row that is a huge multiple of a higher one is dependent on it, whatever
+    /// its scale: the rank threshold is relative to the unrestricted row, so the
+    /// rounding left of it does not take a degree of freedom from the tasks below.
+    #[test]
+    fn strict_treats_a_scaled_copy_as_dependent() {
+        let r = Vector2::new(0.6, 0.8);
+        let tasks = [
+            task(r, r),
+            task(r * 1e12, Vector2::zeros()),
+            TaskOutput {
+                velocity: Vector2::new(-0.8, 0.6) * 2.0,
+                jacobian: Jacobian::identity(),
+                activation: 1.0,
+                measure: Measure::None,
+            },
+        ];
+        let v = strict(tasks.iter());
+        // The goal's tangential 2 cm/s survives in full.
+        assert!(
+            (v - (r + Vector2::new(-0.8, 0.6) * 2.0)).norm() < 1e-9,
+            "{v}"
+        );
+    }
+}
