@@ -1,5 +1,5 @@
 //! The results-table row of one run, built from nsb-core's
-//! [`Summary`](nsb_core::sim::Summary) metrics.
+//! [`nsb_core::sim::Summary`] metrics.
 
 use nsb_core::Scheme;
 use nsb_core::sim::Summary;

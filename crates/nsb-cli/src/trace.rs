@@ -62,6 +62,16 @@ impl Trace {
             .filter(|w| on(&w[0]) != on(&w[1]))
             .count()
     }
+
+    /// The speed `level · ‖v_i‖` task `task` proposes at the first step it is
+    /// active: for the paper's obstacle, the 1.17 cm/s reported at 2.7 s.
+    pub fn first_avoidance_speed(&self, task: usize) -> Option<f64> {
+        self.samples
+            .iter()
+            .filter_map(|r| r.tasks.get(task))
+            .find(|t| t.activation > 0.0)
+            .map(|t| t.activation * t.velocity[0].hypot(t.velocity[1]))
+    }
 }
 
 /// Runs `scenario` under `scheme` to the end, recording every step.

@@ -69,6 +69,13 @@ pub fn render(scenario: &Scenario, traces: &[Trace]) -> String {
         time(t.summary.first_forbidden_time)
     });
     for o in &obstacles {
+        let label = format!("first avoidance speed {} [cm/s]", o.name);
+        row(&label, &|t| match t.first_avoidance_speed(o.task) {
+            Some(v) => format!("{v:.3}"),
+            None => "-".to_owned(),
+        });
+    }
+    for o in &obstacles {
         let label = format!("activation switches {}", o.name);
         row(&label, &|t| t.activation_switches(o.task).to_string());
     }

@@ -82,7 +82,10 @@ pub(crate) fn distances(scenario: &Scenario, traces: &[Trace]) -> Result<String,
         .obstacles()
         .iter()
         .map(|o| Panel {
-            caption: format!("distance to {} (σ: from its surface)", o.name),
+            caption: format!(
+                "distance σ to {} (from its surface; drawn up to 2.5·thr)",
+                o.name
+            ),
             y_label: "σ [cm]".into(),
             series: traces
                 .iter()
@@ -90,7 +93,9 @@ pub(crate) fn distances(scenario: &Scenario, traces: &[Trace]) -> Result<String,
                     Series::new(
                         t.summary.scheme.clone(),
                         scheme_colour(t.scheme),
-                        curve(t, |r| Some(r.tasks[o.task].sigma)),
+                        curve(t, |r| {
+                            Some(r.tasks[o.task].sigma).filter(|&s| s <= 2.5 * o.thr)
+                        }),
                     )
                 })
                 .collect(),
@@ -106,7 +111,9 @@ pub(crate) fn distances(scenario: &Scenario, traces: &[Trace]) -> Result<String,
                     y: o.thr,
                 },
             ],
-            y_range: None,
+            // Near d and thr is where the schemes differ (fig. 8): curves stop
+            // at 2.5·thr, and the legend sits in the headroom above.
+            y_range: Some((0.0, 3.6 * o.thr)),
         })
         .collect();
     render(

@@ -59,7 +59,7 @@ pub(crate) struct Panel {
 }
 
 /// Height of one panel, px.
-const PANEL_HEIGHT: u32 = 300;
+const PANEL_HEIGHT: u32 = 330;
 
 /// Draws `panels` stacked under `title` and returns the SVG text.
 pub(crate) fn render(
@@ -100,16 +100,18 @@ fn y_bounds(panel: &Panel) -> (f64, f64) {
         return (0.0, 1.0);
     }
     let pad = ((hi - lo) * 0.05).max(1e-3);
-    // Headroom at the top for the legend.
-    (lo - pad, hi + 6.0 * pad)
+    // Headroom at the top for the legend, about 16 px per entry.
+    let entries = (panel.series.len() + panel.hlines.len()) as f64;
+    (lo - pad, hi + pad * (1.0 + 1.8 * entries))
 }
 
-/// The unbroken runs of a series.
-fn runs(points: &[Option<(f64, f64)>]) -> Vec<Vec<(f64, f64)>> {
+/// The unbroken runs of a series within `y` (plotters does not clip lines to
+/// the plotting area, so points outside the range break the line instead).
+fn runs(points: &[Option<(f64, f64)>], y: (f64, f64)) -> Vec<Vec<(f64, f64)>> {
     let mut out = vec![Vec::new()];
     for p in points {
         match p {
-            Some(p) if p.0.is_finite() && p.1.is_finite() => {
+            Some(p) if p.0.is_finite() && (y.0..=y.1).contains(&p.1) => {
                 if let Some(last) = out.last_mut() {
                     last.push(*p);
                 }
@@ -164,7 +166,7 @@ where
     for s in &panel.series {
         let style = s.colour.stroke_width(if s.thin { 1 } else { 2 });
         let mut labelled = false;
-        for run in runs(&s.points) {
+        for run in runs(&s.points, (y0, y1)) {
             let anno = if s.dashed {
                 chart.draw_series(DashedLineSeries::new(run, 6, 4, style))?
             } else {
@@ -206,9 +208,15 @@ mod tests {
             None,
             Some((3.0, 1.0)),
         ];
+        let all = (f64::NEG_INFINITY, f64::INFINITY);
         assert_eq!(
-            runs(&pts),
+            runs(&pts, all),
             vec![vec![(0.0, 1.0), (1.0, 2.0)], vec![(3.0, 1.0)]]
+        );
+        // Points outside the y range break the line too.
+        assert_eq!(
+            runs(&pts, (0.0, 1.5)),
+            vec![vec![(0.0, 1.0)], vec![(3.0, 1.0)]]
         );
     }
 }

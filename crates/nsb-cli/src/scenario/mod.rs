@@ -1,7 +1,6 @@
 //! Scenario files: a robot, a prioritised task list and the schemes to compare,
 //! read from TOML (format: `docs/scenario-format.md`), validated, and turned
-//! into nsb-core's [`Controller`](nsb_core::Controller) and
-//! [`Settings`](nsb_core::sim::Settings).
+//! into nsb-core's [`nsb_core::Controller`] and [`nsb_core::sim::Settings`].
 //!
 //! # Example
 //! ```
