@@ -284,3 +284,15 @@ fn missing_file() {
             "error: does-not-exist.toml: cannot read the scenario file:",
         ));
 }
+
+#[test]
+fn run_too_long_to_record() {
+    let text = format!("[simulation]\ndt = 1e-6\nduration = 100.0\n\n{BASE}");
+    refuses(
+        &text,
+        &[
+            "bad.toml:3:12: simulation.duration: duration / dt = 100000000 steps for 2 tasks",
+            "more than the 20000000 allowed",
+        ],
+    );
+}

@@ -22,8 +22,10 @@ const DEFAULT_DT: f64 = 0.05;
 const DEFAULT_DURATION: f64 = 60.0;
 /// Default goal tolerance, cm (our choice for the paper, see `nsb_core::paper`).
 const DEFAULT_GOAL_TOLERANCE: f64 = 0.8;
-/// Longest run accepted, in steps, so that a typo cannot exhaust memory.
-const MAX_STEPS: f64 = 10_000_000.0;
+/// Most task values a run may record, steps × (tasks + 1): every step of a
+/// [`crate::trace::Trace`] is kept in memory (about 60 bytes each), so a typo
+/// in `duration` or `dt` must not exhaust it.
+const MAX_RECORDS: f64 = 20_000_000.0;
 
 /// The allowed range of a number.
 #[derive(Clone, Copy)]
@@ -209,17 +211,6 @@ pub(super) fn build(text: &str, origin: &str) -> Result<Scenario, ScenarioError>
                 Bound::Positive,
                 DEFAULT_GOAL_TOLERANCE,
             )?;
-            let span = s.duration.as_ref().map(|d| d.span()).or(Some(sim.span()));
-            if duration / dt > MAX_STEPS {
-                return Err(src.invalid(
-                    span,
-                    "simulation.duration",
-                    format!(
-                        "duration / dt = {} steps; at most {MAX_STEPS} steps are allowed",
-                        (duration / dt).ceil()
-                    ),
-                ));
-            }
             (dt, duration, tolerance)
         }
         None => (DEFAULT_DT, DEFAULT_DURATION, DEFAULT_GOAL_TOLERANCE),
@@ -250,6 +241,23 @@ pub(super) fn build(text: &str, origin: &str) -> Result<Scenario, ScenarioError>
             "tasks",
             format!(
                 "too many tasks: {} given, at most {MAX_TASKS} allowed",
+                tasks_raw.get_ref().len()
+            ),
+        ));
+    }
+    let steps = (duration / dt).ceil();
+    let records = steps * (tasks_raw.get_ref().len() + 1) as f64;
+    if records > MAX_RECORDS {
+        let span = raw.simulation.as_ref().and_then(|s| {
+            let s = s.get_ref();
+            s.duration.as_ref().or(s.dt.as_ref()).map(|v| v.span())
+        });
+        return Err(src.invalid(
+            span,
+            "simulation.duration",
+            format!(
+                "duration / dt = {steps} steps for {} tasks would record {records} values, \
+                 more than the {MAX_RECORDS} allowed; shorten duration or lengthen dt",
                 tasks_raw.get_ref().len()
             ),
         ));
