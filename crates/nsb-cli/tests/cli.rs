@@ -343,3 +343,24 @@ fn unwritable_output_directory_is_a_runtime_error() {
             "cannot create the output directory",
         ));
 }
+
+#[test]
+fn readme_shows_the_real_paper_table() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let readme = fs::read_to_string(root.join("README.md")).unwrap();
+    let section = &readme[readme.find("## Results: the paper's scenario").unwrap()..];
+    let start = section.find("```text\n").unwrap() + "```text\n".len();
+    let block = &section[start..start + section[start..].find("```").unwrap()];
+    let out = tempfile::tempdir().unwrap();
+    let assert = nsb()
+        .current_dir(&root)
+        .args(["run", "scenarios/paper.toml", "--no-plots", "--out"])
+        .arg(out.path())
+        .assert()
+        .success();
+    let stdout = String::from_utf8(assert.get_output().stdout.clone()).unwrap();
+    assert_eq!(
+        block, stdout,
+        "README.md is out of date: paste the output of `nsb run scenarios/paper.toml`"
+    );
+}
