@@ -287,12 +287,14 @@ impl PyController {
     #[pyo3(signature = (P))]
     #[allow(non_snake_case)]
     fn step_many<'py>(
-        &self,
-        py: Python<'py>,
+        slf: &Bound<'py, Self>,
         P: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let py = slf.py();
         let ps = points(P, "P")?;
-        let base = self.inner.clone();
+        // Work on a copy and drop the borrow before releasing the GIL, so that
+        // other threads may step this controller meanwhile.
+        let base = slf.try_borrow()?.inner.clone();
         let n = ps.len();
         let flat = py.detach(move || {
             let mut out = Vec::with_capacity(2 * ps.len());
