@@ -28,7 +28,9 @@ pub fn lit<T: Real>(x: f64) -> T {
 /// the square root of the type's machine epsilon (≈1.5e-8 for `f64`, ≈3.5e-4 for `f32`).
 #[inline(always)]
 pub fn tolerance<T: Real>() -> T {
-    sqrt(T::default_epsilon())
+    // `T`'s own sqrt, not [`sqrt`]: of a constant the compiler folds it (libm's
+    // sqrtf is plain Rust), while `hw-sqrt`'s `vsqrt.f32` would run at every call.
+    T::default_epsilon().sqrt()
 }
 
 /// The square root of `x`, correctly rounded as IEEE 754 requires (used by
