@@ -132,6 +132,17 @@ fn quietest_corner(window: &Window, points: &[(f64, f64)]) -> SeriesLabelPositio
     best.1
 }
 
+impl Window {
+    /// `polygon ∩ window`, near enough for a convex polygon: clamping it to
+    /// the rectangle is exact except where it leaves past a corner.
+    fn clamp(&self, polygon: &[(f64, f64)]) -> Vec<(f64, f64)> {
+        polygon
+            .iter()
+            .map(|&(x, y)| (x.clamp(self.x.0, self.x.1), y.clamp(self.y.0, self.y.1)))
+            .collect()
+    }
+}
+
 fn circle(c: [f64; 2], r: f64) -> Vec<(f64, f64)> {
     (0..=180)
         .map(|i| {
@@ -176,7 +187,16 @@ pub(crate) fn zoom_window(scenario: &Scenario, traces: &[Trace], index: usize) -
             y: (o.centre[1] - r, o.centre[1] + r),
         });
     }
-    Some(Window::around(inside).padded(0.12))
+    // At least the forbidden zone's radius across, so a run along a line
+    // (collinear.toml) still shows the obstacle it stopped at.
+    let w = Window::around(inside);
+    let (cx, cy) = ((w.x.0 + w.x.1) / 2.0, (w.y.0 + w.y.1) / 2.0);
+    let half = 0.5 * (o.radius + o.d);
+    let w = Window {
+        x: (w.x.0.min(cx - half), w.x.1.max(cx + half)),
+        y: (w.y.0.min(cy - half), w.y.1.max(cy + half)),
+    };
+    Some(w.padded(0.12))
 }
 
 type Chart<'a, DB> = ChartContext<
@@ -245,17 +265,7 @@ pub(crate) fn render(
                 chart.draw_series([Circle::new(c, r, FORBIDDEN.mix(0.12).filled())])?;
                 anno = Some(chart.draw_series([Circle::new(c, r, FORBIDDEN.stroke_width(1))])?);
             } else {
-                // Circle ∩ window, near enough: clamping a convex curve to the
-                // rectangle is exact except where it leaves past a corner.
-                let clamped: Vec<(f64, f64)> = forbidden
-                    .iter()
-                    .map(|&(x, y)| {
-                        (
-                            x.clamp(window.x.0, window.x.1),
-                            y.clamp(window.y.0, window.y.1),
-                        )
-                    })
-                    .collect();
+                let clamped = window.clamp(&forbidden);
                 chart.draw_series([Polygon::new(clamped, FORBIDDEN.mix(0.12).filled())])?;
                 for run in window.clip(&forbidden) {
                     anno =
@@ -282,15 +292,18 @@ pub(crate) fn render(
                     PathElement::new([(x, y), (x + 8, y)], DETECTION.stroke_width(1))
                 });
             }
+            let body = circle(o.centre, o.radius);
+            let grey = RGBColor(90, 90, 90).filled();
+            if o.radius > 0.0 && body.iter().all(|&p| window.contains(p)) {
+                let r = (o.radius * px_per_unit).round() as i32;
+                chart.draw_series([Circle::new((o.centre[0], o.centre[1]), r, grey)])?;
+            } else if o.radius > 0.0 && body.iter().any(|&p| window.contains(p)) {
+                chart.draw_series([Polygon::new(window.clamp(&body), grey)])?;
+            }
             if !window.contains((o.centre[0], o.centre[1])) {
                 continue;
             }
-            let body = circle(o.centre, o.radius);
-            if o.radius > 0.0 && body.iter().all(|&p| window.contains(p)) {
-                let r = (o.radius * px_per_unit).round() as i32;
-                let c = (o.centre[0], o.centre[1]);
-                chart.draw_series([Circle::new(c, r, RGBColor(90, 90, 90).filled())])?;
-            } else if o.radius == 0.0 {
+            if o.radius == 0.0 {
                 chart.draw_series([Cross::new(
                     (o.centre[0], o.centre[1]),
                     5,
@@ -314,7 +327,7 @@ pub(crate) fn render(
             let outcome = if t.summary.reached_goal {
                 ""
             } else {
-                " (goal not reached)"
+                " (goal not reached; ○ = end)"
             };
             let mut labelled = false;
             for run in window.clip(&path) {
@@ -326,6 +339,15 @@ pub(crate) fn render(
                         });
                     labelled = true;
                 }
+            }
+        }
+
+        // Where the runs that missed the goal ended (they may overlap on the path).
+        for t in traces.iter().filter(|t| !t.summary.reached_goal) {
+            let end = (t.final_position[0], t.final_position[1]);
+            if window.contains(end) {
+                let colour = scheme_colour(t.scheme);
+                chart.draw_series([Circle::new(end, 7, colour.stroke_width(2))])?;
             }
         }
 
