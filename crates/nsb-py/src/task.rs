@@ -85,8 +85,8 @@ fn reference_name(r: ReferenceVelocity) -> &'static str {
 ///     velocity: Feed-forward `ṗ_g` of a moving goal, shape (2,), default zero.
 ///     weight: MSC weight (≥ 0).
 ///     dead_band: LCS dead-band (≥ 0): below this speed the output counts as null.
-#[pyclass(name = "Goal", module = "nsb", frozen)]
-#[derive(Clone)]
+#[pyclass(name = "Goal", module = "nsb", frozen, eq)]
+#[derive(Clone, PartialEq)]
 pub struct PyGoal {
     pub(crate) inner: Goal<f64, 2>,
     pub(crate) tuning: Tuning<f64>,
@@ -200,8 +200,8 @@ fn tuning_repr(t: &Tuning<f64>) -> String {
 ///     velocity: The obstacle's own velocity, fed forward (eq. 4), shape (2,).
 ///     weight: MSC weight (≥ 0).
 ///     dead_band: LCS dead-band (≥ 0): below this speed the output counts as null.
-#[pyclass(name = "Obstacle", module = "nsb", frozen)]
-#[derive(Clone)]
+#[pyclass(name = "Obstacle", module = "nsb", frozen, eq)]
+#[derive(Clone, PartialEq)]
 pub struct PyObstacle {
     pub(crate) inner: Obstacle<f64, 2>,
     pub(crate) tuning: Tuning<f64>,

@@ -75,10 +75,18 @@ def test_properties_and_scheme_setter():
     assert "Controller" in repr(c) and "Obstacle((20, -5)" in repr(o)
 
 
+def test_tasks_compare_by_value():
+    assert nsb.Goal((1, 2), 3.0) == nsb.Goal([1.0, 2.0], gain=3)
+    assert nsb.Goal((1, 2)) != nsb.Goal((1, 2), dead_band=0.1)
+    assert nsb.Obstacle((0, 0), 1, 2) != nsb.Obstacle((0, 0), 1, 2, activation="inside")
+    assert nsb.Obstacle((0, 0), 1, 2) != nsb.Goal((0, 0))
+
+
 def test_from_scenario_builds_the_files_controller(paper):
     a = nsb.Controller.from_scenario(paper, "nsb")
     b = paper.controller("nsb")
     c = paper_controller("nsb")
+    assert a.tasks == b.tasks == c.tasks == paper.tasks
     for p in ([0, 0], NEAR, [25.0, -12.0], [39.5, -3.1]):
         va, vb, vc = a.step(p), b.step(p), c.step(p)
         assert np.array_equal(va, vc) and np.array_equal(vb, vc)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import nsb
-from conftest import PAPER_TOML
+from conftest import PAPER_TOML, ROOT
 
 matplotlib = pytest.importorskip("matplotlib", reason="the plot tests need matplotlib (nsb[plot])")
 matplotlib.use("Agg")
@@ -81,3 +81,19 @@ def test_nsb_imports_without_matplotlib():
         [sys.executable, "-c", code, str(PAPER_TOML)], capture_output=True, text=True, check=True
     )
     assert "pip install 'nsb[plot]'" in done.stdout
+
+
+def test_the_paper_example_writes_every_figure(tmp_path):
+    done = subprocess.run(
+        [sys.executable, str(ROOT / "examples" / "paper.py"), "--out", str(tmp_path)],
+        capture_output=True, text=True, check=True,
+    )
+    assert "nsb : 201 steps, goal at 10.05 s" in done.stdout
+    assert "lcs : 356 steps" in done.stdout and "msc : 198 steps" in done.stdout
+    names = sorted(p.name for p in tmp_path.glob("*.png"))
+    assert names == sorted([
+        "comparison.png", "fig10-nsb-activation.png", "fig5a-lcs-trajectory.png",
+        "fig5b-lcs-zoom.png", "fig6-msc-trajectory.png", "fig7a-nsb-trajectory.png",
+        "fig7b-nsb-velocities.png", "fig8-nsb-distance.png", "fig9-nsb-theta-rng.png",
+    ])
+    assert all((tmp_path / n).stat().st_size > 10_000 for n in names)
