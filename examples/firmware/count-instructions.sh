@@ -41,9 +41,12 @@ awk -v scheme="$scheme" -v sb="$sim_begin" -v se="$sim_end" \
     split($0, f, "/"); pc = f[2]
     if (pc == scheme) { s++; names[s] = s == 1 ? "lcs" : s == 2 ? "msc" : s == 3 ? "nsb" : "scheme" s }
     else if (pc == sb) start_sim = n
-    else if (pc == cb) start_control = n
+    else if (pc == cb) { start_control = n; in_control = 1 }
     else if (pc == se) add("sim", n - start_sim)
-    else if (pc == ce) add("control", n - start_control)
+    else if (pc == ce) { add("control", n - start_control); in_control = 0 }
+    # Inside a control step, the instructions of Controller::step itself and of
+    # what it calls: all but the caller side (main, the wrapper, the marker).
+    else if (in_control && s > 0 && $NF !~ /nsb_mark_|control_step|cortex_m_rt_main/) body[s]++
   }
   function add(kind, d) {
     if (s == 0) { cal[kind] = d; return }
@@ -58,15 +61,16 @@ awk -v scheme="$scheme" -v sb="$sim_begin" -v se="$sim_end" \
       print "count-instructions.sh: no markers in the trace" > "/dev/stderr"; exit 1
     }
     printf "calibration (an empty marker pair, subtracted): %d, %d instructions\n", cal["sim"], cal["control"]
-    print "| scheme | steps | Controller::step mean | min | max | Simulation::step mean | min | max |"
-    print "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+    print "| scheme | steps | Controller::step mean | min | max | of which inside it | Simulation::step mean | min | max |"
+    print "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
     for (i = 1; i <= s; i++) {
       c = "control" SUBSEP i; m = "sim" SUBSEP i
-      printf "| %s | %d | %.0f | %d | %d | %.0f | %d | %d |\n", names[i], count[c],
-        sum[c] / count[c], lo[c], hi[c], sum[m] / count[m], lo[m], hi[m]
+      printf "| %s | %d | %.0f | %d | %d | %.0f | %.0f | %d | %d |\n", names[i], count[c],
+        sum[c] / count[c], lo[c], hi[c], body[i] / count[c], sum[m] / count[m], lo[m], hi[m]
     }
     print "Simulation::step is called once more than there are steps: the last call only"
-    print "finds the goal reached (its min). Both include their call and return."
+    print "finds the goal reached (its min). Both include their call and return; \"of which"
+    print "inside it\" leaves out the caller side (argument set-up, the out-of-line wrapper)."
     printf "(%d instructions in the whole run)\n", n
   }' "$dir/log" > "$dir/table" &
 reader=$!
