@@ -72,6 +72,8 @@ bench:
 	bash scripts/setup-python.sh
 	.venv/bin/python -m pip install --quiet threadpoolctl
 	$(CARGO) bench -p nsb --bench '*' -- --noplot
+	command -v valgrind >/dev/null || { apt-get update && apt-get install -y valgrind; }
+	.venv/bin/python benches/count.py
 	$(CARGO) build --release -p nsb-cli
 	mkdir -p target/bench
 	env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE \

@@ -5,6 +5,7 @@ Reads what that run left behind:
   (the median is ``estimates.json``'s ``median.point_estimate``, in ns);
 - ``target/bench/python.json`` from ``benches/python/compare.py --json``;
 - ``target/bench/cli.json`` from hyperfine's ``--export-json``;
+- ``target/bench/instructions.json`` from ``benches/count.py`` (callgrind);
 
 and replaces only the text between the ``<!-- bench:begin -->`` and
 ``<!-- bench:end -->`` markers of BENCHMARKS.md (other sections, such as the
@@ -45,16 +46,19 @@ TARGET_MANY_VS_NUMPY = 5.0
 TARGET_CLI_S = 0.050
 
 
-def criterion_medians() -> dict[str, float]:
-    """Median time in ns of every criterion benchmark, keyed ``group/function[/param]``."""
-    medians = {}
+def criterion_medians() -> tuple[dict[str, float], dict[str, float]]:
+    """Median time in ns of every criterion benchmark, keyed ``group/function[/param]``,
+    and the fastest of its samples (per iteration): the least disturbed by other load."""
+    medians, fastest = {}, {}
     for estimates in CRITERION.glob("**/new/estimates.json"):
         meta = json.loads((estimates.parent / "benchmark.json").read_text())
         key = "/".join(
             part for part in (meta["group_id"], meta.get("function_id"), meta.get("value_str")) if part
         )
         medians[key] = json.loads(estimates.read_text())["median"]["point_estimate"]
-    return medians
+        sample = json.loads((estimates.parent / "sample.json").read_text())
+        fastest[key] = min(t / i for t, i in zip(sample["times"], sample["iters"]))
+    return medians, fastest
 
 
 def command(*args: str) -> str:
@@ -92,13 +96,18 @@ def verdict(ok: bool, text: str) -> str:
     return f"{'met' if ok else '**missed**'}: {text}"
 
 
-def step_table(m: dict[str, float]) -> list[str]:
+def step_table(m: dict[str, float], fast: dict[str, float], ir: dict[str, float]) -> list[str]:
     lines = [
         "| scheme | f64 outside | f64 inside | f32 outside | f32 inside |",
         "| --- | ---: | ---: | ---: | ---: |",
     ]
     for s in SCHEMES:
-        cells = [ns(m[f"step/{s}_{ty}/{w}"]) for ty in ("f64", "f32") for w in ("outside", "inside")]
+        cells = []
+        for ty in ("f64", "f32"):
+            for w in ("outside", "inside"):
+                key = f"step/{s}_{ty}/{w}"
+                extra = [f"fastest {ns(fast[key])}"] + ([f"{ir[key]:.0f} instr."] if key in ir else [])
+                cells.append(f"{ns(m[key])} ({', '.join(extra)})")
         lines.append(f"| {s} | " + " | ".join(cells) + " |")
     return lines
 
@@ -110,7 +119,13 @@ def blocks_table(m: dict[str, float]) -> list[str]:
     return lines
 
 
-def growth(m: dict[str, float]) -> tuple[list[str], dict[str, float]]:
+def slope(ys: list[float]) -> float:
+    """Least-squares slope over all counts: the cost of one more task."""
+    mx, my = sum(COUNTS) / len(COUNTS), sum(ys) / len(ys)
+    return sum((x - mx) * (y - my) for x, y in zip(COUNTS, ys)) / sum((x - mx) ** 2 for x in COUNTS)
+
+
+def growth(m: dict[str, float], ir: dict[str, float]) -> tuple[list[str], dict[str, float]]:
     lines = [
         "| obstacle tasks (+ goal) | " + " | ".join(str(n) for n in COUNTS) + " | per added task |",
         "| --- | " + " | ".join("---:" for _ in COUNTS) + " | ---: |",
@@ -118,11 +133,13 @@ def growth(m: dict[str, float]) -> tuple[list[str], dict[str, float]]:
     slopes = {}
     for s in ("nsb", "nsb-strict"):
         ys = [m[f"growth_{s}/{n}"] for n in COUNTS]
-        # Least-squares slope over all counts: the cost of one more task.
-        mx, my = sum(COUNTS) / len(COUNTS), sum(ys) / len(ys)
-        slope = sum((x - mx) * (y - my) for x, y in zip(COUNTS, ys)) / sum((x - mx) ** 2 for x in COUNTS)
-        slopes[s] = slope
-        lines.append(f"| {s} | " + " | ".join(ns(y) for y in ys) + f" | {ns(slope)} |")
+        slopes[s] = slope(ys)
+        lines.append(f"| {s}, time | " + " | ".join(ns(y) for y in ys) + f" | {ns(slopes[s])} |")
+        if all(f"growth_{s}/{n}" in ir for n in COUNTS):
+            counts = [ir[f"growth_{s}/{n}"] for n in COUNTS]
+            lines.append(
+                f"| {s}, instructions | " + " | ".join(f"{c:.0f}" for c in counts) + f" | {slope(counts):.0f} |"
+            )
     return lines, slopes
 
 
@@ -185,13 +202,19 @@ def cli_section(cli: dict) -> tuple[list[str], list[str]]:
 
 
 def main() -> None:
-    m = criterion_medians()
+    m, fast = criterion_medians()
     plot_growth(m)
     nsb_worst = max(m["step/nsb_f64/outside"], m["step/nsb_f64/inside"])
     strict_ratio = max(m[f"step/nsb-strict_f64/{w}"] / m[f"step/nsb_f64/{w}"] for w in ("outside", "inside"))
-    growth_lines, slopes = growth(m)
+    ir_file = OUT / "instructions.json"
+    ir = json.loads(ir_file.read_text()) if ir_file.exists() else {}
+    growth_lines, slopes = growth(m, ir)
+    nsb_fast = max(fast["step/nsb_f64/outside"], fast["step/nsb_f64/inside"])
     targets = [
-        verdict(nsb_worst <= TARGET_NSB_NS, f"NSB step f64 ≤ 30 ns (slower case {ns(nsb_worst)})"),
+        verdict(
+            nsb_worst <= TARGET_NSB_NS,
+            f"NSB step f64 ≤ 30 ns (median of the slower case {ns(nsb_worst)}; its fastest sample {ns(nsb_fast)})",
+        ),
         verdict(strict_ratio <= TARGET_STRICT_RATIO, f"strict NSB ≤ 2× NSB ({strict_ratio:.2f}× in the worse case)"),
     ]
     body = [
@@ -203,6 +226,7 @@ def main() -> None:
         "",
         "```sh",
         "cargo bench -p nsb --bench '*' -- --noplot                # criterion: benches/{step,blocks,growth,simulation}.rs",
+        ".venv/bin/python benches/count.py                          # callgrind: instructions per step",
         "env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE \\",
         "  .venv/bin/python benches/python/compare.py --json target/bench/python.json",
         "hyperfine --warmup 5 --runs 50 --export-json target/bench/cli.json \\",
@@ -234,9 +258,12 @@ def main() -> None:
         "### One control step of the paper's scenario (criterion medians)",
         "",
         "Outside: the start [0, 0] (σ1 ≈ 20.6 cm, avoidance off). Inside: sample k = 53 of the NSB run"
-        " (σ1 ≈ 7.88 cm < d, heading in: avoidance on, eq. 15 projection taken).",
+        " (σ1 ≈ 7.88 cm < d, heading in: avoidance on, eq. 15 projection taken)."
+        " In brackets: the fastest of criterion's 100 samples (the one least disturbed by the other"
+        " processes on this shared machine), and the instructions per step counted by callgrind"
+        " (`benches/count.py`), which do not drift with the machine's load.",
         "",
-        *step_table(m),
+        *step_table(m, fast, ir),
         "",
         f"Strict NSB / NSB (f64): outside {m['step/nsb-strict_f64/outside'] / m['step/nsb_f64/outside']:.2f}×,"
         f" inside {m['step/nsb-strict_f64/inside'] / m['step/nsb_f64/inside']:.2f}×.",

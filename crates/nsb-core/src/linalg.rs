@@ -127,6 +127,20 @@ impl<T: Real, const N: usize> Jacobian<T, N> {
         &self,
         restrict: impl Fn(SVector<T, N>) -> SVector<T, N>,
     ) -> SMatrix<T, N, N> {
+        // One row (every distance task): the loop below with nothing to
+        // orthogonalise against, written out so that no empty loop, basis
+        // array or second norm of the same row is left in the hot path.
+        if self.dim == 1 {
+            let original = self.row(0);
+            let w = restrict(restrict(original));
+            let length = norm(&w);
+            let mut p = SMatrix::<T, N, N>::zeros();
+            if length > tolerance::<T>() * T::one().max(norm(&original)) {
+                let q = w / length;
+                p += q * q.transpose();
+            }
+            return p;
+        }
         let mut basis = [SVector::<T, N>::zeros(); N];
         let mut rank = 0;
         for i in 0..self.dim {
