@@ -230,7 +230,7 @@ pub fn planar_tangent<T: Real, const N: usize>(r_hat: &SVector<T, N>) -> Option<
     let mut t = SVector::<T, N>::zeros();
     t[0] = -r_hat[1];
     t[1] = r_hat[0];
-    let length = t.norm();
+    let length = norm(&t);
     (length > tolerance::<T>()).then(|| t / length)
 }
 

@@ -5,7 +5,7 @@ use nalgebra::SVector;
 
 use crate::error::{Error, Param, positive};
 use crate::linalg::planar_tangent;
-use crate::real::{Real, tolerance};
+use crate::real::{Real, norm, tolerance};
 
 /// What an active obstacle task adds to escape a local minimum.
 ///
@@ -62,7 +62,7 @@ impl<T: Real> Escape<T> {
         let Some(t) = planar_tangent(r_hat) else {
             return SVector::zeros();
         };
-        let v_norm = v_ref.norm();
+        let v_norm = norm(v_ref);
         let (side, fade) = if v_norm > tolerance::<T>() {
             let s = t.dot(v_ref) / v_norm;
             (

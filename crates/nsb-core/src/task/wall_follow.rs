@@ -4,7 +4,7 @@ use nalgebra::SVector;
 
 use crate::error::{Error, Param, finite_vector, positive};
 use crate::linalg::{Jacobian, planar_tangent};
-use crate::real::{Real, tolerance};
+use crate::real::{Real, norm, tolerance};
 use crate::task::shape::Shape;
 use crate::task::{Context, Measure, Task, TaskOutput};
 
@@ -86,7 +86,7 @@ impl<T: Real, const N: usize> Task<T, N> for WallFollow<T, N> {
     fn evaluate(&mut self, ctx: &Context<T, N>) -> TaskOutput<T, N> {
         let near = self.shape.nearest(&ctx.position);
         let v = ctx.lower;
-        let v_norm = v.norm();
+        let v_norm = norm(&v);
         let (Some(r_hat), true) = (near.normal, v_norm > tolerance::<T>()) else {
             self.side = None;
             return TaskOutput::inactive();
