@@ -35,6 +35,7 @@ FIRMWARE := examples/firmware
 firmware:
 	$(CARGO) fmt --manifest-path $(FIRMWARE)/Cargo.toml -- --check
 	cd $(FIRMWARE) && $(CARGO) clippy --release -- -D warnings
+	cd $(FIRMWARE) && $(CARGO) clippy --release --no-default-features --features count -- -D warnings
 	cd $(FIRMWARE) && $(CARGO) run --release
 	$(CARGO) clippy -p nsb-firmware-report --all-targets --features libm-force -- -D warnings
 	$(CARGO) test -p nsb-firmware-report --features libm-force --test firmware -- --nocapture
