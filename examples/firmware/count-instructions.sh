@@ -75,9 +75,15 @@ awk -v scheme="$scheme" -v sb="$sim_begin" -v se="$sim_end" \
   }' "$dir/log" > "$dir/table" &
 reader=$!
 
+# One instruction per block: `-singlestep` until QEMU 8.0, then this accelerator option.
+if qemu-system-arm -help | grep -q -- '^-singlestep'; then
+  one_insn=(-singlestep)
+else
+  one_insn=(-accel tcg,one-insn-per-tb=on)
+fi
 qemu-system-arm -machine mps2-an386 -cpu cortex-m4 -nographic \
   -semihosting-config enable=on,target=native \
-  -singlestep -d exec,nochain -D "$dir/log" -kernel "$elf" > "$dir/output" || {
+  "${one_insn[@]}" -d exec,nochain -D "$dir/log" -kernel "$elf" > "$dir/output" || {
   status=$?
   cat "$dir/output"
   echo "count-instructions.sh: the firmware failed (exit $status)" >&2
