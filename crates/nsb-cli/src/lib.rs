@@ -6,6 +6,7 @@ pub mod cli;
 pub mod output;
 #[cfg(feature = "plot")]
 pub mod plot;
+pub mod robot;
 pub mod scenario;
 pub mod summary;
 pub mod trace;

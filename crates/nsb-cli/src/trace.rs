@@ -3,11 +3,12 @@
 
 use nsb_core::Scheme;
 use nsb_core::nalgebra::Vector2;
-use nsb_core::robot::{Holonomic, Robot};
+use nsb_core::robot::Robot;
 use nsb_core::sim::Simulation;
-use nsb_core::task::Measure;
+use nsb_core::task::{Builtin, TaskOutput};
 
-use crate::scenario::{Model, Scenario};
+use crate::robot::PlanarRobot;
+use crate::scenario::Scenario;
 use crate::summary::RunSummary;
 
 /// What one task contributed at one step.
@@ -26,6 +27,35 @@ pub struct TaskRow {
     pub rng: Option<f64>,
 }
 
+impl TaskRow {
+    /// What `task` reported in `out` when evaluated at `position`: the one
+    /// place that turns a task's output into σ, θ and rng (the CSV, the plots
+    /// and Python's `step_detailed` all read it).
+    ///
+    /// σ is the obstacle clearance (eq. 10), the goal distance `‖p_g − p‖`,
+    /// or for wall following the clearance to the followed shape.
+    pub fn from_output(
+        task: &Builtin<f64, 2>,
+        out: &TaskOutput<f64, 2>,
+        position: &Vector2<f64>,
+    ) -> Self {
+        let approach = out.approach();
+        let sigma = match task {
+            Builtin::Goal(g) => (g.target() - position).norm(),
+            Builtin::Obstacle(_) => approach.map_or(f64::NAN, |a| a.clearance),
+            Builtin::WallFollow(w) => w.shape().nearest(position).clearance,
+            _ => f64::NAN,
+        };
+        TaskRow {
+            sigma,
+            velocity: [out.velocity.x, out.velocity.y],
+            activation: out.activation,
+            theta: approach.and_then(|a| a.theta()),
+            rng: approach.map(|a| a.rng()),
+        }
+    }
+}
+
 /// One step: the state the controller saw and what every task proposed.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Row {
@@ -37,6 +67,14 @@ pub struct Row {
     pub command: [f64; 2],
     /// One entry per task, in priority order.
     pub tasks: Vec<TaskRow>,
+    /// Each obstacle's representative point (its centre) at `t`, in the order
+    /// of [`Scenario::obstacles`]; it moves for obstacles with a `velocity`.
+    pub obstacles: Vec<[f64; 2]>,
+    /// A unicycle's heading φ at `t`, rad.
+    pub heading: Option<f64>,
+    /// A unicycle's wheel speeds (left, right) for this step's command, after
+    /// the wheel limit, cm/s.
+    pub wheels: Option<[f64; 2]>,
 }
 
 /// A whole run.
@@ -86,39 +124,35 @@ impl Trace {
 /// assert_eq!(trace.samples.len(), 198);
 /// ```
 pub fn simulate(scenario: &Scenario, scheme: Scheme) -> Trace {
-    let robot = match scenario.model() {
-        Model::Holonomic => Holonomic::new(Vector2::from(scenario.start()))
-            .unwrap_or_else(|_| unreachable!("the start was validated")),
-    };
+    let robot = PlanarRobot::for_scenario(scenario);
     let mut sim = Simulation::new(scenario.controller(scheme), robot, scenario.settings());
-    let goal = Vector2::from(scenario.goal());
+    let obstacle_slots: Vec<usize> = scenario.obstacles().iter().map(|o| o.task).collect();
     let mut samples = Vec::new();
-    while let Some(sample) = sim.step() {
+    loop {
+        // The state at the sample time, before the step moves robot and obstacles.
+        let heading = sim.robot().heading();
+        let obstacles = obstacle_slots
+            .iter()
+            .map(|&i| match &sim.controller().slots()[i].task {
+                Builtin::Obstacle(o) => [o.centre().x, o.centre().y],
+                _ => unreachable!("obstacles() lists obstacle tasks"),
+            })
+            .collect();
+        let Some(sample) = sim.step() else { break };
         let tasks = sim
             .controller()
             .slots()
             .iter()
-            .map(|slot| {
-                let out = slot.output();
-                let (sigma, theta, rng) = match &out.measure {
-                    Measure::Distance(a) => (a.clearance, a.theta(), Some(a.rng())),
-                    Measure::Position(p) => ((goal - p).norm(), None, None),
-                    _ => (f64::NAN, None, None),
-                };
-                TaskRow {
-                    sigma,
-                    velocity: [out.velocity.x, out.velocity.y],
-                    activation: out.activation,
-                    theta,
-                    rng,
-                }
-            })
+            .map(|slot| TaskRow::from_output(&slot.task, slot.output(), &sample.position))
             .collect();
         samples.push(Row {
             t: sample.t,
             position: [sample.position.x, sample.position.y],
             command: [sample.command.x, sample.command.y],
             tasks,
+            obstacles,
+            heading,
+            wheels: sim.robot().wheels().map(|w| [w.left, w.right]),
         });
     }
     let end = sim.robot().position();

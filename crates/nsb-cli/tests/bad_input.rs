@@ -217,9 +217,11 @@ fn unknown_robot_model() {
     refuses(
         &replace(
             "start = [0.0, 0.0]",
-            "start = [0.0, 0.0]\nmodel = \"unicycle\"",
+            "start = [0.0, 0.0]\nmodel = \"tracked\"",
         ),
-        &["bad.toml:3:9: robot.model: unknown robot model `unicycle`; expected `holonomic`"],
+        &[
+            "bad.toml:3:9: robot.model: unknown robot model `tracked`; expected `holonomic` or `unicycle`",
+        ],
     );
 }
 
@@ -294,5 +296,219 @@ fn run_too_long_to_record() {
             "bad.toml:3:12: simulation.duration: duration / dt = 100000000 steps for 2 tasks",
             "more than the 20000000 allowed",
         ],
+    );
+}
+
+// The paper's future work: unicycles, walls and boxes, remedies, stall detector.
+
+#[test]
+fn unicycle_with_zero_look_ahead() {
+    refuses(
+        &replace(
+            "start = [0.0, 0.0]",
+            "start = [0.0, 0.0]\nmodel = \"unicycle\"\nlook_ahead = 0.0",
+        ),
+        &["bad.toml:4:14: robot.look_ahead: 0 is out of range; allowed range: (0, ∞)"],
+    );
+}
+
+#[test]
+fn unicycle_with_negative_look_ahead() {
+    refuses(
+        &replace(
+            "start = [0.0, 0.0]",
+            "start = [0.0, 0.0]\nmodel = \"unicycle\"\nlook_ahead = -1.0",
+        ),
+        &["bad.toml:4:14: robot.look_ahead: -1 is out of range"],
+    );
+}
+
+#[test]
+fn unicycle_without_look_ahead() {
+    refuses(
+        &replace(
+            "start = [0.0, 0.0]",
+            "start = [0.0, 0.0]\nmodel = \"unicycle\"",
+        ),
+        &["bad.toml:3:9: robot.look_ahead: missing: the look-ahead distance b"],
+    );
+}
+
+#[test]
+fn unicycle_with_zero_wheel_limit() {
+    refuses(
+        &replace(
+            "start = [0.0, 0.0]",
+            "start = [0.0, 0.0]\nmodel = \"unicycle\"\nlook_ahead = 1.0\nmax_wheel_speed = 0.0",
+        ),
+        &["bad.toml:5:19: robot.max_wheel_speed: 0 is out of range; allowed range: (0, ∞)"],
+    );
+}
+
+#[test]
+fn unicycle_key_on_a_holonomic_robot() {
+    refuses(
+        &replace(
+            "start = [0.0, 0.0]",
+            "start = [0.0, 0.0]\nwheel_base = 10.0",
+        ),
+        &["bad.toml:3:14: robot.wheel_base: `wheel_base` applies only to model = \"unicycle\""],
+    );
+}
+
+#[test]
+fn non_convex_polygon() {
+    refuses(
+        &replace(
+            "centre = [20.0, -5.0]",
+            "shape = \"polygon\"\nvertices = [[18.0, -9.0], [26.0, -9.0], [20.0, -5.0], [26.0, -1.0], [18.0, -1.0]]",
+        ),
+        &[
+            "bad.toml:7:12: tasks[0].vertices: polygon vertices must form a strictly convex polygon, listed in order (got 5 vertices)",
+        ],
+    );
+}
+
+#[test]
+fn polygon_with_two_vertices() {
+    refuses(
+        &replace(
+            "centre = [20.0, -5.0]",
+            "shape = \"polygon\"\nvertices = [[18.0, -9.0], [26.0, -9.0]]",
+        ),
+        &["bad.toml:7:12: tasks[0].vertices: a polygon needs 3 to 8 vertices, got 2"],
+    );
+}
+
+#[test]
+fn segment_with_coinciding_ends() {
+    refuses(
+        &replace(
+            "centre = [20.0, -5.0]",
+            "shape = \"segment\"\na = [20.0, -5.0]\nb = [20.0, -5.0]",
+        ),
+        &["bad.toml:8:5: tasks[0].b: the segment's ends coincide"],
+    );
+}
+
+#[test]
+fn circle_key_on_a_segment() {
+    refuses(
+        &replace(
+            "centre = [20.0, -5.0]",
+            "shape = \"segment\"\na = [20.0, -9.0]\nb = [20.0, -1.0]\nradius = 1.0",
+        ),
+        &[
+            "bad.toml:9:10: tasks[0].radius: `radius` does not apply to an obstacle of shape \"segment\"",
+        ],
+    );
+}
+
+#[test]
+fn unknown_obstacle_shape() {
+    refuses(
+        &replace("centre = [20.0, -5.0]", "shape = \"star\""),
+        &["bad.toml:6:9: tasks[0].shape: unknown obstacle shape `star`"],
+    );
+}
+
+#[test]
+fn escape_with_negative_speed() {
+    refuses(
+        &replace("d = 8.0", "d = 8.0\nescape = { tangential = -2.0 }"),
+        &["bad.toml:8:25: tasks[0].escape.tangential: -2 is out of range; allowed range: (0, ∞)"],
+    );
+}
+
+#[test]
+fn escape_of_an_unknown_kind() {
+    refuses(
+        &replace("d = 8.0", "d = 8.0\nescape = { noise = 1.0 }"),
+        &["bad.toml:8:", "tasks[0].escape", "noise"],
+    );
+}
+
+#[test]
+fn wall_follow_of_a_missing_obstacle() {
+    refuses(
+        &replace(
+            "[[tasks]]\nkind = \"goal\"",
+            "[[tasks]]\nkind = \"wall_follow\"\nobstacle = \"rock\"\nspeed = 5.0\n\n[[tasks]]\nkind = \"goal\"",
+        ),
+        &[
+            "bad.toml:12:12: tasks[1].obstacle: no obstacle task named `rock` above this task; \
+             wall_follow must be listed below (after) the obstacle task it follows",
+        ],
+    );
+}
+
+#[test]
+fn wall_follow_of_an_index_out_of_range() {
+    refuses(
+        &replace(
+            "[[tasks]]\nkind = \"goal\"",
+            "[[tasks]]\nkind = \"wall_follow\"\nobstacle = 3\nspeed = 5.0\n\n[[tasks]]\nkind = \"goal\"",
+        ),
+        &["bad.toml:12:12: tasks[1].obstacle: no task with index 3 above this task"],
+    );
+}
+
+#[test]
+fn wall_follow_of_a_goal() {
+    let text = BASE.replace(
+        "[[tasks]]\nkind = \"goal\"\nposition = [40.0, -3.0]\n",
+        "[[tasks]]\nkind = \"goal\"\nposition = [40.0, -3.0]\n\n[[tasks]]\nkind = \"wall_follow\"\nobstacle = \"goal\"\nspeed = 5.0\n",
+    );
+    refuses(
+        &text,
+        &[
+            "bad.toml:16:12: tasks[2].obstacle: tasks[1] (`goal`) is a task of kind \"goal\", not an obstacle",
+        ],
+    );
+}
+
+#[test]
+fn wall_follow_without_speed() {
+    refuses(
+        &replace(
+            "[[tasks]]\nkind = \"goal\"",
+            "[[tasks]]\nkind = \"wall_follow\"\nobstacle = 0\n\n[[tasks]]\nkind = \"goal\"",
+        ),
+        &["bad.toml:10:1: tasks[1].speed: missing: the wall-following speed"],
+    );
+}
+
+#[test]
+fn wall_follow_cone_beyond_a_right_angle() {
+    refuses(
+        &replace(
+            "[[tasks]]\nkind = \"goal\"",
+            "[[tasks]]\nkind = \"wall_follow\"\nobstacle = 0\nspeed = 5.0\ncone = 2.0\n\n[[tasks]]\nkind = \"goal\"",
+        ),
+        &["bad.toml:14:8: tasks[1].cone: 2 is out of range; allowed range: (0, π/2] rad"],
+    );
+}
+
+#[test]
+fn negative_stall_window() {
+    refuses(
+        &format!("[simulation]\nstall_window = -1.0\n\n{BASE}"),
+        &["bad.toml:2:16: simulation.stall_window: -1 is out of range; allowed range: (0, ∞)"],
+    );
+}
+
+#[test]
+fn stall_settings_with_the_detector_off() {
+    refuses(
+        &format!("[simulation]\nstall_detection = false\nstall_window = 2.0\n\n{BASE}"),
+        &["bad.toml:3:16: simulation.stall_window: has no effect with stall_detection = false"],
+    );
+}
+
+#[test]
+fn moving_obstacle_with_infinite_velocity() {
+    refuses(
+        &replace("d = 8.0", "d = 8.0\nvelocity = [inf, 0.0]"),
+        &["bad.toml:8:13: tasks[0].velocity[0]: must be a finite number, got inf"],
     );
 }

@@ -33,7 +33,17 @@ fn the_required_scenarios_are_shipped() {
         .iter()
         .map(|p| p.file_stem().unwrap().to_string_lossy().into_owned())
         .collect();
-    for required in ["paper", "collinear", "field", "chatter"] {
+    for required in [
+        "paper",
+        "collinear",
+        "collinear-stuck",
+        "collinear-wall",
+        "field",
+        "chatter",
+        "unicycle",
+        "corridor",
+        "moving",
+    ] {
         assert!(
             names.iter().any(|n| n == required),
             "{required}.toml missing: {names:?}"
@@ -66,6 +76,7 @@ fn run_writes_table_csv_json_and_plots_for_every_shipped_scenario() {
             .assert()
             .success()
             .stdout(predicate::str::contains("reached goal"))
+            .stdout(predicate::str::contains("outcome"))
             .stdout(predicate::str::contains("time to goal [s]"))
             .stdout(predicate::str::contains("paper's convention"));
         for &scheme in s.schemes() {
@@ -96,7 +107,12 @@ fn run_writes_table_csv_json_and_plots_for_every_shipped_scenario() {
             ("angles", "angle [rad]"),
             ("activation", "activation level [-]"),
         ];
-        for (kind, unit) in figures {
+        let wheels = [("wheels", "speed [cm/s]")];
+        let unicycle = matches!(s.model(), nsb_cli::scenario::Model::Unicycle(_));
+        let wheel_svg = out.path().join(format!("{}-wheels.svg", s.name));
+        assert_eq!(wheel_svg.exists(), unicycle, "{}", path.display());
+        let extra: &[(&str, &str)] = if unicycle { &wheels } else { &[] };
+        for &(kind, unit) in figures.iter().chain(extra) {
             let svg =
                 fs::read_to_string(out.path().join(format!("{}-{kind}.svg", s.name))).unwrap();
             assert!(
@@ -151,6 +167,7 @@ fn json_table_of_the_paper_equals_nsb_core_paper_run() {
             "first_detection_time",
             "first_forbidden_time",
             "steps",
+            "outcome",
         ];
         let mut keys_sorted = keys.clone();
         keys_sorted.sort();
@@ -159,6 +176,7 @@ fn json_table_of_the_paper_equals_nsb_core_paper_run() {
         assert_eq!(run["scheme"], scheme.name());
         assert_eq!(run["steps"], core.steps());
         assert_eq!(run["reached_goal"], core.reached_goal());
+        assert_eq!(run["outcome"], "reached");
         assert_eq!(run["time_to_goal"].as_f64(), core.time_to_goal());
         assert_eq!(run["path_length"].as_f64(), Some(core.path_length()));
         assert_eq!(run["min_clearance"][0].as_f64(), core.min_clearance(0));
@@ -255,13 +273,21 @@ fn csv_format_prints_one_row_per_scheme() {
 }
 
 #[test]
-fn collinear_is_the_local_minimum_nobody_escapes() {
-    let s = Scenario::from_path(&scenarios_dir().join("collinear.toml")).unwrap();
+fn collinear_without_a_remedy_is_a_local_minimum_reported_stuck() {
+    let s = Scenario::from_path(&scenarios_dir().join("collinear-stuck.toml")).unwrap();
+    let max_steps = (s.duration() / s.dt()).ceil() as usize;
     for &scheme in s.schemes() {
         let t = simulate(&s, scheme);
+        assert_eq!(t.summary.outcome, "stuck", "{scheme}");
         assert!(
             !t.summary.reached_goal,
             "{scheme} escaped the local minimum"
+        );
+        // The stall detector ends the run long before the time limit.
+        assert!(
+            t.summary.steps < max_steps / 4,
+            "{scheme}: {}",
+            t.summary.steps
         );
         // Stopped in front of the obstacle, on the start–goal line.
         assert!(

@@ -6,22 +6,38 @@
 
 use std::fmt::Write;
 
-use crate::scenario::Scenario;
+use nsb_core::nalgebra::Vector2;
+use nsb_core::task::Obstacle;
+
+use crate::scenario::{Model, Scenario};
 use crate::trace::Trace;
 
-/// The CSV header for `scenario`: `t,x,y,vx,vy`, then for every task
+/// The CSV header for `scenario`: `t,x,y,vx,vy`; for a unicycle
+/// `heading,wheel_left,wheel_right`; then for every task
 /// `<name>_sigma,<name>_vx,<name>_vy,<name>_active`, plus
-/// `<name>_theta,<name>_rng` for obstacles.
+/// `<name>_theta,<name>_rng` for obstacles and `<name>_cx,<name>_cy` (its
+/// centre at `t`) for moving obstacles.
 pub fn header(scenario: &Scenario) -> String {
     let mut h = String::from("t,x,y,vx,vy");
+    if matches!(scenario.model(), Model::Unicycle(_)) {
+        h.push_str(",heading,wheel_left,wheel_right");
+    }
     for t in scenario.tasks() {
         let n = &t.name;
         let _ = write!(h, ",{n}_sigma,{n}_vx,{n}_vy,{n}_active");
-        if t.obstacle().is_some() {
+        if let Some(o) = t.obstacle() {
             let _ = write!(h, ",{n}_theta,{n}_rng");
+            if moving(o) {
+                let _ = write!(h, ",{n}_cx,{n}_cy");
+            }
         }
     }
     h
+}
+
+/// Whether an obstacle moves (and so gets centre columns).
+fn moving(o: &Obstacle<f64, 2>) -> bool {
+    o.velocity() != Vector2::zeros()
 }
 
 /// Appends `x` in shortest round-trip form; non-finite values (which a valid
@@ -45,11 +61,20 @@ fn cell(out: &mut String, x: f64) {
 /// assert!(lines.next().unwrap().starts_with("0,0,0,"));
 /// ```
 pub fn render(scenario: &Scenario, trace: &Trace) -> String {
-    let is_obstacle: Vec<bool> = scenario
+    // Per task: `None` for non-obstacles, else its index among the
+    // obstacles and whether it moves.
+    let mut index = 0;
+    let obstacle: Vec<Option<(usize, bool)>> = scenario
         .tasks()
         .iter()
-        .map(|t| t.obstacle().is_some())
+        .map(|t| {
+            t.obstacle().map(|o| {
+                index += 1;
+                (index - 1, moving(o))
+            })
+        })
         .collect();
+    let unicycle = matches!(scenario.model(), Model::Unicycle(_));
     let mut out = header(scenario);
     out.push('\n');
     for row in &trace.samples {
@@ -58,12 +83,18 @@ pub fn render(scenario: &Scenario, trace: &Trace) -> String {
         cell(&mut out, row.position[1]);
         cell(&mut out, row.command[0]);
         cell(&mut out, row.command[1]);
-        for (task, &obstacle) in row.tasks.iter().zip(&is_obstacle) {
+        if unicycle {
+            cell(&mut out, row.heading.unwrap_or(f64::NAN));
+            let [l, r] = row.wheels.unwrap_or([f64::NAN; 2]);
+            cell(&mut out, l);
+            cell(&mut out, r);
+        }
+        for (task, &obstacle) in row.tasks.iter().zip(&obstacle) {
             cell(&mut out, task.sigma);
             cell(&mut out, task.velocity[0]);
             cell(&mut out, task.velocity[1]);
             cell(&mut out, task.activation);
-            if obstacle {
+            if let Some((j, moves)) = obstacle {
                 out.push(',');
                 if let Some(th) = task.theta.filter(|x| x.is_finite()) {
                     let _ = write!(out, "{th}");
@@ -71,6 +102,10 @@ pub fn render(scenario: &Scenario, trace: &Trace) -> String {
                 out.push(',');
                 if let Some(r) = task.rng.filter(|x| x.is_finite()) {
                     let _ = write!(out, "{r}");
+                }
+                if moves {
+                    cell(&mut out, row.obstacles[j][0]);
+                    cell(&mut out, row.obstacles[j][1]);
                 }
             }
         }

@@ -48,6 +48,7 @@ pub fn render(scenario: &Scenario, traces: &[Trace]) -> String {
             "no".into()
         }
     });
+    row("outcome", &|t| t.summary.outcome.replace('_', " "));
     row("time to goal [s]", &|t| time(t.summary.time_to_goal));
     row("path length [cm]", &|t| {
         format!("{:.3}", t.summary.path_length)
@@ -125,7 +126,7 @@ pub fn render_csv(scenario: &Scenario, summaries: &[RunSummary]) -> String {
         let _ = write!(out, ",min_clearance_{}", o.name);
     }
     out.push_str(
-        ",time_in_forbidden,forbidden_entries,first_detection_time,first_forbidden_time,steps\n",
+        ",time_in_forbidden,forbidden_entries,first_detection_time,first_forbidden_time,steps,outcome\n",
     );
     for s in summaries {
         let _ = write!(
@@ -141,12 +142,13 @@ pub fn render_csv(scenario: &Scenario, summaries: &[RunSummary]) -> String {
         }
         let _ = writeln!(
             out,
-            ",{},{},{},{},{}",
+            ",{},{},{},{},{},{}",
             s.time_in_forbidden,
             s.forbidden_entries,
             opt(s.first_detection_time),
             opt(s.first_forbidden_time),
-            s.steps
+            s.steps,
+            s.outcome
         );
     }
     out

@@ -211,3 +211,42 @@ pub(crate) fn activation(scenario: &Scenario, traces: &[Trace]) -> Result<String
         &panels,
     )
 }
+
+/// A unicycle's wheel speeds (left and right, after the limit), one panel
+/// per scheme, with the limit `±max_wheel_speed` marked.
+pub(crate) fn wheels(traces: &[Trace], max_wheel_speed: Option<f64>) -> Result<String, PlotError> {
+    let panels: Vec<Panel> = traces
+        .iter()
+        .map(|t| {
+            let wheel = |i: usize| curve(t, move |r| r.wheels.map(|w| w[i]));
+            let hlines = max_wheel_speed
+                .map(|m| {
+                    [m, -m]
+                        .into_iter()
+                        .map(|y| HLine {
+                            label: format!("limit {y} cm/s"),
+                            colour: FORBIDDEN,
+                            y,
+                        })
+                        .collect()
+                })
+                .unwrap_or_default();
+            Panel {
+                caption: format!("{}: wheel ground speeds", t.summary.scheme),
+                y_label: "speed [cm/s]".into(),
+                series: vec![
+                    Series::new("left wheel", task_colour(1), wheel(0)),
+                    Series::new("right wheel", task_colour(2), wheel(1)).dashed(),
+                ],
+                hlines,
+                y_range: None,
+            }
+        })
+        .collect();
+    render(
+        "Wheel speeds of the differential-drive robot",
+        TIME,
+        t_end(traces),
+        &panels,
+    )
+}

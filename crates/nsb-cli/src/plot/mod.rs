@@ -8,17 +8,19 @@
 
 mod error;
 mod figures;
+mod outline;
 mod panels;
 mod style;
 mod trajectory;
 
 pub use error::PlotError;
 
-use crate::scenario::Scenario;
+use crate::scenario::{Model, Scenario};
 use crate::trace::Trace;
 
 /// One rendered figure: `kind` names it (`trajectory`, `zoom`, `velocity`,
-/// `distance`, `angles`, `activation`); files are `<scenario>-<kind>.svg`.
+/// `distance`, `angles`, `activation`, and `wheels` for a unicycle); files
+/// are `<scenario>-<kind>.svg`.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Figure {
     /// What the figure shows, used in its file name.
@@ -78,6 +80,12 @@ pub fn render_all(scenario: &Scenario, traces: &[Trace]) -> Result<Vec<Figure>, 
         out.push(Figure {
             kind: "activation",
             svg: figures::activation(scenario, traces)?,
+        });
+    }
+    if let Model::Unicycle(u) = scenario.model() {
+        out.push(Figure {
+            kind: "wheels",
+            svg: figures::wheels(traces, u.max_wheel_speed)?,
         });
     }
     Ok(out)

@@ -1,11 +1,16 @@
 //! Trajectories of every scheme over the obstacles, with their forbidden
-//! (σ < d) and detection (σ < thr) circles: the paper's figures 5a–7a,
+//! (σ < d) and detection (σ < thr) zones: the paper's figures 5a–7a,
 //! overlaid, and a zoom on one obstacle. Both axes use the same scale, so
-//! circles look like circles.
+//! circles look like circles. Walls and boxes are drawn with their zones'
+//! outlines offset by d and thr; a moving obstacle also with the path of its
+//! centre and its forbidden zone where the first run ended.
 
 use plotters::prelude::*;
 
+use nsb_core::task::Shape;
+
 use super::error::PlotError;
+use super::outline::{outline, shifted};
 use super::style::{CAPTION, DETECTION, FONT, FORBIDDEN, LABEL, TITLE, WIDTH, scheme_colour};
 use crate::scenario::Scenario;
 use crate::trace::Trace;
@@ -152,16 +157,35 @@ fn circle(c: [f64; 2], r: f64) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// The window showing the start, the goal, every trajectory and every detection circle.
+/// The path of obstacle `j`'s centre over the longest run, if it moves.
+fn obstacle_path(traces: &[Trace], j: usize, velocity: [f64; 2]) -> Option<Vec<(f64, f64)>> {
+    if velocity == [0.0, 0.0] {
+        return None;
+    }
+    let longest = traces.iter().max_by_key(|t| t.samples.len())?;
+    let path: Vec<(f64, f64)> = longest
+        .samples
+        .iter()
+        .filter_map(|r| r.obstacles.get(j).map(|c| (c[0], c[1])))
+        .collect();
+    (path.len() > 1).then_some(path)
+}
+
+/// The window showing the start, the goal, every trajectory and every detection zone.
 pub(crate) fn overall_window(scenario: &Scenario, traces: &[Trace]) -> Window {
     let mut pts: Vec<(f64, f64)> = vec![
         (scenario.start()[0], scenario.start()[1]),
         (scenario.goal()[0], scenario.goal()[1]),
     ];
-    for o in scenario.obstacles() {
-        let r = o.radius + o.thr;
-        pts.push((o.centre[0] - r, o.centre[1] - r));
-        pts.push((o.centre[0] + r, o.centre[1] + r));
+    for (j, o) in scenario.obstacles().iter().enumerate() {
+        let zone = outline(&o.shape, o.thr);
+        pts.extend(&zone);
+        if let Some(path) = obstacle_path(traces, j, o.velocity) {
+            let start = path[0];
+            for c in &path {
+                pts.extend(shifted(&zone, (c.0 - start.0, c.1 - start.1)));
+            }
+        }
     }
     for t in traces {
         pts.extend(t.samples.iter().map(|r| (r.position[0], r.position[1])));
@@ -181,11 +205,7 @@ pub(crate) fn zoom_window(scenario: &Scenario, traces: &[Trace], index: usize) -
         .map(|r| (r.position[0], r.position[1]))
         .collect();
     if inside.len() < 2 {
-        let r = (o.radius + o.thr) * 1.25;
-        return Some(Window {
-            x: (o.centre[0] - r, o.centre[0] + r),
-            y: (o.centre[1] - r, o.centre[1] + r),
-        });
+        return Some(Window::around(outline(&o.shape, o.thr)).padded(0.12));
     }
     // At least the forbidden zone's radius across, so a run along a line
     // (collinear.toml) still shows the obstacle it stopped at.
@@ -255,9 +275,10 @@ pub(crate) fn render(
             .draw()?;
 
         for (i, o) in scenario.obstacles().iter().enumerate() {
-            let forbidden = circle(o.centre, o.radius + o.d);
+            let circle_shape = matches!(o.shape, Shape::Circle { .. });
+            let forbidden = outline(&o.shape, o.d);
             let mut anno = None;
-            if forbidden.iter().all(|&p| window.contains(p)) {
+            if circle_shape && forbidden.iter().all(|&p| window.contains(p)) {
                 // Whole: an SVG <circle> (the axes share one scale), smoother
                 // than a polyline on plotters' integer pixel grid.
                 let c = (o.centre[0], o.centre[1]);
@@ -277,7 +298,7 @@ pub(crate) fn render(
                     Rectangle::new([(x, y - 5), (x + 20, y + 5)], FORBIDDEN.mix(0.3).filled())
                 });
             }
-            let detection = circle(o.centre, o.radius + o.thr);
+            let detection = outline(&o.shape, o.thr);
             let mut anno = None;
             for run in window.clip(&detection) {
                 anno = Some(chart.draw_series(DashedLineSeries::new(
@@ -292,18 +313,62 @@ pub(crate) fn render(
                     PathElement::new([(x, y), (x + 8, y)], DETECTION.stroke_width(1))
                 });
             }
-            let body = circle(o.centre, o.radius);
-            let grey = RGBColor(90, 90, 90).filled();
-            if o.radius > 0.0 && body.iter().all(|&p| window.contains(p)) {
-                let r = (o.radius * px_per_unit).round() as i32;
-                chart.draw_series([Circle::new((o.centre[0], o.centre[1]), r, grey)])?;
-            } else if o.radius > 0.0 && body.iter().any(|&p| window.contains(p)) {
-                chart.draw_series([Polygon::new(window.clamp(&body), grey)])?;
+            let grey = RGBColor(90, 90, 90);
+            match o.shape {
+                Shape::Circle { .. } => {
+                    let body = outline(&o.shape, 0.0);
+                    if o.radius > 0.0 && body.iter().all(|&p| window.contains(p)) {
+                        let r = (o.radius * px_per_unit).round() as i32;
+                        chart.draw_series([Circle::new(
+                            (o.centre[0], o.centre[1]),
+                            r,
+                            grey.filled(),
+                        )])?;
+                    } else if o.radius > 0.0 && body.iter().any(|&p| window.contains(p)) {
+                        chart.draw_series([Polygon::new(window.clamp(&body), grey.filled())])?;
+                    }
+                }
+                Shape::Segment { .. } => {
+                    for run in window.clip(&outline(&o.shape, 0.0)) {
+                        chart.draw_series(LineSeries::new(run, grey.stroke_width(4)))?;
+                    }
+                }
+                Shape::Polygon(_) => {
+                    let body = outline(&o.shape, 0.0);
+                    if body.iter().any(|&p| window.contains(p)) {
+                        chart.draw_series([Polygon::new(window.clamp(&body), grey.filled())])?;
+                    }
+                }
+            }
+            // A moving obstacle: its centre's path, and its forbidden zone
+            // where the longest run ended (dotted).
+            if let Some(path) = obstacle_path(traces, i, o.velocity) {
+                for run in window.clip(&path) {
+                    chart.draw_series(DashedLineSeries::new(run, 2, 3, grey.stroke_width(2)))?;
+                }
+                let (first, last) = (path[0], path[path.len() - 1]);
+                let end = shifted(&forbidden, (last.0 - first.0, last.1 - first.1));
+                for run in window.clip(&end) {
+                    chart.draw_series(DashedLineSeries::new(
+                        run,
+                        2,
+                        3,
+                        FORBIDDEN.stroke_width(1),
+                    ))?;
+                }
+                if window.contains(last) {
+                    chart.draw_series([EmptyElement::at(last)
+                        + Text::new(
+                            format!("{} at the end", o.name),
+                            (6, 4),
+                            (FONT, 12).into_font(),
+                        )])?;
+                }
             }
             if !window.contains((o.centre[0], o.centre[1])) {
                 continue;
             }
-            if o.radius == 0.0 {
+            if circle_shape && o.radius == 0.0 {
                 chart.draw_series([Cross::new(
                     (o.centre[0], o.centre[1]),
                     5,
@@ -379,8 +444,7 @@ pub(crate) fn render(
             .flat_map(|t| t.samples.iter().map(|r| (r.position[0], r.position[1])))
             .collect();
         for o in scenario.obstacles() {
-            drawn.extend(circle(o.centre, o.radius + o.thr));
-            drawn.extend(circle(o.centre, o.radius + o.d));
+            drawn.extend(outline(&o.shape, o.thr));
         }
         drawn.push((scenario.goal()[0], scenario.goal()[1]));
         drawn.push((scenario.start()[0], scenario.start()[1]));

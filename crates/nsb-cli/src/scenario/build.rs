@@ -8,13 +8,13 @@ use std::path::Path;
 
 use nsb_core::activation::{ReferenceVelocity, Rule};
 use nsb_core::nalgebra::Vector2;
-use nsb_core::task::{Goal, Obstacle};
+use nsb_core::task::{Builtin, Escape, Goal, Obstacle, Polygon, Shape, WallFollow};
 use nsb_core::{Scheme, Tuning};
 use toml::Spanned;
 
 use super::error::{ErrorKind, ScenarioError};
-use super::raw::{RawFile, RawTask};
-use super::{MAX_TASKS, Model, Scenario, TaskSpec};
+use super::raw::{RawEscape, RawFile, RawRobot, RawSimulation, RawTask};
+use super::{MAX_TASKS, Model, Scenario, StallSpec, TaskSpec, UnicycleSpec};
 
 /// Default time step Δt, s (the paper's 50 ms).
 const DEFAULT_DT: f64 = 0.05;
@@ -22,6 +22,15 @@ const DEFAULT_DT: f64 = 0.05;
 const DEFAULT_DURATION: f64 = 60.0;
 /// Default goal tolerance, cm (our choice for the paper, see `nsb_core::paper`).
 const DEFAULT_GOAL_TOLERANCE: f64 = 0.8;
+/// Default stall window, s: twenty 50 ms steps.
+const DEFAULT_STALL_WINDOW: f64 = 1.0;
+/// Default least progress over a stall window, cm: a robot at the paper's
+/// 5 cm/s covers 5 cm a second, one held in a local minimum ~0.
+const DEFAULT_STALL_MIN_DISPLACEMENT: f64 = 0.05;
+/// Default unicycle wheel base, cm.
+const DEFAULT_WHEEL_BASE: f64 = 10.0;
+/// Default half-angle of the wall-following cone, rad.
+const DEFAULT_CONE: f64 = 0.5;
 /// Most task values a run may record, steps × (tasks + 1): every step of a
 /// [`crate::trace::Trace`] is kept in memory (about 60 bytes each), so a typo
 /// in `duration` or `dt` must not exhaust it.
@@ -170,21 +179,7 @@ pub(super) fn build(text: &str, origin: &str) -> Result<Scenario, ScenarioError>
     let robot = src.required("robot", &raw.robot, None, "the [robot] table with `start`")?;
     let robot_span = Some(robot.span());
     let robot = robot.get_ref();
-    let model = match &robot.model {
-        None => Model::Holonomic,
-        Some(m) => match m.get_ref().as_str() {
-            "holonomic" => Model::Holonomic,
-            other => {
-                return Err(src.invalid(
-                    Some(m.span()),
-                    "robot.model",
-                    format!(
-                        "unknown robot model `{other}`; expected `holonomic` (the only model so far)"
-                    ),
-                ));
-            }
-        },
-    };
+    let model = robot_model(&src, robot)?;
     let start_raw = src.required(
         "robot.start",
         &robot.start,
@@ -215,6 +210,7 @@ pub(super) fn build(text: &str, origin: &str) -> Result<Scenario, ScenarioError>
         }
         None => (DEFAULT_DT, DEFAULT_DURATION, DEFAULT_GOAL_TOLERANCE),
     };
+    let stall = stall(&src, raw.simulation.as_ref().map(|s| s.get_ref()))?;
 
     // [[tasks]]
     let tasks_raw = match &raw.tasks {
@@ -306,7 +302,7 @@ pub(super) fn build(text: &str, origin: &str) -> Result<Scenario, ScenarioError>
     // Geometry that no scheme could cope with.
     for (i, t) in tasks.iter().enumerate() {
         let Some(o) = t.obstacle() else { continue };
-        let clearance = |p: [f64; 2]| (Vector2::from(p) - o.centre()).norm() - o.radius();
+        let clearance = |p: [f64; 2]| o.shape().nearest(&Vector2::from(p)).clearance;
         let g = clearance(goal);
         if g < o.desired() {
             return Err(src.invalid(
@@ -355,6 +351,7 @@ pub(super) fn build(text: &str, origin: &str) -> Result<Scenario, ScenarioError>
         dt,
         duration,
         goal_tolerance,
+        stall,
         tasks,
         goal,
     })
@@ -433,19 +430,160 @@ fn parse_schemes(
     Ok(out)
 }
 
-/// Refuses a key that does not belong to the task's kind.
-fn refuse<T>(
+/// `[robot]`: the model and its own keys.
+fn robot_model(src: &Source<'_>, robot: &RawRobot) -> Result<Model, ScenarioError> {
+    let name = robot.model.as_ref().map(|m| m.get_ref().as_str());
+    let unicycle_keys = [
+        ("heading", robot.heading.as_ref().map(|v| v.span())),
+        ("look_ahead", robot.look_ahead.as_ref().map(|v| v.span())),
+        ("wheel_base", robot.wheel_base.as_ref().map(|v| v.span())),
+        (
+            "max_wheel_speed",
+            robot.max_wheel_speed.as_ref().map(|v| v.span()),
+        ),
+    ];
+    match name {
+        None | Some("holonomic") => {
+            if let Some((key, span)) = unicycle_keys.into_iter().find(|(_, s)| s.is_some()) {
+                return Err(src.invalid(
+                    span,
+                    &format!("robot.{key}"),
+                    format!("`{key}` applies only to model = \"unicycle\""),
+                ));
+            }
+            Ok(Model::Holonomic)
+        }
+        Some("unicycle") => {
+            let heading = src.or("robot.heading", &robot.heading, Bound::Finite, 0.0)?;
+            let b = src.required(
+                "robot.look_ahead",
+                &robot.look_ahead,
+                robot.model.as_ref().map(|m| m.span()),
+                "the look-ahead distance b of the controlled point (cm, > 0)",
+            )?;
+            let look_ahead = src.number("robot.look_ahead", b, Bound::Positive)?;
+            let wheel_base = src.or(
+                "robot.wheel_base",
+                &robot.wheel_base,
+                Bound::Positive,
+                DEFAULT_WHEEL_BASE,
+            )?;
+            let max_wheel_speed = src.optional(
+                "robot.max_wheel_speed",
+                &robot.max_wheel_speed,
+                Bound::Positive,
+            )?;
+            Ok(Model::Unicycle(UnicycleSpec {
+                heading,
+                look_ahead,
+                wheel_base,
+                max_wheel_speed,
+            }))
+        }
+        Some(other) => Err(src.invalid(
+            robot.model.as_ref().map(|m| m.span()),
+            "robot.model",
+            format!("unknown robot model `{other}`; expected `holonomic` or `unicycle`"),
+        )),
+    }
+}
+
+/// The stall detector of `[simulation]`: on unless `stall_detection = false`.
+fn stall(
+    src: &Source<'_>,
+    sim: Option<&RawSimulation>,
+) -> Result<Option<StallSpec>, ScenarioError> {
+    let Some(s) = sim else {
+        return Ok(Some(StallSpec {
+            window: DEFAULT_STALL_WINDOW,
+            min_displacement: DEFAULT_STALL_MIN_DISPLACEMENT,
+        }));
+    };
+    let window = src.or(
+        "simulation.stall_window",
+        &s.stall_window,
+        Bound::Positive,
+        DEFAULT_STALL_WINDOW,
+    )?;
+    let min_displacement = src.or(
+        "simulation.stall_min_displacement",
+        &s.stall_min_displacement,
+        Bound::Positive,
+        DEFAULT_STALL_MIN_DISPLACEMENT,
+    )?;
+    let on = s.stall_detection.as_ref().is_none_or(|b| *b.get_ref());
+    if !on {
+        let given = s
+            .stall_window
+            .as_ref()
+            .map(|v| ("stall_window", v.span()))
+            .or(s
+                .stall_min_displacement
+                .as_ref()
+                .map(|v| ("stall_min_displacement", v.span())));
+        if let Some((key, span)) = given {
+            return Err(src.invalid(
+                Some(span),
+                &format!("simulation.{key}"),
+                "has no effect with stall_detection = false; remove one of them".into(),
+            ));
+        }
+    }
+    Ok(on.then_some(StallSpec {
+        window,
+        min_displacement,
+    }))
+}
+
+/// Every optional key of a task entry with its span, to refuse those that do
+/// not belong to the task's kind (or shape).
+fn given_keys(t: &RawTask) -> Vec<(&'static str, Range<usize>)> {
+    fn sp<T>(v: &Option<Spanned<T>>) -> Option<Range<usize>> {
+        v.as_ref().map(|v| v.span())
+    }
+    [
+        ("position", sp(&t.position)),
+        ("max_speed", sp(&t.max_speed)),
+        ("centre", sp(&t.centre)),
+        ("radius", sp(&t.radius)),
+        ("d", sp(&t.d)),
+        ("thr", sp(&t.thr)),
+        ("activation", sp(&t.activation)),
+        ("band", sp(&t.band)),
+        ("reference", sp(&t.reference)),
+        ("shape", sp(&t.shape)),
+        ("a", sp(&t.a)),
+        ("b", sp(&t.b)),
+        ("vertices", sp(&t.vertices)),
+        ("velocity", sp(&t.velocity)),
+        ("escape", sp(&t.escape)),
+        ("obstacle", sp(&t.obstacle)),
+        ("engage", sp(&t.engage)),
+        ("speed", sp(&t.speed)),
+        ("cone", sp(&t.cone)),
+        ("gain", sp(&t.gain)),
+    ]
+    .into_iter()
+    .filter_map(|(k, s)| s.map(|s| (k, s)))
+    .collect()
+}
+
+/// Refuses the first key of `t` not in `allowed`.
+fn only(
     src: &Source<'_>,
     base: &str,
-    kind: &str,
-    key: &str,
-    v: &Option<Spanned<T>>,
+    t: &RawTask,
+    what: &str,
+    allowed: &[&str],
 ) -> Result<(), ScenarioError> {
-    match v {
-        Some(v) => Err(src.invalid(
-            Some(v.span()),
+    match given_keys(t)
+        .into_iter()
+        .find(|(k, _)| !allowed.contains(k))
+    {
+        Some((key, span)) => Err(src.invalid(
+            Some(span),
             &format!("{base}.{key}"),
-            format!("`{key}` does not apply to a task of kind \"{kind}\""),
+            format!("`{key}` does not apply to {what}"),
         )),
         None => Ok(()),
     }
@@ -469,19 +607,17 @@ fn task(
     let core_err =
         |key: &str, e: nsb_core::Error| src.invalid(span.clone(), &f(key), e.to_string());
     let tuning = tuning.map_err(|e| core_err("weight", e))?;
-    let count = earlier
-        .iter()
-        .filter(|e| e.goal().is_some() == (kind == "goal"))
-        .count();
+    let count = earlier.iter().filter(|e| e.kind() == kind).count();
+    let kind_text = format!("a task of kind \"{kind}\"");
     let (default_name, task) = match kind {
         "goal" => {
-            refuse(src, &base, kind, "centre", &t.centre)?;
-            refuse(src, &base, kind, "radius", &t.radius)?;
-            refuse(src, &base, kind, "d", &t.d)?;
-            refuse(src, &base, kind, "thr", &t.thr)?;
-            refuse(src, &base, kind, "activation", &t.activation)?;
-            refuse(src, &base, kind, "band", &t.band)?;
-            refuse(src, &base, kind, "reference", &t.reference)?;
+            only(
+                src,
+                &base,
+                t,
+                &kind_text,
+                &["position", "max_speed", "gain"],
+            )?;
             let position = src.required(
                 &f("position"),
                 &t.position,
@@ -500,66 +636,30 @@ fn task(
             }
             ("goal".to_owned(), goal.into())
         }
-        "obstacle" => {
-            refuse(src, &base, kind, "position", &t.position)?;
-            refuse(src, &base, kind, "max_speed", &t.max_speed)?;
-            let centre = src.required(
-                &f("centre"),
-                &t.centre,
-                span.clone(),
-                "the obstacle centre [x, y]",
+        "obstacle" => (
+            format!("obstacle{}", count + 1),
+            obstacle(src, &base, span.clone(), t)?,
+        ),
+        "wall_follow" => {
+            only(
+                src,
+                &base,
+                t,
+                &kind_text,
+                &["obstacle", "engage", "speed", "cone"],
             )?;
-            let centre = src.point(&f("centre"), centre)?;
-            let radius = src.or(&f("radius"), &t.radius, Bound::NonNegative, 0.0)?;
-            let d_raw = src.required(&f("d"), &t.d, span.clone(), "the desired clearance `d`")?;
-            let d = src.number(&f("d"), d_raw, Bound::Positive)?;
-            let thr_raw = src.required(
-                &f("thr"),
-                &t.thr,
-                span.clone(),
-                "the detection distance `thr`",
-            )?;
-            let thr = src.number(&f("thr"), thr_raw, Bound::Positive)?;
-            if thr <= d {
-                return Err(src.invalid(
-                    Some(thr_raw.span()),
-                    &f("thr"),
-                    format!(
-                        "thr = {thr} must be greater than d = {d} (the detection zone must contain \
-                         the forbidden zone); allowed range: ({d}, ∞)"
-                    ),
-                ));
-            }
-            let gain = src.or(&f("gain"), &t.gain, Bound::Positive, 1.0)?;
-            let band = src.optional(&f("band"), &t.band, Bound::Positive)?;
-            let rule = rule(src, &base, t, band)?;
-            let reference = match &t.reference {
-                None => ReferenceVelocity::LowerPriority,
-                Some(r) => match r.get_ref().as_str() {
-                    "lower_priority" => ReferenceVelocity::LowerPriority,
-                    "previous" => ReferenceVelocity::Previous,
-                    other => {
-                        return Err(src.invalid(
-                            Some(r.span()),
-                            &f("reference"),
-                            format!("unknown reference velocity `{other}`; expected `lower_priority` or `previous`"),
-                        ));
-                    }
-                },
-            };
-            let o = Obstacle::circle(Vector2::from(centre), radius, d, thr)
-                .map_err(|e| core_err("d", e))?
-                .with_gain(gain)
-                .map_err(|e| core_err("gain", e))?
-                .with_rule(rule)
-                .with_reference(reference);
-            (format!("obstacle{}", count + 1), o.into())
+            (
+                format!("wall_follow{}", count + 1),
+                wall_follow(src, &base, span.clone(), t, earlier)?,
+            )
         }
         other => {
             return Err(src.invalid(
                 Some(t.kind.span()),
                 &f("kind"),
-                format!("unknown task kind `{other}`; expected \"goal\" or \"obstacle\""),
+                format!(
+                    "unknown task kind `{other}`; expected \"goal\", \"obstacle\" or \"wall_follow\""
+                ),
             ));
         }
     };
@@ -581,6 +681,260 @@ fn task(
         ));
     }
     Ok(TaskSpec { name, task, tuning })
+}
+
+/// An obstacle task: its shape, clearances, activation, motion and remedy.
+fn obstacle(
+    src: &Source<'_>,
+    base: &str,
+    span: Option<Range<usize>>,
+    t: &RawTask,
+) -> Result<Builtin<f64, 2>, ScenarioError> {
+    let f = |key: &str| format!("{base}.{key}");
+    let common = [
+        "shape",
+        "d",
+        "thr",
+        "activation",
+        "band",
+        "reference",
+        "velocity",
+        "escape",
+        "gain",
+    ];
+    let shape_name = t.shape.as_ref().map_or("circle", |s| s.get_ref().as_str());
+    let (own, what): (&[&str], _) = match shape_name {
+        "circle" => (&["centre", "radius"], "an obstacle of shape \"circle\""),
+        "segment" => (&["a", "b"], "an obstacle of shape \"segment\""),
+        "polygon" => (&["vertices"], "an obstacle of shape \"polygon\""),
+        other => {
+            return Err(src.invalid(
+                t.shape.as_ref().map(|s| s.span()),
+                &f("shape"),
+                format!(
+                    "unknown obstacle shape `{other}`; expected \"circle\", \"segment\" or \"polygon\""
+                ),
+            ));
+        }
+    };
+    let allowed: Vec<&str> = common.iter().chain(own).copied().collect();
+    only(src, base, t, what, &allowed)?;
+    let shape = match shape_name {
+        "circle" => {
+            let centre = src.required(
+                &f("centre"),
+                &t.centre,
+                span.clone(),
+                "the obstacle centre [x, y]",
+            )?;
+            let centre = src.point(&f("centre"), centre)?;
+            let radius = src.or(&f("radius"), &t.radius, Bound::NonNegative, 0.0)?;
+            Shape::circle(Vector2::from(centre), radius)
+                .map_err(|e| src.invalid(span.clone(), &f("radius"), e.to_string()))?
+        }
+        "segment" => {
+            let a_raw =
+                src.required(&f("a"), &t.a, span.clone(), "the segment's end `a` [x, y]")?;
+            let b_raw =
+                src.required(&f("b"), &t.b, span.clone(), "the segment's end `b` [x, y]")?;
+            let a = src.point(&f("a"), a_raw)?;
+            let b = src.point(&f("b"), b_raw)?;
+            if a == b {
+                return Err(src.invalid(
+                    Some(b_raw.span()),
+                    &f("b"),
+                    format!(
+                        "the segment's ends coincide at {a:?}; give two distinct points \
+                         (or a circle of radius 0)"
+                    ),
+                ));
+            }
+            Shape::segment(Vector2::from(a), Vector2::from(b))
+                .map_err(|e| src.invalid(span.clone(), &f("a"), e.to_string()))?
+        }
+        _ => {
+            let v_raw = src.required(
+                &f("vertices"),
+                &t.vertices,
+                span.clone(),
+                "the polygon's vertices [[x, y], ...] in order",
+            )?;
+            let mut vertices = Vec::with_capacity(v_raw.get_ref().len());
+            for (j, v) in v_raw.get_ref().iter().enumerate() {
+                vertices.push(Vector2::from(
+                    src.point(&format!("{base}.vertices[{j}]"), v)?,
+                ));
+            }
+            let polygon = Polygon::new(&vertices).map_err(|e| {
+                src.invalid(
+                    Some(v_raw.span()),
+                    &f("vertices"),
+                    format!("{e} (got {} vertices)", vertices.len()),
+                )
+            })?;
+            Shape::Polygon(polygon)
+        }
+    };
+    let d_raw = src.required(&f("d"), &t.d, span.clone(), "the desired clearance `d`")?;
+    let d = src.number(&f("d"), d_raw, Bound::Positive)?;
+    let thr_raw = src.required(
+        &f("thr"),
+        &t.thr,
+        span.clone(),
+        "the detection distance `thr`",
+    )?;
+    let thr = src.number(&f("thr"), thr_raw, Bound::Positive)?;
+    if thr <= d {
+        return Err(src.invalid(
+            Some(thr_raw.span()),
+            &f("thr"),
+            format!(
+                "thr = {thr} must be greater than d = {d} (the detection zone must contain \
+                 the forbidden zone); allowed range: ({d}, ∞)"
+            ),
+        ));
+    }
+    let gain = src.or(&f("gain"), &t.gain, Bound::Positive, 1.0)?;
+    let band = src.optional(&f("band"), &t.band, Bound::Positive)?;
+    let rule = rule(src, base, t, band)?;
+    let reference = match &t.reference {
+        None => ReferenceVelocity::LowerPriority,
+        Some(r) => match r.get_ref().as_str() {
+            "lower_priority" => ReferenceVelocity::LowerPriority,
+            "previous" => ReferenceVelocity::Previous,
+            other => {
+                return Err(src.invalid(
+                    Some(r.span()),
+                    &f("reference"),
+                    format!(
+                        "unknown reference velocity `{other}`; expected `lower_priority` or `previous`"
+                    ),
+                ));
+            }
+        },
+    };
+    let velocity = match &t.velocity {
+        Some(v) => src.point(&f("velocity"), v)?,
+        None => [0.0, 0.0],
+    };
+    let escape = match &t.escape {
+        None => Escape::None,
+        Some(e) => escape(src, base, e)?,
+    };
+    let core_err =
+        |key: &str, e: nsb_core::Error| src.invalid(span.clone(), &f(key), e.to_string());
+    let o = Obstacle::new(shape, d, thr)
+        .map_err(|e| core_err("d", e))?
+        .with_gain(gain)
+        .map_err(|e| core_err("gain", e))?
+        .with_velocity(Vector2::from(velocity))
+        .map_err(|e| core_err("velocity", e))?
+        .with_rule(rule)
+        .with_reference(reference)
+        .with_escape(escape);
+    Ok(o.into())
+}
+
+/// `escape = { tangential = speed }`.
+fn escape(
+    src: &Source<'_>,
+    base: &str,
+    e: &Spanned<RawEscape>,
+) -> Result<Escape<f64>, ScenarioError> {
+    match &e.get_ref().tangential {
+        Some(speed) => {
+            let field = format!("{base}.escape.tangential");
+            let speed = src.number(&field, speed, Bound::Positive)?;
+            Escape::tangential(speed)
+                .map_err(|err| src.invalid(Some(e.span()), &field, err.to_string()))
+        }
+        None => Err(src.invalid(
+            Some(e.span()),
+            &format!("{base}.escape"),
+            "give the remedy, e.g. escape = { tangential = 2.0 } (bias speed, cm/s, > 0)".into(),
+        )),
+    }
+}
+
+/// A wall-following task around an obstacle listed above it.
+fn wall_follow(
+    src: &Source<'_>,
+    base: &str,
+    span: Option<Range<usize>>,
+    t: &RawTask,
+    earlier: &[TaskSpec],
+) -> Result<Builtin<f64, 2>, ScenarioError> {
+    let f = |key: &str| format!("{base}.{key}");
+    let r = src.required(
+        &f("obstacle"),
+        &t.obstacle,
+        span.clone(),
+        "the obstacle to follow, by task name (\"box\") or task index (0)",
+    )?;
+    let rule = "wall_follow must be listed below (after) the obstacle task it follows";
+    let found = match r.get_ref() {
+        toml::Value::String(name) => earlier
+            .iter()
+            .position(|e| &e.name == name)
+            .ok_or_else(|| {
+                src.invalid(
+                    Some(r.span()),
+                    &f("obstacle"),
+                    format!("no obstacle task named `{name}` above this task; {rule}"),
+                )
+            })?,
+        toml::Value::Integer(k) => usize::try_from(*k)
+            .ok()
+            .filter(|&k| k < earlier.len())
+            .ok_or_else(|| {
+                src.invalid(
+                    Some(r.span()),
+                    &f("obstacle"),
+                    format!(
+                        "no task with index {k} above this task (indices 0 to {} are above it); {rule}",
+                        earlier.len() as i64 - 1
+                    ),
+                )
+            })?,
+        _ => {
+            return Err(src.invalid(
+                Some(r.span()),
+                &f("obstacle"),
+                "expected a task name (string) or a task index (integer)".into(),
+            ));
+        }
+    };
+    let Some(o) = earlier[found].obstacle() else {
+        return Err(src.invalid(
+            Some(r.span()),
+            &f("obstacle"),
+            format!(
+                "tasks[{found}] (`{}`) is a task of kind \"{}\", not an obstacle",
+                earlier[found].name,
+                earlier[found].kind()
+            ),
+        ));
+    };
+    let engage = src.or(&f("engage"), &t.engage, Bound::Positive, o.detection())?;
+    let speed_raw = src.required(
+        &f("speed"),
+        &t.speed,
+        span.clone(),
+        "the wall-following speed (cm/s, > 0)",
+    )?;
+    let speed = src.number(&f("speed"), speed_raw, Bound::Positive)?;
+    let cone = src.or(&f("cone"), &t.cone, Bound::Positive, DEFAULT_CONE)?;
+    if cone > std::f64::consts::FRAC_PI_2 {
+        return Err(src.invalid(
+            t.cone.as_ref().map(|c| c.span()),
+            &f("cone"),
+            format!("{cone} is out of range; allowed range: (0, π/2] rad"),
+        ));
+    }
+    let w = WallFollow::new(*o.shape(), engage, speed, cone)
+        .and_then(|w| w.with_velocity(o.velocity()))
+        .map_err(|e| src.invalid(span, &f("engage"), e.to_string()))?;
+    Ok(w.into())
 }
 
 /// The activation rule of an obstacle; `band` is required by exactly the

@@ -30,8 +30,8 @@ mod raw;
 use std::path::Path;
 
 use nsb_core::nalgebra::Vector2;
-use nsb_core::sim::Settings;
-use nsb_core::task::{Builtin, Goal, Obstacle};
+use nsb_core::sim::{Settings, Stall};
+use nsb_core::task::{Builtin, Goal, Obstacle, Shape, WallFollow};
 use nsb_core::{Controller, Scheme, Tuning};
 
 pub use error::{ErrorKind, ScenarioError};
@@ -43,12 +43,28 @@ pub const MAX_TASKS: usize = 64;
 pub type PlanarController = Controller<f64, Builtin<f64, 2>, 2, MAX_TASKS>;
 
 /// The robot model of a scenario.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[non_exhaustive]
 pub enum Model {
     /// The paper's holonomic point robot, `ṗ = v` (section III).
     #[default]
     Holonomic,
+    /// A differential-drive robot steered through a look-ahead point
+    /// ([`nsb_core::robot::Unicycle`]); `start` is that point.
+    Unicycle(UnicycleSpec),
+}
+
+/// The parameters of a [`Model::Unicycle`] robot.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UnicycleSpec {
+    /// Initial heading φ, rad (0: facing +x).
+    pub heading: f64,
+    /// Look-ahead distance `b > 0` of the controlled point ahead of the axle, cm.
+    pub look_ahead: f64,
+    /// Wheel base (track width) `L > 0`, cm.
+    pub wheel_base: f64,
+    /// Each wheel's ground-speed limit, cm/s, if any.
+    pub max_wheel_speed: Option<f64>,
 }
 
 impl Model {
@@ -56,6 +72,7 @@ impl Model {
     pub fn name(self) -> &'static str {
         match self {
             Model::Holonomic => "holonomic",
+            Model::Unicycle(_) => "unicycle",
         }
     }
 }
@@ -87,6 +104,24 @@ impl TaskSpec {
             _ => None,
         }
     }
+
+    /// The wall-following task, for a `wall_follow` task.
+    pub fn wall_follow(&self) -> Option<&WallFollow<f64, 2>> {
+        match &self.task {
+            Builtin::WallFollow(w) => Some(w),
+            _ => None,
+        }
+    }
+
+    /// The kind's name in scenario files: `goal`, `obstacle` or `wall_follow`.
+    pub fn kind(&self) -> &'static str {
+        match &self.task {
+            Builtin::Goal(_) => "goal",
+            Builtin::Obstacle(_) => "obstacle",
+            Builtin::WallFollow(_) => "wall_follow",
+            _ => "other",
+        }
+    }
 }
 
 /// An obstacle's geometry, for plots and reports.
@@ -96,14 +131,28 @@ pub struct ObstacleInfo {
     pub name: String,
     /// The task's index in the priority list.
     pub task: usize,
-    /// Centre `p_o`.
+    /// Centre `p_o` of a circle; the representative point of other shapes
+    /// (a segment's midpoint, a polygon's vertex mean), at the start.
     pub centre: [f64; 2],
-    /// Radius `R` (0 for a point obstacle).
+    /// Radius `R` (0 for a point obstacle and for segments and polygons).
     pub radius: f64,
+    /// The shape at the start of a run.
+    pub shape: Shape<f64, 2>,
+    /// The obstacle's own velocity (zero for a fixed obstacle), cm/s.
+    pub velocity: [f64; 2],
     /// Desired clearance `d` from the surface (eq. 11): the forbidden zone is `σ < d`.
     pub d: f64,
     /// Detection distance `thr` from the surface (eq. 16).
     pub thr: f64,
+}
+
+/// The stall detector of `[simulation]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StallSpec {
+    /// The window, s.
+    pub window: f64,
+    /// The least displacement over a window that counts as progress, cm.
+    pub min_displacement: f64,
 }
 
 /// A parsed and validated scenario file.
@@ -122,6 +171,7 @@ pub struct Scenario {
     dt: f64,
     duration: f64,
     goal_tolerance: f64,
+    stall: Option<StallSpec>,
     tasks: Vec<TaskSpec>,
     goal: [f64; 2],
 }
@@ -201,6 +251,8 @@ impl Scenario {
                     task: i,
                     centre: [o.centre().x, o.centre().y],
                     radius: o.radius(),
+                    shape: *o.shape(),
+                    velocity: [o.velocity().x, o.velocity().y],
                     d: o.desired(),
                     thr: o.detection(),
                 })
@@ -225,14 +277,33 @@ impl Scenario {
         c
     }
 
-    /// The simulation settings: Δt, goal, goal tolerance, duration limit.
+    /// The stall detector, if on.
+    pub fn stall(&self) -> Option<StallSpec> {
+        self.stall
+    }
+
+    /// The stall window in steps, `max(1, round(window / Δt))`, if on.
+    pub fn stall_steps(&self) -> Option<usize> {
+        self.stall
+            .map(|s| ((s.window / self.dt).round() as usize).max(1))
+    }
+
+    /// The simulation settings: Δt, goal, goal tolerance, duration limit and
+    /// the stall detector.
     pub fn settings(&self) -> Settings<f64, 2> {
-        Settings::new(
+        let settings = Settings::new(
             self.dt,
             Vector2::from(self.goal),
             self.goal_tolerance,
             self.duration,
         )
-        .unwrap_or_else(|_| unreachable!("the settings were validated"))
+        .unwrap_or_else(|_| unreachable!("the settings were validated"));
+        match (self.stall, self.stall_steps()) {
+            (Some(s), Some(steps)) => settings.with_stall(
+                Stall::new(steps, s.min_displacement)
+                    .unwrap_or_else(|_| unreachable!("the stall detector was validated")),
+            ),
+            _ => settings,
+        }
     }
 }

@@ -6,6 +6,9 @@
 use serde::Deserialize;
 use toml::Spanned;
 
+/// A point `[x, y]`, each coordinate spanned.
+pub(crate) type RawPoint = Spanned<[Spanned<f64>; 2]>;
+
 /// The whole file.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -42,6 +45,15 @@ pub(crate) struct RawRobot {
     pub start: Option<Spanned<[Spanned<f64>; 2]>>,
     #[serde(default)]
     pub speed_limit: Option<Spanned<f64>>,
+    // Unicycle.
+    #[serde(default)]
+    pub heading: Option<Spanned<f64>>,
+    #[serde(default)]
+    pub look_ahead: Option<Spanned<f64>>,
+    #[serde(default)]
+    pub wheel_base: Option<Spanned<f64>>,
+    #[serde(default)]
+    pub max_wheel_speed: Option<Spanned<f64>>,
 }
 
 /// `[simulation]`.
@@ -54,6 +66,20 @@ pub(crate) struct RawSimulation {
     pub duration: Option<Spanned<f64>>,
     #[serde(default)]
     pub goal_tolerance: Option<Spanned<f64>>,
+    #[serde(default)]
+    pub stall_detection: Option<Spanned<bool>>,
+    #[serde(default)]
+    pub stall_window: Option<Spanned<f64>>,
+    #[serde(default)]
+    pub stall_min_displacement: Option<Spanned<f64>>,
+}
+
+/// `escape = { tangential = 2.0 }`: an obstacle's local-minimum remedy.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawEscape {
+    #[serde(default)]
+    pub tangential: Option<Spanned<f64>>,
 }
 
 /// One `[[tasks]]` entry. Goal and obstacle keys share one struct so that
@@ -85,6 +111,27 @@ pub(crate) struct RawTask {
     pub band: Option<Spanned<f64>>,
     #[serde(default)]
     pub reference: Option<Spanned<String>>,
+    #[serde(default)]
+    pub shape: Option<Spanned<String>>,
+    #[serde(default)]
+    pub a: Option<Spanned<[Spanned<f64>; 2]>>,
+    #[serde(default)]
+    pub b: Option<Spanned<[Spanned<f64>; 2]>>,
+    #[serde(default)]
+    pub vertices: Option<Spanned<Vec<RawPoint>>>,
+    #[serde(default)]
+    pub velocity: Option<Spanned<[Spanned<f64>; 2]>>,
+    #[serde(default)]
+    pub escape: Option<Spanned<RawEscape>>,
+    // Wall following.
+    #[serde(default)]
+    pub obstacle: Option<Spanned<toml::Value>>,
+    #[serde(default)]
+    pub engage: Option<Spanned<f64>>,
+    #[serde(default)]
+    pub speed: Option<Spanned<f64>>,
+    #[serde(default)]
+    pub cone: Option<Spanned<f64>>,
     // Both.
     #[serde(default)]
     pub gain: Option<Spanned<f64>>,
