@@ -35,7 +35,7 @@ FIRMWARE := examples/firmware
 firmware:
 	$(CARGO) fmt --manifest-path $(FIRMWARE)/Cargo.toml -- --check
 	cd $(FIRMWARE) && $(CARGO) clippy --release -- -D warnings
-	cd $(FIRMWARE) && $(CARGO) clippy --release --no-default-features --features count -- -D warnings
+	cd $(FIRMWARE) && $(CARGO) clippy --release --no-default-features -- -D warnings
 	cd $(FIRMWARE) && $(CARGO) run --release
 	$(CARGO) clippy -p nsb-firmware-report --all-targets --features libm-force -- -D warnings
 	$(CARGO) test -p nsb-firmware-report --features libm-force --test firmware -- --nocapture
@@ -44,14 +44,12 @@ firmware:
 ## `hw-sqrt` (the figures of BENCHMARKS.md; needs llvm-size and llvm-nm).
 firmware-count:
 	cd $(FIRMWARE) && $(CARGO) build --release \
-	  && cp target/thumbv7em-none-eabihf/release/nsb-firmware target/nsb-firmware.elf \
-	  && ./flash-size.sh target/nsb-firmware.elf
-	cd $(FIRMWARE) && $(CARGO) build --release --features count \
-	  && cp target/thumbv7em-none-eabihf/release/nsb-firmware target/nsb-firmware-count-hw-sqrt.elf
-	cd $(FIRMWARE) && $(CARGO) build --release --no-default-features --features count \
-	  && cp target/thumbv7em-none-eabihf/release/nsb-firmware target/nsb-firmware-count-libm.elf
-	cd $(FIRMWARE) && ./count-instructions.sh target/nsb-firmware-count-hw-sqrt.elf
-	cd $(FIRMWARE) && ./count-instructions.sh target/nsb-firmware-count-libm.elf
+	  && cp target/thumbv7em-none-eabihf/release/nsb-firmware target/nsb-firmware.elf
+	cd $(FIRMWARE) && $(CARGO) build --release --no-default-features \
+	  && cp target/thumbv7em-none-eabihf/release/nsb-firmware target/nsb-firmware-libm.elf
+	cd $(FIRMWARE) && ./flash-size.sh target/nsb-firmware.elf
+	cd $(FIRMWARE) && ./count-instructions.sh target/nsb-firmware.elf
+	cd $(FIRMWARE) && ./count-instructions.sh target/nsb-firmware-libm.elf
 
 .PHONY: python
 

@@ -10,8 +10,9 @@
 # functions (src/marker.rs) just before and after each `Simulation::step` and
 # `Controller::step`; the instructions from one marker to the next, less those
 # of an empty marker pair (the calibration pair the firmware runs first), are
-# the step's. Needs an image built with `--features count` (no stack probe or
-# square-root self-check, which would only lengthen the log).
+# the step's. QEMU gets `-append count`, on which the image leaves out its
+# stack probe and square-root self-check (millions of instructions that would
+# only lengthen the log): the image counted is the one `cargo run` runs.
 set -euo pipefail
 
 elf=${1:?usage: count-instructions.sh FIRMWARE.elf}
@@ -37,7 +38,9 @@ awk -v scheme="$scheme" -v sb="$sim_begin" -v se="$sim_end" \
     -v cb="$control_begin" -v ce="$control_end" '
   # A line: "Trace 0: 0x... [cs_base/pc/flags/cflags] symbol"; the pc is field 2 of "/".
   /^Trace / {
-    n++
+    # The scenario itself is under a million; far more means the image did not
+    # take the `count` mode, and the log would run to gigabytes.
+    if (++n > 20000000) { print "count-instructions.sh: over 20 M instructions: not in count mode?" > "/dev/stderr"; exit 1 }
     split($0, f, "/"); pc = f[2]
     if (pc == scheme) { s++; names[s] = s == 1 ? "lcs" : s == 2 ? "msc" : s == 3 ? "nsb" : "scheme" s }
     else if (pc == sb) start_sim = n
@@ -83,11 +86,15 @@ else
 fi
 qemu-system-arm -machine mps2-an386 -cpu cortex-m4 -nographic \
   -semihosting-config enable=on,target=native \
-  "${one_insn[@]}" -d exec,nochain -D "$dir/log" -kernel "$elf" > "$dir/output" || {
+  "${one_insn[@]}" -d exec,nochain -D "$dir/log" -kernel "$elf" -append count > "$dir/output" || {
   status=$?
   cat "$dir/output"
   echo "count-instructions.sh: the firmware failed (exit $status)" >&2
   exit 1
 }
 wait "$reader"
+grep -q '^# mode: count' "$dir/output" || {
+  echo "count-instructions.sh: $elf did not take the count mode" >&2
+  exit 1
+}
 cat "$dir/output" "$dir/table"

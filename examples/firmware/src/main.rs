@@ -7,14 +7,18 @@
 //! outputs can be compared byte for byte. Lines starting with `#` are extra
 //! measurements (stack use, the square-root self-check), not compared.
 //!
+//! Given the word `count` on its command line (`qemu-system-arm … -append
+//! count`, as `count-instructions.sh` does), the same image runs only the
+//! scenario between its instruction-count markers: no stack probe and no
+//! self-check, whose millions of instructions would only lengthen the trace.
+//!
 //! The exit status is 0 on success and 1 on any failure (a panic included).
 #![no_std]
 #![no_main]
 
+mod cmdline;
 mod marker;
-#[cfg(not(feature = "count"))]
 mod sqrt_check;
-#[cfg(not(feature = "count"))]
 mod stack;
 
 use cortex_m_rt::entry;
@@ -45,20 +49,22 @@ fn control_step(control: &mut PaperController<f32>, p: &Vector2<f32>) -> Vector2
     control.step(p)
 }
 
-#[cfg(not(feature = "count"))]
-fn probe<R>(deepest: &mut usize, f: impl FnOnce() -> R) -> R {
+/// Runs `f`, through the stack probe when `measure` is set.
+fn probe<R>(measure: bool, deepest: &mut usize, f: impl FnOnce() -> R) -> R {
+    if !measure {
+        return f();
+    }
     let (r, used) = stack::measure(f);
     *deepest = (*deepest).max(used);
     r
 }
 
-#[cfg(feature = "count")]
-fn probe<R>(_: &mut usize, f: impl FnOnce() -> R) -> R {
-    f()
-}
-
 #[entry]
 fn main() -> ! {
+    let measure = !cmdline::has_word("count");
+    if !measure {
+        hprintln!("# mode: count (no stack probe, no self-check)");
+    }
     marker::calibrate();
     for scheme in SCHEMES {
         marker::nsb_mark_scheme();
@@ -68,7 +74,7 @@ fn main() -> ! {
         let mut control = paper::controller::<f32>(scheme);
         let mut deepest = Deepest::default();
         let outcome = run_with(scheme, |sim| {
-            let sample = probe(&mut deepest.sim, || {
+            let sample = probe(measure, &mut deepest.sim, || {
                 marker::nsb_mark_sim_begin();
                 let sample = sim_step(sim);
                 marker::nsb_mark_sim_end();
@@ -77,7 +83,7 @@ fn main() -> ! {
             let Some(sample) = sample else {
                 return false;
             };
-            let v = probe(&mut deepest.control, || {
+            let v = probe(measure, &mut deepest.control, || {
                 marker::nsb_mark_control_begin();
                 let v = control_step(&mut control, &sample.position);
                 marker::nsb_mark_control_end();
@@ -93,23 +99,24 @@ fn main() -> ! {
             true
         });
         hprintln!("{}", outcome.line());
-        #[cfg(not(feature = "count"))]
-        hprintln!(
-            "# {scheme} stack: Simulation::step {} B, Controller::step {} B",
-            deepest.sim,
-            deepest.control
-        );
+        if measure {
+            hprintln!(
+                "# {scheme} stack: Simulation::step {} B, Controller::step {} B",
+                deepest.sim,
+                deepest.control
+            );
+        }
         if !outcome.reached_goal {
             hprintln!("# {scheme}: the goal was not reached");
             fail();
         }
     }
-    #[cfg(not(feature = "count"))]
-    sqrt_self_check();
+    if measure {
+        sqrt_self_check();
+    }
     exit(debug::EXIT_SUCCESS)
 }
 
-#[cfg(not(feature = "count"))]
 fn sqrt_self_check() {
     if cfg!(feature = "hw-sqrt") {
         match sqrt_check::check() {
