@@ -21,7 +21,7 @@ elf=${1:?usage: count-instructions.sh FIRMWARE.elf}
 addr() {
   local a
   a=$(llvm-nm "$elf" | awk -v s="$1" '$3 == s { print $1 }')
-  [ -n "$a" ] || { echo "count-instructions.sh: $elf has no symbol $1 (not a count build?)" >&2; exit 2; }
+  [ -n "$a" ] || { echo "count-instructions.sh: $elf has no symbol $1 (not the nsb firmware?)" >&2; exit 2; }
   printf '%08x' $((16#$a & ~1))
 }
 scheme=$(addr nsb_mark_scheme)
