@@ -3,6 +3,7 @@
 
 #[cfg(feature = "cli")]
 pub mod cli;
+pub mod outline;
 pub mod output;
 #[cfg(feature = "plot")]
 pub mod plot;

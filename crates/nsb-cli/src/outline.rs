@@ -1,5 +1,5 @@
 //! Outlines of obstacle shapes and of their offset zones (σ < d, σ < thr) as
-//! closed polylines, for the trajectory plots.
+//! closed polylines, for the plots (the SVG figures and Python's `nsb.plot`).
 //!
 //! The set of points within `r` of a convex shape is the convex hull of the
 //! discs of radius `r` around its vertices (a segment's two ends, a
@@ -11,7 +11,7 @@ use nsb_core::task::Shape;
 /// Points per full circle.
 const SAMPLES: usize = 180;
 
-fn circle(c: (f64, f64), r: f64) -> Vec<(f64, f64)> {
+fn circle_points(c: (f64, f64), r: f64) -> Vec<(f64, f64)> {
     (0..=SAMPLES)
         .map(|i| {
             let a = i as f64 * std::f64::consts::TAU / SAMPLES as f64;
@@ -60,9 +60,20 @@ fn corners(shape: &Shape<f64, 2>) -> Vec<(f64, f64)> {
 
 /// The closed outline of the points within `offset ≥ 0` of `shape`'s surface;
 /// for `offset = 0`, the shape itself (a segment: its two ends).
-pub(crate) fn outline(shape: &Shape<f64, 2>, offset: f64) -> Vec<(f64, f64)> {
+///
+/// # Example
+/// ```
+/// use nsb_cli::outline::outline;
+/// use nsb_core::task::Shape;
+/// use nsb_core::nalgebra::Vector2;
+/// let wall = Shape::segment(Vector2::new(0.0, 0.0), Vector2::new(10.0, 0.0)).unwrap();
+/// let zone = outline(&wall, 3.0); // a stadium 16 × 6
+/// assert!(zone.iter().all(|&(x, y)| x >= -3.0 - 1e-9 && x <= 13.0 + 1e-9 && y.abs() <= 3.0 + 1e-9));
+/// assert_eq!(zone.first(), zone.last());
+/// ```
+pub fn outline(shape: &Shape<f64, 2>, offset: f64) -> Vec<(f64, f64)> {
     if let Shape::Circle { centre, radius } = shape {
-        return circle((centre.x, centre.y), radius + offset);
+        return circle_points((centre.x, centre.y), radius + offset);
     }
     let c = corners(shape);
     if offset <= 0.0 {
@@ -72,15 +83,15 @@ pub(crate) fn outline(shape: &Shape<f64, 2>, offset: f64) -> Vec<(f64, f64)> {
         }
         return closed;
     }
-    let mut h = hull(c.iter().flat_map(|&p| circle(p, offset)).collect());
+    let mut h = hull(c.iter().flat_map(|&p| circle_points(p, offset)).collect());
     if let Some(&first) = h.first() {
         h.push(first);
     }
     h
 }
 
-/// `outline` of `shape` moved by `delta`.
-pub(crate) fn shifted(points: &[(f64, f64)], delta: (f64, f64)) -> Vec<(f64, f64)> {
+/// `points` moved by `delta`.
+pub fn shifted(points: &[(f64, f64)], delta: (f64, f64)) -> Vec<(f64, f64)> {
     points
         .iter()
         .map(|&(x, y)| (x + delta.0, y + delta.1))

@@ -14,6 +14,8 @@ use crate::error::{core, invalid, unknown_scheme, wrong_type};
 use crate::scenario::PyScenario;
 use crate::task::{extract_task, task_object};
 
+use nsb_cli::TaskRow;
+use nsb_cli::scenario::kind_name;
 pub use nsb_cli::{MAX_TASKS, PlanarController as Planar};
 
 /// Parses a scheme name: "lcs", "msc", "nsb" or "nsb-strict".
@@ -21,40 +23,22 @@ pub fn scheme_from(name: &str) -> PyResult<Scheme> {
     name.parse().map_err(|_| unknown_scheme(name))
 }
 
-/// What one task contributed at one step, in plain numbers.
-#[derive(Clone, Copy, Debug)]
+/// What one task contributed at one step: its kind and the scenario
+/// library's [`TaskRow`], the very numbers `nsb.simulate` and the CLI's CSV hold.
+#[derive(Clone, Debug)]
 pub struct Contribution {
-    /// "goal" or "obstacle".
+    /// "goal", "obstacle" or "wall_follow".
     pub kind: &'static str,
-    /// The task's own velocity `v_i` (eq. 6).
-    pub velocity: Vector2<f64>,
-    /// The activation level in [0, 1].
-    pub activation: f64,
-    /// Obstacle: the clearance σ1 (eq. 10); goal: the distance to the goal.
-    pub sigma: f64,
-    /// Obstacle: θ of eq. (17), None when the reference velocity is zero.
-    pub theta: Option<f64>,
-    /// Obstacle: rng of eq. (18).
-    pub rng: Option<f64>,
+    /// σ, the task's velocity, activation, θ and rng.
+    pub row: TaskRow,
 }
 
 impl Contribution {
-    /// Reads a slot's latest output.
+    /// Reads a slot's latest output, evaluated at `position`.
     pub fn of(slot: &Slot<f64, Builtin<f64, 2>, 2>, position: &Vector2<f64>) -> Self {
-        let out = slot.output();
-        let (kind, sigma) = match &slot.task {
-            Builtin::Goal(g) => ("goal", (g.target() - position).norm()),
-            Builtin::Obstacle(_) => ("obstacle", out.approach().map_or(f64::NAN, |a| a.clearance)),
-            _ => ("other", f64::NAN),
-        };
-        let approach = out.approach();
         Self {
-            kind,
-            velocity: out.velocity,
-            activation: out.activation,
-            sigma,
-            theta: approach.and_then(|a| a.theta()),
-            rng: approach.map(|a| a.rng()),
+            kind: kind_name(&slot.task),
+            row: TaskRow::from_output(&slot.task, slot.output(), position),
         }
     }
 }
@@ -67,7 +51,7 @@ pub struct PyTaskStep {
 
 #[pymethods]
 impl PyTaskStep {
-    /// "goal" or "obstacle".
+    /// "goal", "obstacle" or "wall_follow".
     #[getter]
     fn kind(&self) -> &'static str {
         self.c.kind
@@ -76,47 +60,47 @@ impl PyTaskStep {
     /// The velocity the task proposes on its own, `v_i` (eq. 6), shape (2,).
     #[getter]
     fn velocity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        vector(py, &self.c.velocity)
+        vector(py, &Vector2::from(self.c.row.velocity))
     }
 
     /// Whether the task is active (activation level above zero).
     #[getter]
     fn active(&self) -> bool {
-        self.c.activation > 0.0
+        self.c.row.activation > 0.0
     }
 
     /// The activation level in [0, 1] (0 or 1 except for the "smooth" rule).
     #[getter]
     fn activation(&self) -> f64 {
-        self.c.activation
+        self.c.row.activation
     }
 
     /// Obstacle: the clearance σ1 (eq. 10); goal: the distance to the goal.
     #[getter]
     fn sigma(&self) -> f64 {
-        self.c.sigma
+        self.c.row.sigma
     }
 
     /// Obstacle: θ of eq. (17) in radians; None for goals or a zero reference velocity.
     #[getter]
     fn theta(&self) -> Option<f64> {
-        self.c.theta
+        self.c.row.theta
     }
 
     /// Obstacle: rng of eq. (18) in radians; None for goals.
     #[getter]
     fn rng(&self) -> Option<f64> {
-        self.c.rng
+        self.c.row.rng
     }
 
     fn __repr__(&self) -> String {
-        let c = &self.c;
+        let c = &self.c.row;
         let opt = |x: Option<f64>| x.map_or("None".to_owned(), |v| v.to_string());
         format!(
             "TaskStep(kind={:?}, velocity=({}, {}), active={}, sigma={}, theta={}, rng={})",
-            c.kind,
-            c.velocity.x,
-            c.velocity.y,
+            self.c.kind,
+            c.velocity[0],
+            c.velocity[1],
             if c.activation > 0.0 { "True" } else { "False" },
             c.sigma,
             opt(c.theta),
@@ -168,8 +152,8 @@ impl PyStep {
 /// "previous" reference velocity) and each hysteresis rule's memory.
 ///
 /// Args:
-///     tasks: The tasks, a sequence of `nsb.Goal` and `nsb.Obstacle`,
-///         highest priority first (at most 64).
+///     tasks: The tasks, a sequence of `nsb.Goal`, `nsb.Obstacle` and
+///         `nsb.WallFollow`, highest priority first (at most 64).
 ///     scheme: "nsb", "nsb-strict", "lcs" or "msc".
 ///     speed_limit: Saturation of the commanded speed (> 0), or None.
 #[pyclass(name = "Controller", module = "nsb")]
@@ -200,9 +184,13 @@ impl PyController {
                 .with_speed_limit(limit)
                 .map_err(|e| core("Controller", e))?;
         }
-        let iter = tasks
-            .try_iter()
-            .map_err(|_| wrong_type("tasks", "a sequence of nsb.Goal and nsb.Obstacle", tasks))?;
+        let iter = tasks.try_iter().map_err(|_| {
+            wrong_type(
+                "tasks",
+                "a sequence of nsb.Goal, nsb.Obstacle and nsb.WallFollow",
+                tasks,
+            )
+        })?;
         for (i, item) in iter.enumerate() {
             let (task, tuning) = extract_task(&item?, i)?;
             if inner.push_tuned(task, tuning).is_err() {
@@ -309,6 +297,21 @@ impl PyController {
         Ok(array.into_pyarray(py))
     }
 
+    /// Moves the tasks' own motion on by `dt`: moving obstacles (and the
+    /// shapes wall-following tasks follow) by their velocity, moving goals by
+    /// theirs. `nsb.simulate` does this after every step; call it yourself
+    /// when you drive `step` in your own loop.
+    ///
+    /// Args:
+    ///     dt: The time step, s (finite, > 0).
+    fn advance(&mut self, dt: f64) -> PyResult<()> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(invalid("dt", format!("must be finite and > 0, got {dt}")));
+        }
+        self.inner.advance(dt);
+        Ok(())
+    }
+
     /// Forgets the previous command and every task's state (hysteresis memory).
     fn reset(&mut self) {
         self.inner.reset();
@@ -333,7 +336,8 @@ impl PyController {
         self.inner.speed_limit()
     }
 
-    /// The tasks in priority order (highest first), as `nsb.Goal` / `nsb.Obstacle` values.
+    /// The tasks in priority order (highest first), as `nsb.Goal` /
+    /// `nsb.Obstacle` / `nsb.WallFollow` values (a moving obstacle where it is now).
     #[getter]
     fn tasks<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
         let items = self

@@ -26,6 +26,7 @@ fn nsb_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ScenarioError", py.get_type::<error::ScenarioError>())?;
     m.add_class::<task::PyGoal>()?;
     m.add_class::<task::PyObstacle>()?;
+    m.add_class::<task::PyWallFollow>()?;
     m.add_class::<controller::PyController>()?;
     m.add_class::<controller::PyStep>()?;
     m.add_class::<controller::PyTaskStep>()?;

@@ -108,7 +108,7 @@ impl PyScenario {
         self.inner.schemes().iter().map(|s| s.name()).collect()
     }
 
-    /// The robot model's name ("holonomic").
+    /// The robot model's name: "holonomic" or "unicycle".
     #[getter]
     fn model(&self) -> &'static str {
         self.inner.model().name()

@@ -37,13 +37,15 @@ pub struct PyTaskTrace {
     /// The task's name in the scenario (the CSV column prefix).
     #[pyo3(get)]
     name: String,
-    /// "goal" or "obstacle".
+    /// "goal", "obstacle" or "wall_follow".
     #[pyo3(get)]
     kind: &'static str,
-    /// The task itself, an `nsb.Goal` or `nsb.Obstacle`.
+    /// The task itself, an `nsb.Goal`, `nsb.Obstacle` or `nsb.WallFollow`
+    /// (as the scenario gives it, at the start).
     #[pyo3(get)]
     task: Py<PyAny>,
-    /// Obstacle: the clearance σ1 (eq. 10); goal: the distance to the goal; shape (steps,).
+    /// Obstacle: the clearance σ1 (eq. 10); goal: the distance to the goal;
+    /// wall following: the clearance to the followed shape; shape (steps,).
     #[pyo3(get)]
     sigma: Py<PyArray1<f64>>,
     /// The velocity the task proposes on its own, `v_i` (eq. 6); shape (steps, 2).
@@ -61,6 +63,10 @@ pub struct PyTaskTrace {
     /// Obstacle: rng of eq. (18) in rad; None for goals.
     #[pyo3(get)]
     rng: Option<Py<PyArray1<f64>>>,
+    /// Obstacle: its centre at each sample time (it moves if it has a
+    /// velocity), shape (steps, 2); None for other tasks.
+    #[pyo3(get)]
+    centre: Option<Py<PyArray2<f64>>>,
 }
 
 #[pymethods]
@@ -93,6 +99,16 @@ pub struct PyRunResult {
     /// Where the robot ended, after the last step's motion; shape (2,).
     #[pyo3(get)]
     final_position: Py<PyArray1<f64>>,
+    /// How the run ended: "reached", "stuck" (the stall detector fired) or "timed_out".
+    #[pyo3(get)]
+    outcome: &'static str,
+    /// A unicycle's heading φ at each sample, rad, shape (steps,); None for a holonomic robot.
+    #[pyo3(get)]
+    heading: Option<Py<PyArray1<f64>>>,
+    /// A unicycle's wheel ground speeds (left, right) for each step's command,
+    /// after the wheel limit, shape (steps, 2); None for a holonomic robot.
+    #[pyo3(get)]
+    wheels: Option<Py<PyArray2<f64>>>,
     /// Each task's record, in priority order.
     tasks: Vec<Py<PyTaskTrace>>,
     /// The summary, with the JSON field names of `nsb run --format json`.
@@ -111,10 +127,16 @@ impl PyRunResult {
     /// The run's metrics as a dict with the command line's JSON field names:
     /// scheme, reached_goal, time_to_goal, path_length, min_clearance,
     /// time_in_forbidden, forbidden_entries, first_detection_time,
-    /// first_forbidden_time, steps. A new dict on every access.
+    /// first_forbidden_time, steps, outcome. A new dict on every access.
     #[getter]
     fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         self.summary.bind(py).copy()
+    }
+
+    /// Whether the stall detector ended the run (`outcome == "stuck"`).
+    #[getter]
+    fn stuck(&self) -> bool {
+        self.outcome == "stuck"
     }
 
     /// The number of steps recorded.
@@ -137,16 +159,24 @@ fn result(py: Python<'_>, scenario: Py<PyScenario>, trace: Trace) -> PyResult<Py
     let samples = &trace.samples;
     let specs = scenario.get().inner.tasks().to_vec();
     let mut tasks = Vec::with_capacity(specs.len());
+    let mut obstacle_index = 0;
     for (i, spec) in specs.iter().enumerate() {
         let rows = || samples.iter().map(move |r| &r.tasks[i]);
         let obstacle = spec.obstacle().is_some();
+        let centre = if obstacle {
+            let j = obstacle_index;
+            obstacle_index += 1;
+            Some(pairs(py, samples.iter().map(|r| r.obstacles[j]))?)
+        } else {
+            None
+        };
         let theta = rows().map(|t| t.theta.unwrap_or(f64::NAN)).collect();
         let rng = rows().map(|t| t.rng.unwrap_or(f64::NAN)).collect();
         tasks.push(Py::new(
             py,
             PyTaskTrace {
                 name: spec.name.clone(),
-                kind: if obstacle { "obstacle" } else { "goal" },
+                kind: spec.kind(),
                 task: task_object(py, &spec.task, spec.tuning)?,
                 sigma: column(py, rows().map(|t| t.sigma).collect())?,
                 velocity: pairs(py, rows().map(|t| t.velocity))?,
@@ -162,6 +192,7 @@ fn result(py: Python<'_>, scenario: Py<PyScenario>, trace: Trace) -> PyResult<Py
                 } else {
                     None
                 },
+                centre,
             },
         )?);
     }
@@ -178,14 +209,29 @@ fn result(py: Python<'_>, scenario: Py<PyScenario>, trace: Trace) -> PyResult<Py
         p: pairs(py, samples.iter().map(|r| r.position))?,
         v: pairs(py, samples.iter().map(|r| r.command))?,
         final_position: column(py, trace.final_position.to_vec())?,
+        outcome: trace.summary.outcome,
+        heading: if samples.iter().all(|r| r.heading.is_some()) && !samples.is_empty() {
+            Some(column(
+                py,
+                samples.iter().filter_map(|r| r.heading).collect(),
+            )?)
+        } else {
+            None
+        },
+        wheels: if samples.iter().all(|r| r.wheels.is_some()) && !samples.is_empty() {
+            Some(pairs(py, samples.iter().filter_map(|r| r.wheels))?)
+        } else {
+            None
+        },
         tasks,
         summary,
         scenario,
     })
 }
 
-/// Runs `scenario` under `scheme` to the end (goal reached or duration
-/// limit), recording every step, with the GIL released while it runs.
+/// Runs `scenario` under `scheme` to the end (goal reached, stuck in a local
+/// minimum, or duration limit), recording every step, with the GIL released
+/// while it runs.
 ///
 /// The trajectory is the one the command line writes to its CSV for the same
 /// scenario and scheme, bit for bit.

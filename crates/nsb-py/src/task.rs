@@ -1,15 +1,18 @@
-//! `nsb.Goal` and `nsb.Obstacle`: the built-in tasks as immutable Python
-//! values, each with the scheme settings (MSC weight, LCS dead-band) it
-//! carries into a controller.
+//! `nsb.Goal`, `nsb.Obstacle` and `nsb.WallFollow`: the built-in tasks as
+//! immutable Python values, each with the scheme settings (MSC weight, LCS
+//! dead-band) it carries into a controller.
 
+use nsb_cli::outline::outline;
 use nsb_core::Tuning;
 use nsb_core::activation::{ReferenceVelocity, Rule};
 use nsb_core::nalgebra::Vector2;
-use nsb_core::task::{Builtin, Goal, Obstacle};
-use numpy::PyArray1;
+use nsb_core::task::{Builtin, Escape, Goal, Obstacle, Polygon, Shape, WallFollow};
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyDictMethods};
 
-use crate::convert::{optional_point, point, vector};
+use crate::convert::{optional_point, point, points, vector};
 use crate::error::{core, invalid, wrong_type};
 
 /// The rule names, as in scenario files.
@@ -178,11 +181,15 @@ fn tuning_repr(t: &Tuning<f64>) -> String {
     s
 }
 
-/// Keep a clearance `d` from a point or circular obstacle, eq. (10)–(15):
-/// `v1 = r̂ λ1 (d − σ1)`, projector `N1 = I − r̂ r̂ᵀ`.
+/// Keep a clearance `d` from an obstacle, eq. (10)–(15):
+/// `v1 = r̂ (λ1 (d − σ1) + r̂·u)`, projector `N1 = I − r̂ r̂ᵀ`, with σ1 the
+/// distance to the obstacle's closest point and r̂ the unit vector from it
+/// to the robot.
 ///
-/// `d` and `thr` are measured from the obstacle's surface (its centre when
-/// `radius` is 0, the paper's point obstacle).
+/// `Obstacle(centre, d, thr, radius=...)` is a point or circle (the paper's
+/// point obstacle when `radius` is 0); `Obstacle.segment(a, b, d, thr)` a
+/// wall and `Obstacle.polygon(vertices, d, thr)` a convex box take the same
+/// keyword arguments. `d` and `thr` are measured from the surface.
 ///
 /// Args:
 ///     centre: The obstacle centre `p_o`, shape (2,).
@@ -197,7 +204,10 @@ fn tuning_repr(t: &Tuning<f64>) -> String {
 ///     reference: The velocity `v_d` of the geometric test (eq. 17):
 ///         "lower_priority" (what the tasks below propose, the paper's) or
 ///         "previous" (the previous command).
-///     velocity: The obstacle's own velocity, fed forward (eq. 4), shape (2,).
+///     velocity: The obstacle's own velocity u, shape (2,): fed forward as
+///         σ̇_d (eq. 4); `nsb.simulate` and `Controller.advance` move it.
+///     escape: A local-minimum remedy, `{"tangential": speed}` (a bias of up
+///         to `speed` along the tangent, in the task's null space), or None.
 ///     weight: MSC weight (≥ 0).
 ///     dead_band: LCS dead-band (≥ 0): below this speed the output counts as null.
 #[pyclass(name = "Obstacle", module = "nsb", frozen, eq)]
@@ -210,7 +220,7 @@ pub struct PyObstacle {
 #[pymethods]
 impl PyObstacle {
     #[new]
-    #[pyo3(signature = (centre, d, thr, *, radius = 0.0, gain = 1.0, activation = "geometric", band = None, reference = "lower_priority", velocity = None, weight = 1.0, dead_band = 0.0))]
+    #[pyo3(signature = (centre, d, thr, *, radius = 0.0, gain = 1.0, activation = "geometric", band = None, reference = "lower_priority", velocity = None, escape = None, weight = 1.0, dead_band = 0.0))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         centre: &Bound<'_, PyAny>,
@@ -222,25 +232,152 @@ impl PyObstacle {
         band: Option<f64>,
         reference: &str,
         velocity: Option<&Bound<'_, PyAny>>,
+        escape: Option<&Bound<'_, PyAny>>,
         weight: f64,
         dead_band: f64,
     ) -> PyResult<Self> {
         let centre = point(centre, "Obstacle: centre")?;
-        let velocity =
-            optional_point(velocity, "Obstacle: velocity")?.unwrap_or_else(Vector2::zeros);
-        let rule = rule_from(activation, band)?;
-        let reference = reference_from(reference)?;
-        let inner = Obstacle::circle(centre, radius, d, thr)
-            .and_then(|o| o.with_gain(gain))
-            .and_then(|o| o.with_velocity(velocity))
-            .map_err(|e| core("Obstacle", e))?
-            .with_rule(rule)
-            .with_reference(reference);
-        let tuning = Tuning::new(weight, dead_band).map_err(|e| core("Obstacle", e))?;
-        Ok(Self { inner, tuning })
+        let shape = Shape::circle(centre, radius).map_err(|e| core("Obstacle", e))?;
+        let common = Common {
+            gain,
+            activation,
+            band,
+            reference,
+            velocity,
+            escape,
+            weight,
+            dead_band,
+        };
+        common.build(shape, d, thr)
     }
 
-    /// The obstacle centre `p_o`, shape (2,).
+    /// A wall: the segment from `a` to `b` (distinct points, shape (2,) each).
+    /// The keyword arguments are those of `Obstacle`.
+    #[staticmethod]
+    #[pyo3(signature = (a, b, d, thr, *, gain = 1.0, activation = "geometric", band = None, reference = "lower_priority", velocity = None, escape = None, weight = 1.0, dead_band = 0.0))]
+    #[allow(clippy::too_many_arguments)]
+    fn segment(
+        a: &Bound<'_, PyAny>,
+        b: &Bound<'_, PyAny>,
+        d: f64,
+        thr: f64,
+        gain: f64,
+        activation: &str,
+        band: Option<f64>,
+        reference: &str,
+        velocity: Option<&Bound<'_, PyAny>>,
+        escape: Option<&Bound<'_, PyAny>>,
+        weight: f64,
+        dead_band: f64,
+    ) -> PyResult<Self> {
+        let a = point(a, "Obstacle.segment: a")?;
+        let b = point(b, "Obstacle.segment: b")?;
+        if a == b {
+            return Err(invalid(
+                "Obstacle.segment",
+                "a and b coincide; give two distinct points (or a circle of radius 0)",
+            ));
+        }
+        let shape = Shape::segment(a, b).map_err(|e| core("Obstacle.segment", e))?;
+        let common = Common {
+            gain,
+            activation,
+            band,
+            reference,
+            velocity,
+            escape,
+            weight,
+            dead_band,
+        };
+        common.build(shape, d, thr)
+    }
+
+    /// A box: the convex polygon with `vertices` in order (shape (k, 2),
+    /// 3 ≤ k ≤ 8, either orientation). The keyword arguments are those of `Obstacle`.
+    #[staticmethod]
+    #[pyo3(signature = (vertices, d, thr, *, gain = 1.0, activation = "geometric", band = None, reference = "lower_priority", velocity = None, escape = None, weight = 1.0, dead_band = 0.0))]
+    #[allow(clippy::too_many_arguments)]
+    fn polygon(
+        vertices: &Bound<'_, PyAny>,
+        d: f64,
+        thr: f64,
+        gain: f64,
+        activation: &str,
+        band: Option<f64>,
+        reference: &str,
+        velocity: Option<&Bound<'_, PyAny>>,
+        escape: Option<&Bound<'_, PyAny>>,
+        weight: f64,
+        dead_band: f64,
+    ) -> PyResult<Self> {
+        let vertices = points(vertices, "Obstacle.polygon: vertices")?;
+        let polygon = Polygon::new(&vertices).map_err(|e| {
+            invalid(
+                "Obstacle.polygon: vertices",
+                format!("{e} (got {} vertices)", vertices.len()),
+            )
+        })?;
+        let common = Common {
+            gain,
+            activation,
+            band,
+            reference,
+            velocity,
+            escape,
+            weight,
+            dead_band,
+        };
+        common.build(Shape::Polygon(polygon), d, thr)
+    }
+
+    /// The shape: "circle", "segment" or "polygon".
+    #[getter]
+    fn shape(&self) -> &'static str {
+        shape_name(self.inner.shape())
+    }
+
+    /// The shape's defining points, shape (k, 2): a circle's centre (k = 1),
+    /// a segment's ends (k = 2) or a polygon's vertices, counter-clockwise.
+    #[getter]
+    fn vertices<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        rows(py, shape_points(self.inner.shape()))
+    }
+
+    /// The outline of the points within `offset` (≥ 0) of the surface, as a
+    /// closed polyline of shape (n, 2): `outline(d)` bounds the forbidden
+    /// zone, `outline(thr)` the detection zone, `outline()` the shape itself.
+    #[pyo3(signature = (offset = 0.0))]
+    fn outline<'py>(&self, py: Python<'py>, offset: f64) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        if !(offset.is_finite() && offset >= 0.0) {
+            return Err(invalid(
+                "Obstacle.outline: offset",
+                format!("must be finite and ≥ 0, got {offset}"),
+            ));
+        }
+        rows(
+            py,
+            outline(self.inner.shape(), offset)
+                .into_iter()
+                .map(|(x, y)| [x, y])
+                .collect(),
+        )
+    }
+
+    /// The local-minimum remedy as `{"tangential": speed}`, or None.
+    #[getter]
+    fn escape<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        match self.inner.escape() {
+            Escape::Tangential { speed } => {
+                let d = PyDict::new(py);
+                d.set_item("tangential", speed)?;
+                Ok(Some(d))
+            }
+            _ => Ok(None),
+        }
+    }
+
+    /// The obstacle centre `p_o` (a segment's midpoint, a polygon's vertex
+    /// mean), shape (2,).
     #[getter]
     fn centre<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         vector(py, &self.inner.centre())
@@ -308,14 +445,17 @@ impl PyObstacle {
 
     fn __repr__(&self) -> String {
         let o = &self.inner;
-        let c = o.centre();
-        let mut s = format!(
-            "Obstacle(({}, {}), d={}, thr={}",
-            c.x,
-            c.y,
-            o.desired(),
-            o.detection()
-        );
+        let pair = |p: [f64; 2]| format!("({}, {})", p[0], p[1]);
+        let pts = shape_points(o.shape());
+        let mut s = match o.shape() {
+            Shape::Segment { .. } => format!("Obstacle.segment({}, {}", pair(pts[0]), pair(pts[1])),
+            Shape::Polygon(_) => {
+                let list: Vec<String> = pts.iter().map(|&p| pair(p)).collect();
+                format!("Obstacle.polygon([{}]", list.join(", "))
+            }
+            _ => format!("Obstacle({}", pair(pts[0])),
+        };
+        s += &format!(", d={}, thr={}", o.desired(), o.detection());
         if o.radius() != 0.0 {
             s += &format!(", radius={}", o.radius());
         }
@@ -332,11 +472,228 @@ impl PyObstacle {
         if v != Vector2::zeros() {
             s += &format!(", velocity=({}, {})", v.x, v.y);
         }
+        if let Escape::Tangential { speed } = o.escape() {
+            s += &format!(", escape={{'tangential': {speed}}}");
+        }
         s + &tuning_repr(&self.tuning) + ")"
     }
 }
 
-/// Reads one task given to `Controller(tasks=...)`: a Goal or an Obstacle.
+/// The keyword arguments every obstacle constructor shares.
+struct Common<'a, 'py> {
+    gain: f64,
+    activation: &'a str,
+    band: Option<f64>,
+    reference: &'a str,
+    velocity: Option<&'a Bound<'py, PyAny>>,
+    escape: Option<&'a Bound<'py, PyAny>>,
+    weight: f64,
+    dead_band: f64,
+}
+
+impl Common<'_, '_> {
+    fn build(self, shape: Shape<f64, 2>, d: f64, thr: f64) -> PyResult<PyObstacle> {
+        let velocity =
+            optional_point(self.velocity, "Obstacle: velocity")?.unwrap_or_else(Vector2::zeros);
+        let rule = rule_from(self.activation, self.band)?;
+        let reference = reference_from(self.reference)?;
+        let escape = escape_from(self.escape)?;
+        let inner = Obstacle::new(shape, d, thr)
+            .and_then(|o| o.with_gain(self.gain))
+            .and_then(|o| o.with_velocity(velocity))
+            .map_err(|e| core("Obstacle", e))?
+            .with_rule(rule)
+            .with_reference(reference)
+            .with_escape(escape);
+        let tuning = Tuning::new(self.weight, self.dead_band).map_err(|e| core("Obstacle", e))?;
+        Ok(PyObstacle { inner, tuning })
+    }
+}
+
+/// `escape`: None or `{"tangential": speed}`.
+fn escape_from(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Escape<f64>> {
+    let Some(obj) = obj.filter(|o| !o.is_none()) else {
+        return Ok(Escape::None);
+    };
+    let dict = obj.cast::<PyDict>().map_err(|_| {
+        wrong_type(
+            "Obstacle: escape",
+            "None or a dict {\"tangential\": speed}",
+            obj,
+        )
+    })?;
+    let mut escape = Escape::None;
+    for (key, value) in dict.iter() {
+        let key: String = key
+            .extract()
+            .map_err(|_| wrong_type("Obstacle: escape", "a dict with str keys", &key))?;
+        match key.as_str() {
+            "tangential" => {
+                let speed: f64 = value.extract().map_err(|_| {
+                    wrong_type("Obstacle: escape[\"tangential\"]", "a number", &value)
+                })?;
+                escape = Escape::tangential(speed)
+                    .map_err(|e| invalid("Obstacle: escape[\"tangential\"]", e))?;
+            }
+            other => {
+                return Err(invalid(
+                    "Obstacle: escape",
+                    format!("unknown remedy {other:?}: expected {{\"tangential\": speed}}"),
+                ));
+            }
+        }
+    }
+    if escape == Escape::None {
+        return Err(invalid(
+            "Obstacle: escape",
+            "give the remedy, e.g. {\"tangential\": 2.0}, or None",
+        ));
+    }
+    Ok(escape)
+}
+
+fn shape_name(shape: &Shape<f64, 2>) -> &'static str {
+    match shape {
+        Shape::Circle { .. } => "circle",
+        Shape::Segment { .. } => "segment",
+        Shape::Polygon(_) => "polygon",
+    }
+}
+
+fn shape_points(shape: &Shape<f64, 2>) -> Vec<[f64; 2]> {
+    match shape {
+        Shape::Circle { centre, .. } => vec![[centre.x, centre.y]],
+        Shape::Segment { a, b } => vec![[a.x, a.y], [b.x, b.y]],
+        Shape::Polygon(p) => p.vertices().iter().map(|v| [v.x, v.y]).collect(),
+    }
+}
+
+/// A new (n, 2) float64 array.
+fn rows(py: Python<'_>, points: Vec<[f64; 2]>) -> PyResult<Bound<'_, PyArray2<f64>>> {
+    let n = points.len();
+    let flat: Vec<f64> = points.into_iter().flatten().collect();
+    Ok(Array2::from_shape_vec((n, 2), flat)
+        .map_err(|e| invalid("vertices", e))?
+        .into_pyarray(py))
+}
+
+/// Circle an obstacle's boundary while the goal lies behind it: the paper's
+/// "wall following" remedy for the local minimum of robot, obstacle and goal
+/// in one line.
+///
+/// List it below the obstacle it follows and above the goal. It engages
+/// when the robot is within `engage` of the obstacle's surface and the
+/// velocity of the tasks below points into it within `cone` of −r̂, then
+/// proposes `speed` along the tangent, on a side chosen once and kept; it
+/// lets go once the goal no longer lies behind the obstacle.
+///
+/// Args:
+///     obstacle: The `nsb.Obstacle` to follow (its shape and velocity).
+///     speed: The speed along the wall (> 0).
+///     engage: Engage within this distance of the surface (> 0); default the
+///         obstacle's `thr`.
+///     cone: Half-angle of the engagement cone, rad, in (0, π/2].
+///     weight: MSC weight (≥ 0).
+///     dead_band: LCS dead-band (≥ 0).
+#[pyclass(name = "WallFollow", module = "nsb", frozen, eq)]
+#[derive(Clone, PartialEq)]
+pub struct PyWallFollow {
+    pub(crate) inner: WallFollow<f64, 2>,
+    pub(crate) tuning: Tuning<f64>,
+}
+
+#[pymethods]
+impl PyWallFollow {
+    #[new]
+    #[pyo3(signature = (obstacle, speed, *, engage = None, cone = 0.5, weight = 1.0, dead_band = 0.0))]
+    fn new(
+        obstacle: &Bound<'_, PyAny>,
+        speed: f64,
+        engage: Option<f64>,
+        cone: f64,
+        weight: f64,
+        dead_band: f64,
+    ) -> PyResult<Self> {
+        let o = obstacle
+            .cast::<PyObstacle>()
+            .map_err(|_| wrong_type("WallFollow: obstacle", "nsb.Obstacle", obstacle))?
+            .get()
+            .inner;
+        if !(cone > 0.0 && cone <= std::f64::consts::FRAC_PI_2) {
+            return Err(invalid(
+                "WallFollow: cone",
+                format!("must be in (0, π/2] rad, got {cone}"),
+            ));
+        }
+        let inner = WallFollow::new(*o.shape(), engage.unwrap_or(o.detection()), speed, cone)
+            .and_then(|w| w.with_velocity(o.velocity()))
+            .map_err(|e| core("WallFollow", e))?;
+        let tuning = Tuning::new(weight, dead_band).map_err(|e| core("WallFollow", e))?;
+        Ok(Self { inner, tuning })
+    }
+
+    /// The speed along the wall.
+    #[getter]
+    fn speed(&self) -> f64 {
+        self.inner.speed()
+    }
+
+    /// The distance from the surface within which it engages.
+    #[getter]
+    fn engage(&self) -> f64 {
+        self.inner.engage()
+    }
+
+    /// The half-angle of the engagement cone, rad.
+    #[getter]
+    fn cone(&self) -> f64 {
+        self.inner.cone()
+    }
+
+    /// The followed shape: "circle", "segment" or "polygon".
+    #[getter]
+    fn shape(&self) -> &'static str {
+        shape_name(self.inner.shape())
+    }
+
+    /// The followed shape's defining points, shape (k, 2) (see `Obstacle.vertices`).
+    #[getter]
+    fn vertices<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        rows(py, shape_points(self.inner.shape()))
+    }
+
+    /// The followed shape's velocity, shape (2,).
+    #[getter]
+    fn velocity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vector(py, &self.inner.velocity())
+    }
+
+    /// The MSC weight.
+    #[getter]
+    fn weight(&self) -> f64 {
+        self.tuning.weight()
+    }
+
+    /// The LCS dead-band.
+    #[getter]
+    fn dead_band(&self) -> f64 {
+        self.tuning.dead_band()
+    }
+
+    fn __repr__(&self) -> String {
+        let w = &self.inner;
+        format!(
+            "WallFollow(<{} obstacle>, speed={}, engage={}, cone={}{})",
+            shape_name(w.shape()),
+            w.speed(),
+            w.engage(),
+            w.cone(),
+            tuning_repr(&self.tuning)
+        )
+    }
+}
+
+/// Reads one task given to `Controller(tasks=...)`: a Goal, Obstacle or WallFollow.
 pub fn extract_task(
     obj: &Bound<'_, PyAny>,
     index: usize,
@@ -349,9 +706,13 @@ pub fn extract_task(
         let o = o.get();
         return Ok((o.inner.into(), o.tuning));
     }
+    if let Ok(w) = obj.cast::<PyWallFollow>() {
+        let w = w.get();
+        return Ok((w.inner.into(), w.tuning));
+    }
     Err(wrong_type(
         &format!("tasks[{index}]"),
-        "nsb.Goal or nsb.Obstacle",
+        "nsb.Goal, nsb.Obstacle or nsb.WallFollow",
         obj,
     ))
 }
@@ -365,6 +726,7 @@ pub fn task_object(
     Ok(match task {
         Builtin::Goal(g) => Py::new(py, PyGoal { inner: *g, tuning })?.into_any(),
         Builtin::Obstacle(o) => Py::new(py, PyObstacle { inner: *o, tuning })?.into_any(),
+        Builtin::WallFollow(w) => Py::new(py, PyWallFollow { inner: *w, tuning })?.into_any(),
         _ => py.None(),
     })
 }

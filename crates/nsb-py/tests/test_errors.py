@@ -95,9 +95,9 @@ def test_bad_parameters(make, message):
 
 
 def test_wrong_task_types():
-    with pytest.raises(TypeError, match=r"^tasks\[1\]: expected nsb.Goal or nsb.Obstacle, got dict$"):
+    with pytest.raises(TypeError, match=r"^tasks\[1\]: expected nsb.Goal, nsb.Obstacle or nsb.WallFollow, got dict$"):
         nsb.Controller([nsb.Goal((0, 0)), {"kind": "goal"}])
-    with pytest.raises(TypeError, match=r"^tasks: expected a sequence of nsb.Goal and nsb.Obstacle, got int$"):
+    with pytest.raises(TypeError, match=r"^tasks: expected a sequence of nsb.Goal, nsb.Obstacle and nsb.WallFollow, got int$"):
         nsb.Controller(3)  # type: ignore[arg-type]
     with pytest.raises(TypeError):
         nsb.Obstacle((0, 0), "8", 10)  # type: ignore[arg-type]

@@ -24,8 +24,11 @@ def test_each_figure_draws_the_runs_data(runs, kind, tmp_path):
     if kind == "trajectory":
         line = lines["NSB"]
         assert np.array_equal(line.get_xdata(), r.p[:, 0]) and np.array_equal(line.get_ydata(), r.p[:, 1])
-        radii = sorted(p.get_radius() for p in ax.patches)
-        assert radii == [8.0, 10.0]  # forbidden (d) and detection (thr) circles
+        # Forbidden (d) and detection (thr) circles around the point obstacle.
+        for label, radius in [("obstacle: d = 8", 8.0), ("obstacle: thr = 10", 10.0)]:
+            zone = lines[label]
+            dist = np.hypot(zone.get_xdata() - 20.0, zone.get_ydata() + 5.0)
+            assert np.allclose(dist, radius)
     elif kind == "distance":
         assert np.array_equal(lines["NSB σ (obstacle)"].get_ydata(), r.tasks[0].sigma)
         levels = sorted(float(line.get_ydata()[0]) for name, line in lines.items() if "=" in name)

@@ -8,7 +8,6 @@
 
 mod error;
 mod figures;
-mod outline;
 mod panels;
 mod style;
 mod trajectory;

@@ -10,8 +10,8 @@ use plotters::prelude::*;
 use nsb_core::task::Shape;
 
 use super::error::PlotError;
-use super::outline::{outline, shifted};
 use super::style::{CAPTION, DETECTION, FONT, FORBIDDEN, LABEL, TITLE, WIDTH, scheme_colour};
+use crate::outline::{outline, shifted};
 use crate::scenario::Scenario;
 use crate::trace::Trace;
 

@@ -115,12 +115,17 @@ impl TaskSpec {
 
     /// The kind's name in scenario files: `goal`, `obstacle` or `wall_follow`.
     pub fn kind(&self) -> &'static str {
-        match &self.task {
-            Builtin::Goal(_) => "goal",
-            Builtin::Obstacle(_) => "obstacle",
-            Builtin::WallFollow(_) => "wall_follow",
-            _ => "other",
-        }
+        kind_name(&self.task)
+    }
+}
+
+/// A task's kind as scenario files name it: `goal`, `obstacle` or `wall_follow`.
+pub fn kind_name(task: &Builtin<f64, 2>) -> &'static str {
+    match task {
+        Builtin::Goal(_) => "goal",
+        Builtin::Obstacle(_) => "obstacle",
+        Builtin::WallFollow(_) => "wall_follow",
+        _ => "other",
     }
 }
 

@@ -42,6 +42,7 @@ pub struct WallFollow<T: Real, const N: usize> {
     velocity: SVector<T, N>,
     engage: T,
     speed: T,
+    cone: T,
     cos_cone: T,
     side: Option<T>,
 }
@@ -60,6 +61,7 @@ impl<T: Real, const N: usize> WallFollow<T, N> {
             velocity: SVector::zeros(),
             engage: positive(engage, Param::Desired)?,
             speed: positive(speed, Param::Velocity)?,
+            cone,
             cos_cone: cone.cos(),
             side: None,
         })
@@ -74,6 +76,26 @@ impl<T: Real, const N: usize> WallFollow<T, N> {
     /// The followed shape.
     pub fn shape(&self) -> &Shape<T, N> {
         &self.shape
+    }
+
+    /// The distance from the surface within which it engages.
+    pub fn engage(&self) -> T {
+        self.engage
+    }
+
+    /// The speed along the wall.
+    pub fn speed(&self) -> T {
+        self.speed
+    }
+
+    /// The half-angle of the engagement cone, rad.
+    pub fn cone(&self) -> T {
+        self.cone
+    }
+
+    /// The followed shape's velocity.
+    pub fn velocity(&self) -> SVector<T, N> {
+        self.velocity
     }
 
     /// Whether it is following the wall now.

@@ -3,7 +3,8 @@
 The Rust core (``nsb-core``) and scenario library (``nsb_cli``) behind a thin
 NumPy interface:
 
-- :class:`Goal`, :class:`Obstacle`: the built-in tasks (eq. 10-22 of the paper);
+- :class:`Goal`, :class:`Obstacle` (points, circles, walls, boxes; moving or
+  not), :class:`WallFollow`: the built-in tasks (eq. 10-22 of the paper);
 - :class:`Controller`: prioritised tasks combined by ``"nsb"``, ``"nsb-strict"``,
   ``"lcs"`` or ``"msc"``; ``step``, ``step_detailed``, ``step_many``;
 - :class:`Scenario`: the TOML scenario files of the ``nsb`` command line;
@@ -30,6 +31,7 @@ from ._nsb import (
     Step,
     TaskStep,
     TaskTrace,
+    WallFollow,
     __version__,
     simulate,
 )
@@ -46,6 +48,7 @@ __all__ = [
     "Step",
     "TaskStep",
     "TaskTrace",
+    "WallFollow",
     "__version__",
     "plot",
     "simulate",

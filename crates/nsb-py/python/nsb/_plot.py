@@ -16,7 +16,7 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-KINDS = ("trajectory", "velocity", "distance", "angles", "activation")
+KINDS = ("trajectory", "velocity", "distance", "angles", "activation", "wheels")
 
 Results = Union[Result, Sequence[Result]]
 
@@ -63,28 +63,42 @@ def _obstacle(run: Result, task: int | str | None) -> TaskTrace:
 
 
 def _trajectory(ax: Axes, runs: list[Result]) -> None:
-    """Fig. 5a, 6, 7a: the path, start, goal, and each obstacle's zones."""
+    """Fig. 5a, 6, 7a: the path, start, goal, and each obstacle's zones.
+
+    Every shape is drawn from ``Obstacle.outline``: the body filled, the
+    forbidden zone (σ < d) dashed, the detection zone (σ < thr) dotted; a
+    moving obstacle also with its centre's path and its forbidden zone where
+    the longest run ended.
+    """
     import matplotlib.patches as mpatches
 
     first = runs[0]
-    for t in first.tasks:
+    longest = max(runs, key=len)
+    for i, t in enumerate(first.tasks):
         o = t.task
         if not isinstance(o, Obstacle):
             continue
-        c = (float(o.centre[0]), float(o.centre[1]))
-        if o.radius > 0:
-            ax.add_patch(mpatches.Circle(c, o.radius, color="0.6", alpha=0.6))
-        ax.add_patch(
-            mpatches.Circle(c, o.radius + o.d, fill=False, color="tab:red", ls="--",
-                            label=f"{t.name}: d = {o.d:g}")
-        )
-        ax.add_patch(
-            mpatches.Circle(c, o.radius + o.thr, fill=False, color="tab:orange", ls=":",
-                            label=f"{t.name}: thr = {o.thr:g}")
-        )
-        ax.plot(*c, "k+", ms=10)
+        body = o.outline()
+        if o.shape == "segment":
+            ax.plot(body[:, 0], body[:, 1], color="0.35", lw=3)
+        elif o.shape == "polygon" or o.radius > 0:
+            ax.add_patch(mpatches.Polygon(body, closed=True, color="0.6", alpha=0.6))
+        forbidden, detection = o.outline(o.d), o.outline(o.thr)
+        ax.plot(forbidden[:, 0], forbidden[:, 1], color="tab:red", ls="--",
+                label=f"{t.name}: d = {o.d:g}")
+        ax.plot(detection[:, 0], detection[:, 1], color="tab:orange", ls=":",
+                label=f"{t.name}: thr = {o.thr:g}")
+        if o.shape == "circle":
+            ax.plot(*o.centre, "k+", ms=10)
+        path = longest.tasks[i].centre
+        if path is not None and np.any(o.velocity != 0):
+            ax.plot(path[:, 0], path[:, 1], color="0.35", ls=":", lw=1.5,
+                    label=f"{t.name}: path of its centre")
+            end = forbidden + (path[-1] - path[0])
+            ax.plot(end[:, 0], end[:, 1], color="tab:red", ls=":", lw=1)
     for run in runs:
-        ax.plot(run.p[:, 0], run.p[:, 1], lw=1.5, label=run.scheme.upper())
+        label = run.scheme.upper() + ("" if run.outcome == "reached" else f" ({run.outcome})")
+        ax.plot(run.p[:, 0], run.p[:, 1], lw=1.5, label=label)
     start, goal = first.scenario.start, first.scenario.goal
     ax.plot(*start, "ko", ms=5, label="start")
     ax.plot(*goal, "k*", ms=10, label="goal")
@@ -92,6 +106,21 @@ def _trajectory(ax: Axes, runs: list[Result]) -> None:
     ax.set_xlabel("x [cm]")
     ax.set_ylabel("y [cm]")
     ax.set_title("Trajectory")
+    ax.legend(fontsize="small")
+    ax.grid(True, alpha=0.3)
+
+
+def _wheels(ax: Axes, runs: list[Result]) -> None:
+    """A unicycle's wheel ground speeds, after the wheel limit."""
+    for run in runs:
+        if run.wheels is None:
+            raise ValueError("kind: 'wheels' needs a unicycle run (scenario model \"unicycle\")")
+        prefix = f"{run.scheme.upper()} " if len(runs) > 1 else ""
+        ax.plot(run.t, run.wheels[:, 0], lw=1.2, label=f"{prefix}left wheel")
+        ax.plot(run.t, run.wheels[:, 1], lw=1.2, ls="--", label=f"{prefix}right wheel")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("wheel speed [cm/s]")
+    ax.set_title("Wheel speeds")
     ax.legend(fontsize="small")
     ax.grid(True, alpha=0.3)
 
@@ -173,8 +202,11 @@ def plot(
             path with the forbidden circle of radius ``d`` and the detection
             circle of radius ``thr``), ``"velocity"`` (fig. 7b), ``"distance"``
             (fig. 8: clearance with ``d`` and ``thr``), ``"angles"`` (fig. 9:
-            θ and rng), ``"activation"`` (fig. 10), or ``"all"`` (the five
-            as panels of one figure).
+            θ and rng), ``"activation"`` (fig. 10), ``"wheels"`` (a
+            unicycle's wheel speeds), or ``"all"`` (the five figures of the
+            paper as panels of one figure, plus the wheel speeds for a
+            unicycle). Walls and boxes are drawn with their zones as outlines
+            offset by ``d`` and ``thr``, moving obstacles with their paths.
         ax: The matplotlib Axes to draw into; a new figure if None. Not
             allowed with ``kind="all"``.
         task: The obstacle task (index or name) for the distance, angles and
@@ -184,7 +216,8 @@ def plot(
         The matplotlib Figure drawn into.
 
     Raises:
-        ValueError: Unknown ``kind``, or ``task`` names no obstacle.
+        ValueError: Unknown ``kind``, ``task`` names no obstacle, or
+            ``"wheels"`` for a run that is not a unicycle's.
         TypeError: ``result`` is not a Result or a sequence of them.
         ImportError: matplotlib is not installed.
     """
@@ -194,6 +227,8 @@ def plot(
     if kind in ("distance", "angles", "activation"):
         for run in runs:
             _obstacle(run, task)  # refuse a bad `task` before drawing anything
+    if kind == "wheels" and any(r.wheels is None for r in runs):
+        raise ValueError("kind: 'wheels' needs a unicycle run (scenario model \"unicycle\")")
     plt = _pyplot()
     if kind == "all":
         if ax is not None:
@@ -210,7 +245,10 @@ def plot(
         else:
             for a in flat[2:5]:
                 a.set_visible(False)
-        flat[5].set_visible(False)
+        if all(r.wheels is not None for r in runs):
+            _wheels(flat[5], runs)
+        else:
+            flat[5].set_visible(False)
         names = ", ".join(r.scheme.upper() for r in runs)
         fig.suptitle(f"{runs[0].scenario.name}: {names}")
         return fig
@@ -222,6 +260,7 @@ def plot(
         "distance": lambda: _distance(ax, runs, task),
         "angles": lambda: _angles(ax, runs, task),
         "activation": lambda: _activation(ax, runs, task),
+        "wheels": lambda: _wheels(ax, runs),
     }
     draw[kind]()
     return cast("Figure", ax.figure)
