@@ -390,3 +390,52 @@ fn readme_shows_the_real_paper_table() {
         "README.md is out of date: paste the output of `nsb run scenarios/paper.toml`"
     );
 }
+
+#[test]
+fn readme_beyond_the_paper_quotes_real_runs() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let readme = fs::read_to_string(root.join("README.md")).unwrap();
+    let start = readme.find("## Beyond the paper").unwrap();
+    let section = &readme[start..start + readme[start..].find("\n## Layout").unwrap()];
+    // (scenario, scheme, what the README says) — each checked against a fresh run.
+    let time = |file: &str, scheme: Scheme| {
+        let s = Scenario::from_path(&scenarios_dir().join(file)).unwrap();
+        simulate(&s, scheme).summary
+    };
+    let t = |x: Option<f64>| format!("{:.2} s", x.unwrap());
+    let c = |x: f64| format!("{x:.3}");
+    let u = time("unicycle.toml", Scheme::Nsb);
+    let claims = [
+        t(u.time_to_goal),
+        format!("min clearance {} cm", c(u.min_clearance[0])),
+        t(time("unicycle.toml", Scheme::Msc).time_to_goal),
+        t(time("unicycle.toml", Scheme::Lcs).time_to_goal),
+        t(time("corridor.toml", Scheme::Nsb).time_to_goal),
+        {
+            let m = time("corridor.toml", Scheme::Nsb).min_clearance;
+            format!("{} / {} / {} cm", c(m[0]), c(m[1]), c(m[2]))
+        },
+        format!(
+            "after {} steps",
+            time("collinear-stuck.toml", Scheme::Nsb).steps
+        ),
+        t(time("collinear.toml", Scheme::Nsb).time_to_goal),
+        t(time("collinear-wall.toml", Scheme::Nsb).time_to_goal),
+        t(time("moving.toml", Scheme::Nsb).time_to_goal),
+        format!(
+            "min clearance {} cm",
+            c(time("moving.toml", Scheme::Nsb).min_clearance[0])
+        ),
+    ];
+    for claim in claims {
+        assert!(
+            section.contains(&claim),
+            "README.md `Beyond the paper` lacks `{claim}`"
+        );
+    }
+    for s in ["lcs", "msc", "nsb", "nsb-strict"] {
+        let scheme: Scheme = s.parse().unwrap();
+        assert_eq!(time("collinear-stuck.toml", scheme).outcome, "stuck", "{s}");
+        assert_eq!(time("collinear.toml", scheme).outcome, "reached", "{s}");
+    }
+}
