@@ -4,11 +4,12 @@
 use std::path::PathBuf;
 
 use nsb_cli::Scenario;
+use nsb_cli::scenario::Model;
 use nsb_core::nalgebra::Vector2;
 use numpy::PyArray1;
 use pyo3::exceptions::PyOSError;
 use pyo3::prelude::*;
-use pyo3::types::PyList;
+use pyo3::types::{PyDict, PyList};
 
 use crate::controller::{PyController, scheme_from};
 use crate::convert::vector;
@@ -114,6 +115,36 @@ impl PyScenario {
         self.inner.model().name()
     }
 
+    /// A unicycle's parameters as a dict (heading, look_ahead, wheel_base,
+    /// max_wheel_speed — None if unlimited), or None for a holonomic robot.
+    /// `start` is the look-ahead point's start.
+    #[getter]
+    fn unicycle<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        let Model::Unicycle(u) = self.inner.model() else {
+            return Ok(None);
+        };
+        let d = PyDict::new(py);
+        d.set_item("heading", u.heading)?;
+        d.set_item("look_ahead", u.look_ahead)?;
+        d.set_item("wheel_base", u.wheel_base)?;
+        d.set_item("max_wheel_speed", u.max_wheel_speed)?;
+        Ok(Some(d))
+    }
+
+    /// The stall detector as a dict (window in s, window_steps, min_displacement),
+    /// or None if `stall_detection = false`.
+    #[getter]
+    fn stall<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        let (Some(s), Some(steps)) = (self.inner.stall(), self.inner.stall_steps()) else {
+            return Ok(None);
+        };
+        let d = PyDict::new(py);
+        d.set_item("window", s.window)?;
+        d.set_item("window_steps", steps)?;
+        d.set_item("min_displacement", s.min_displacement)?;
+        Ok(Some(d))
+    }
+
     /// The robot's start position, shape (2,).
     #[getter]
     fn start<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
@@ -150,7 +181,7 @@ impl PyScenario {
         self.inner.goal_tolerance()
     }
 
-    /// The tasks in priority order, as `nsb.Goal` / `nsb.Obstacle` values.
+    /// The tasks in priority order, as `nsb.Goal` / `nsb.Obstacle` / `nsb.WallFollow` values.
     #[getter]
     fn tasks<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
         let items = self

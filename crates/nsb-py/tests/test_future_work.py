@@ -148,6 +148,15 @@ def test_collinear_scenarios_outcomes():
             assert r.stuck == (outcome == "stuck")
 
 
+def test_stall_detector_settings():
+    assert load("collinear-stuck").stall == {"window": 1.0, "window_steps": 20, "min_displacement": 0.05}
+    off = nsb.Scenario.from_str(
+        "[robot]\nstart = [0, 0]\n[simulation]\nstall_detection = false\n"
+        "[[tasks]]\nkind = \"goal\"\nposition = [10, 0]\n"
+    )
+    assert off.stall is None
+
+
 def test_wall_following_scenario_exposes_its_task():
     s = load("collinear-wall")
     w = s.tasks[1]
@@ -196,6 +205,8 @@ def test_moving_scenario_records_the_obstacle_path():
 def test_unicycle_scenario_heading_and_wheels_within_the_limit():
     s = load("unicycle")
     assert s.model == "unicycle"
+    assert s.unicycle == {"heading": 0.0, "look_ahead": 1.0, "wheel_base": 10.0, "max_wheel_speed": 8.0}
+    assert load("paper").unicycle is None
     for scheme in s.schemes:
         r = nsb.simulate(s, scheme)
         assert r.outcome == "reached"

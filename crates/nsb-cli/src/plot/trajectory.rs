@@ -375,10 +375,21 @@ pub(crate) fn render(
                     BLACK.stroke_width(2),
                 )])?;
             }
-            let label = (o.centre[0], o.centre[1] - o.radius);
+            // Beside a circle's bottom; above a wall's or box's highest
+            // corner, off the dark body.
+            let (label, offset) = match &o.shape {
+                Shape::Circle { .. } => ((o.centre[0], o.centre[1] - o.radius), (6, 4)),
+                _ => {
+                    let top = outline(&o.shape, 0.0).into_iter().fold(
+                        (f64::NAN, f64::NEG_INFINITY),
+                        |a, p| if p.1 > a.1 { p } else { a },
+                    );
+                    (top, (2, -16))
+                }
+            };
             chart
                 .draw_series([EmptyElement::at(label)
-                    + Text::new(o.name.clone(), (6, 4), (FONT, 12).into_font())])?;
+                    + Text::new(o.name.clone(), offset, (FONT, 12).into_font())])?;
         }
 
         for t in traces {
