@@ -96,5 +96,32 @@ fn combine(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, linalg, tasks, combine);
+/// Stepping a batch of robots from one template controller (what Python's
+/// `step_many` does per robot), with the command line's controller type (64
+/// task slots): a fresh `clone()` per robot against `clone_from` into one
+/// scratch controller, which copies only the tasks in use.
+fn batch(c: &mut Criterion) {
+    let mut group = c.benchmark_group("batch");
+    let paper = nsb::paper::controller::<f64>(Scheme::Nsb);
+    let mut template = Controller::<f64, Builtin<f64, 2>, 2, 64>::new(Scheme::Nsb)
+        .with_speed_limit(5.0)
+        .unwrap();
+    for slot in paper.slots() {
+        template.push_tuned(slot.task, *slot.tuning()).unwrap();
+    }
+    let p = common::inside::<f64>();
+    group.bench_function("clone_step", |b| {
+        b.iter(|| black_box(&template).clone().step(black_box(&p)));
+    });
+    let mut scratch = template.clone();
+    group.bench_function("clone_from_step", |b| {
+        b.iter(|| {
+            scratch.clone_from(black_box(&template));
+            scratch.step(black_box(&p))
+        });
+    });
+    group.finish();
+}
+
+criterion_group!(benches, linalg, tasks, combine, batch);
 criterion_main!(benches);

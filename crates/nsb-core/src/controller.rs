@@ -55,12 +55,56 @@ impl<T: Real, K, const N: usize> Slot<T, K, N> {
 /// assert!((v.norm() - 5.0).abs() < 1e-12);        // far away: straight to the goal
 /// assert!(!c.slots()[0].output().is_active());    // avoidance off
 /// ```
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub struct Controller<T: Real, K, const N: usize, const CAP: usize> {
     scheme: Scheme,
     slots: Vec<Slot<T, K, N>, CAP>,
     speed_limit: Option<T>,
     previous: SVector<T, N>,
+}
+
+impl<T: Real, K: Clone, const N: usize, const CAP: usize> Clone for Controller<T, K, N, CAP> {
+    fn clone(&self) -> Self {
+        Self {
+            scheme: self.scheme,
+            slots: self.slots.clone(),
+            speed_limit: self.speed_limit,
+            previous: self.previous,
+        }
+    }
+
+    /// Makes `self` a copy of `source` by copying only the tasks in use.
+    ///
+    /// A controller is `CAP` slots wide whatever it holds, so `clone()` moves
+    /// the whole storage (23 KB for 64 planar tasks); resetting a scratch
+    /// controller to a template once per robot in a batch (`step_many`) with
+    /// `clone_from` costs what its few tasks cost instead.
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::{paper, Scheme};
+    /// use nsb_core::nalgebra::Vector2;
+    /// let template = paper::controller::<f64>(Scheme::Nsb);
+    /// let mut scratch = template.clone();
+    /// for p in [Vector2::new(0.0, 0.0), Vector2::new(13.2, -1.0)] {
+    ///     scratch.clone_from(&template); // every robot starts from the template's state
+    ///     assert_eq!(scratch.step(&p), template.clone().step(&p));
+    /// }
+    /// ```
+    fn clone_from(&mut self, source: &Self) {
+        self.scheme = source.scheme;
+        self.speed_limit = source.speed_limit;
+        self.previous = source.previous;
+        self.slots.truncate(source.slots.len());
+        let kept = self.slots.len();
+        for (slot, from) in self.slots.iter_mut().zip(&source.slots) {
+            slot.clone_from(from);
+        }
+        for from in &source.slots[kept..] {
+            // Cannot fail: both controllers have the same capacity `CAP`.
+            let _ = self.slots.push(from.clone());
+        }
+    }
 }
 
 impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, N, CAP> {
@@ -184,5 +228,51 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
             SVector::zeros()
         };
         self.previous
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::Vector2;
+
+    use crate::activation::Rule;
+    use crate::coordination::Scheme;
+    use crate::paper;
+    use crate::task::{Builtin, Goal};
+
+    use super::Controller;
+
+    #[test]
+    fn clone_from_gives_what_clone_gives_whatever_the_scratch_held() {
+        // A template with state: hysteresis memory and a previous command.
+        let mut template =
+            paper::controller_with::<f64>(Scheme::Nsb, Rule::hysteresis(0.5).unwrap());
+        template.step(&Vector2::new(13.21289, -0.99097));
+        assert!(template.slots()[0].output().is_active());
+        // A scratch with another scheme, fewer tasks and no speed limit.
+        let mut scratch = Controller::<f64, Builtin<f64, 2>, 2, 2>::new(Scheme::Lcs);
+        scratch
+            .push(Goal::new(Vector2::new(1.0, 1.0), 2.0).unwrap().into())
+            .unwrap();
+        let p = Vector2::new(13.4, -1.2);
+        for _ in 0..2 {
+            scratch.clone_from(&template);
+            let mut fresh = template.clone();
+            assert_eq!(scratch.step(&p), fresh.step(&p));
+            assert_eq!(scratch.slots().len(), 2);
+            for (a, b) in scratch.slots().iter().zip(fresh.slots()) {
+                assert_eq!(a.output(), b.output());
+                assert_eq!(a.task, b.task);
+            }
+        }
+        // And down to fewer tasks again.
+        let mut one = Controller::<f64, Builtin<f64, 2>, 2, 2>::new(Scheme::Msc);
+        one.push(Goal::new(Vector2::new(1.0, 1.0), 2.0).unwrap().into())
+            .unwrap();
+        scratch.clone_from(&one);
+        assert_eq!(scratch.slots().len(), 1);
+        assert_eq!(scratch.scheme(), Scheme::Msc);
+        assert_eq!(scratch.speed_limit(), None);
+        assert_eq!(scratch.step(&p), one.step(&p));
     }
 }
