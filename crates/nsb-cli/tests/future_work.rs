@@ -245,3 +245,18 @@ fn moving_obstacle_is_recorded_and_avoided() {
     let slack = one_step(&s) + 1.0 * s.dt();
     assert!(min_clearance(&r, "nsb", 0) >= o.d - slack - 1e-9);
 }
+
+#[test]
+fn corridor_rounds_corners_without_chattering() {
+    // The robot slides round the upper box's corner and the wall's end; each
+    // avoidance task switches on once and off once (2 switches), the lower
+    // box is never engaged.
+    let s = Scenario::from_path(&scenario_path("corridor")).unwrap();
+    for scheme in [nsb_core::Scheme::Nsb, nsb_core::Scheme::NsbStrict] {
+        let t = nsb_cli::trace::simulate(&s, scheme);
+        assert_eq!(t.summary.outcome, "reached");
+        let switches: Vec<usize> = (0..3).map(|i| t.activation_switches(i)).collect();
+        assert_eq!(switches, [2, 0, 2], "{scheme}");
+        assert_eq!(t.summary.forbidden_entries, 2, "{scheme}");
+    }
+}
