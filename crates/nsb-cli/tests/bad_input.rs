@@ -449,7 +449,9 @@ fn wall_follow_of_an_index_out_of_range() {
             "[[tasks]]\nkind = \"goal\"",
             "[[tasks]]\nkind = \"wall_follow\"\nobstacle = 3\nspeed = 5.0\n\n[[tasks]]\nkind = \"goal\"",
         ),
-        &["bad.toml:12:12: tasks[1].obstacle: no task with index 3 above this task"],
+        &[
+            "bad.toml:12:12: tasks[1].obstacle: no task with index 3 above this task (indices 0 to 0 are)",
+        ],
     );
 }
 

@@ -873,16 +873,18 @@ fn wall_follow(
     )?;
     let rule = "wall_follow must be listed below (after) the obstacle task it follows";
     let found = match r.get_ref() {
-        toml::Value::String(name) => earlier
-            .iter()
-            .position(|e| &e.name == name)
-            .ok_or_else(|| {
-                src.invalid(
-                    Some(r.span()),
-                    &f("obstacle"),
-                    format!("no obstacle task named `{name}` above this task; {rule}"),
-                )
-            })?,
+        toml::Value::String(name) => {
+            earlier
+                .iter()
+                .position(|e| &e.name == name)
+                .ok_or_else(|| {
+                    src.invalid(
+                        Some(r.span()),
+                        &f("obstacle"),
+                        format!("no obstacle task named `{name}` above this task; {rule}"),
+                    )
+                })?
+        }
         toml::Value::Integer(k) => usize::try_from(*k)
             .ok()
             .filter(|&k| k < earlier.len())
@@ -890,10 +892,13 @@ fn wall_follow(
                 src.invalid(
                     Some(r.span()),
                     &f("obstacle"),
-                    format!(
-                        "no task with index {k} above this task (indices 0 to {} are above it); {rule}",
-                        earlier.len() as i64 - 1
-                    ),
+                    match earlier.len() {
+                        0 => format!("no task with index {k} above this task (none is); {rule}"),
+                        n => format!(
+                            "no task with index {k} above this task (indices 0 to {} are); {rule}",
+                            n - 1
+                        ),
+                    },
                 )
             })?,
         _ => {
