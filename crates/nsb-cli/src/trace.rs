@@ -33,7 +33,9 @@ impl TaskRow {
     /// and Python's `step_detailed` all read it).
     ///
     /// σ is the obstacle clearance (eq. 10), the goal distance `‖p_g − p‖`,
-    /// or for wall following the clearance to the followed shape.
+    /// or for wall following the clearance to the followed shape as `task`
+    /// holds it now (after a simulation step that is the shape moved on by
+    /// one step, for a moving obstacle).
     pub fn from_output(
         task: &Builtin<f64, 2>,
         out: &TaskOutput<f64, 2>,
