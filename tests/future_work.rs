@@ -336,3 +336,32 @@ fn moving_obstacle_feed_forward_keeps_the_clearance() {
         "with feed-forward {with}, without {without}"
     );
 }
+
+#[test]
+fn tangential_escape_keeps_its_side_at_a_flat_wall() {
+    // A wall across the line from start to goal, the goal straight behind its
+    // middle: the goal line is crossed at the wall's middle, where the
+    // escape's own side would flip every step; the obstacle keeps the side it
+    // chose, so the robot slides to the wall's end and around it.
+    let mut c = Planar::new(Scheme::Nsb).with_speed_limit(5.0).unwrap();
+    let wall = Obstacle::segment(v(20.0, -6.0), v(20.0, 6.0), 3.0, 5.0).unwrap();
+    let wall = wall
+        .with_gain(10.0)
+        .unwrap()
+        .with_escape(Escape::tangential(3.0).unwrap());
+    c.push(wall.into()).unwrap();
+    c.push(
+        Goal::new(v(40.0, 0.0), 1.0)
+            .unwrap()
+            .with_max_speed(5.0)
+            .unwrap()
+            .into(),
+    )
+    .unwrap();
+    let settings = Settings::new(0.05, v(40.0, 0.0), 0.8, 60.0)
+        .unwrap()
+        .with_stall(Stall::new(20, 0.05).unwrap());
+    let s = Simulation::new(c, Holonomic::new(v(0.0, 0.0)).unwrap(), settings).run();
+    assert_eq!(s.outcome(), Outcome::Reached, "{s:?}");
+    assert!(s.min_clearance(0).unwrap() >= 3.0 - 0.25 - 1e-9, "{s:?}");
+}

@@ -23,9 +23,11 @@ pub enum Escape<T> {
     None,
     /// A tangential bias of up to `speed`, full when the reference velocity is
     /// collinear with r̂ and fading to zero as its tangential part grows, so it
-    /// only matters where NSB alone would stall. Its side is the side of the
-    /// reference velocity's tangential part, and counter-clockwise on a tie,
-    /// so runs are reproducible.
+    /// only matters where NSB alone would stall. Its side is chosen when the
+    /// obstacle task first uses it: the side of the reference velocity's
+    /// tangential part, counter-clockwise on a tie, so runs are reproducible.
+    /// The obstacle keeps that side until the robot leaves its detection zone,
+    /// so crossing the goal line in front of a flat wall cannot flip it.
     Tangential {
         /// The largest bias speed (same unit as the velocities).
         speed: T,
@@ -40,7 +42,10 @@ impl<T: Real> Escape<T> {
         })
     }
 
-    /// The bias velocity for outward normal `r_hat` and reference velocity `v_ref`.
+    /// The bias velocity for outward normal `r_hat` and reference velocity
+    /// `v_ref`, and the side (±1 about the counter-clockwise tangent) it used:
+    /// `side` if given (a side chosen earlier), else the reference velocity's.
+    /// `None` for [`Escape::None`] or where the tangent is undefined.
     ///
     /// # Example
     /// ```
@@ -48,22 +53,27 @@ impl<T: Real> Escape<T> {
     /// use nsb_core::nalgebra::Vector2;
     /// let e = Escape::tangential(2.0_f64).unwrap();
     /// // Goal straight behind the obstacle: full bias, counter-clockwise.
-    /// let b = e.bias(&Vector2::new(-1.0, 0.0), &Vector2::new(5.0, 0.0));
+    /// let (b, side) = e.bias(&Vector2::new(-1.0, 0.0), &Vector2::new(5.0, 0.0), None);
     /// assert!((b - Vector2::new(0.0, -2.0)).norm() < 1e-12);
+    /// // A side chosen earlier is kept.
+    /// let (b, _) = e.bias(&Vector2::new(-1.0, 0.0), &Vector2::new(5.0, 0.0), Some(-1.0));
+    /// assert!((b - Vector2::new(0.0, 2.0)).norm() < 1e-12);
+    /// assert_eq!(side, Some(1.0));
     /// ```
     pub fn bias<const N: usize>(
         &self,
         r_hat: &SVector<T, N>,
         v_ref: &SVector<T, N>,
-    ) -> SVector<T, N> {
+        side: Option<T>,
+    ) -> (SVector<T, N>, Option<T>) {
         let Escape::Tangential { speed } = *self else {
-            return SVector::zeros();
+            return (SVector::zeros(), None);
         };
         let Some(t) = planar_tangent(r_hat) else {
-            return SVector::zeros();
+            return (SVector::zeros(), None);
         };
         let v_norm = norm(v_ref);
-        let (side, fade) = if v_norm > tolerance::<T>() {
+        let (own_side, fade) = if v_norm > tolerance::<T>() {
             let s = t.dot(v_ref) / v_norm;
             (
                 if s < T::zero() { -T::one() } else { T::one() },
@@ -72,6 +82,7 @@ impl<T: Real> Escape<T> {
         } else {
             (T::one(), T::one())
         };
-        t * (side * fade * speed)
+        let side = side.unwrap_or(own_side);
+        (t * (side * fade * speed), Some(side))
     }
 }

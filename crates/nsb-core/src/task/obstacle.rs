@@ -49,6 +49,8 @@ pub struct Obstacle<T: Real, const N: usize> {
     reference: ReferenceVelocity,
     escape: Escape<T>,
     was_active: bool,
+    /// The escape side chosen while the robot is in the detection zone.
+    escape_side: Option<T>,
 }
 
 impl<T: Real, const N: usize> Obstacle<T, N> {
@@ -94,6 +96,7 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
             reference: ReferenceVelocity::LowerPriority,
             escape: Escape::None,
             was_active: false,
+            escape_side: None,
         })
     }
 
@@ -217,8 +220,14 @@ impl<T: Real, const N: usize> Task<T, N> for Obstacle<T, N> {
         self.was_active = activation > T::zero();
         // Eq. (14) with the feed-forward of eq. (4): v1 = r̂ (λ1 (d − σ1) + r̂·u).
         let rate = self.gain * (self.desired - approach.clearance) + r_hat.dot(&self.velocity);
+        let (bias, side) = self.escape.bias(&r_hat, &v_ref, self.escape_side);
+        if !approach.detected() {
+            self.escape_side = None;
+        } else if self.was_active {
+            self.escape_side = side;
+        }
         TaskOutput {
-            velocity: r_hat * rate + self.escape.bias(&r_hat, &v_ref),
+            velocity: r_hat * rate + bias,
             jacobian: Jacobian::from_row(r_hat),
             activation,
             measure: Measure::Distance(approach),
@@ -227,6 +236,7 @@ impl<T: Real, const N: usize> Task<T, N> for Obstacle<T, N> {
 
     fn reset(&mut self) {
         self.was_active = false;
+        self.escape_side = None;
     }
 
     fn advance(&mut self, dt: T) {
