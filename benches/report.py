@@ -114,7 +114,7 @@ def step_table(m: dict[str, float], fast: dict[str, float], ir: dict[str, float]
 
 def blocks_table(m: dict[str, float]) -> list[str]:
     lines = ["| block | median |", "| --- | ---: |"]
-    for key in sorted(k for k in m if k.split("/")[0] in ("linalg", "task", "combine")):
+    for key in sorted(k for k in m if k.split("/")[0] in ("linalg", "task", "combine", "batch")):
         lines.append(f"| `{key}` | {ns(m[key])} |")
     return lines
 
@@ -222,7 +222,7 @@ def main() -> None:
         "<!-- Written by `make bench` (benches/report.py): edits between these markers are overwritten. -->",
         "## Core, Python and command line",
         "",
-        "Regenerate everything below with `make bench` (about 15 minutes on 2 cores). It runs:",
+        "Regenerate everything below with `make bench` (about 12 minutes on 2 cores). It runs:",
         "",
         "```sh",
         "cargo bench -p nsb --bench '*' -- --noplot                # criterion: benches/{step,blocks,growth,simulation}.rs",
