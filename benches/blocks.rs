@@ -1,6 +1,7 @@
 //! The building blocks of one step, `f64`: the null-space projector (eq. 9/15),
 //! the pseudo-inverse (eq. 3, exact and damped), each task's evaluation
-//! (eq. 10–14 and 19–22) and each scheme's combination of one task.
+//! (eq. 10–14 and 19–22; also segment and polygon obstacles and wall following)
+//! and each scheme's combination of one task.
 
 mod common;
 
@@ -51,13 +52,38 @@ fn tasks(c: &mut Criterion) {
         .unwrap()
         .with_gain(10.0)
         .unwrap();
+    // A wall at x = 14 and a box around the paper's obstacle: 0.8 cm and 5.2 cm
+    // from the inside point, so active there too.
+    let (wall_a, wall_b) = (Vector2::new(14.0, -12.0), Vector2::new(14.0, 4.0));
+    let segment = Obstacle::segment(wall_a, wall_b, 8.0, 10.0)
+        .unwrap()
+        .with_gain(10.0)
+        .unwrap();
+    let square =
+        [(18.0, -7.0), (22.0, -7.0), (22.0, -3.0), (18.0, -3.0)].map(|(x, y)| Vector2::new(x, y));
+    let polygon = Obstacle::polygon(Polygon::new(&square).unwrap(), 8.0, 10.0)
+        .unwrap()
+        .with_gain(10.0)
+        .unwrap();
+    let mut wall_follow: Builtin<f64, 2> =
+        WallFollow::new(Shape::segment(wall_a, wall_b).unwrap(), 3.0, 5.0, 1.0)
+            .unwrap()
+            .into();
     for (place, p) in [("outside", common::outside()), ("inside", common::inside())] {
         let mut ctx = Context::at(p);
         ctx.lower = goal_velocity;
         group.bench_function(BenchmarkId::new("goal", place), |b| {
             b.iter(|| goal.evaluate(black_box(&ctx)));
         });
-        for (name, obstacle) in [("obstacle_point", point), ("obstacle_circle", circle)] {
+        group.bench_function(BenchmarkId::new("wall_follow", place), |b| {
+            b.iter(|| wall_follow.evaluate(black_box(&ctx)));
+        });
+        for (name, obstacle) in [
+            ("obstacle_point", point),
+            ("obstacle_circle", circle),
+            ("obstacle_segment", segment),
+            ("obstacle_polygon", polygon),
+        ] {
             let mut task: Builtin<f64, 2> = obstacle.into();
             assert_eq!(task.evaluate(&ctx).is_active(), place == "inside");
             group.bench_function(BenchmarkId::new(name, place), |b| {
