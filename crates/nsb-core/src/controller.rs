@@ -170,6 +170,23 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
         self.previous
     }
 
+    /// Whether a step's command depends only on `p` and the tasks'
+    /// parameters, not on earlier steps: every task is
+    /// [memoryless](Task::is_memoryless). Then stepping the controller at many
+    /// points in a row gives each point the command it would get alone.
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::{paper, Scheme};
+    /// use nsb_core::activation::Rule;
+    /// assert!(paper::controller::<f64>(Scheme::Nsb).is_memoryless());
+    /// let h = paper::controller_with::<f64>(Scheme::Nsb, Rule::hysteresis(0.1).unwrap());
+    /// assert!(!h.is_memoryless());
+    /// ```
+    pub fn is_memoryless(&self) -> bool {
+        self.slots.iter().all(|s| s.task.is_memoryless())
+    }
+
     /// Forgets the previous command and every task's state (hysteresis memory).
     pub fn reset(&mut self) {
         self.previous = SVector::zeros();
@@ -274,5 +291,63 @@ mod tests {
         assert_eq!(scratch.scheme(), Scheme::Msc);
         assert_eq!(scratch.speed_limit(), None);
         assert_eq!(scratch.step(&p), one.step(&p));
+    }
+
+    #[test]
+    fn a_memoryless_controller_gives_each_point_its_own_command() {
+        use crate::activation::ReferenceVelocity;
+        use crate::task::{Escape, Obstacle};
+        // Points along the paper's path, in and out of the forbidden zone, so
+        // that any memory (hysteresis, escape side, previous command) would show.
+        let points: [Vector2<f64>; 8] = [
+            Vector2::new(13.21289, -0.99097),
+            Vector2::new(13.3, -0.65),
+            Vector2::new(14.0, 0.5),
+            Vector2::new(0.0, 0.0),
+            Vector2::new(13.25, -0.75),
+            Vector2::new(19.0, 3.01),
+            Vector2::new(13.5, -0.35),
+            Vector2::new(21.0, 2.999),
+        ];
+        let rules = [
+            Rule::Always,
+            Rule::Inside,
+            Rule::Geometric,
+            Rule::hysteresis(0.5).unwrap(),
+            Rule::smooth(0.5).unwrap(),
+        ];
+        let mut memoryful_differs = false;
+        for scheme in Scheme::ALL {
+            for rule in rules {
+                for reference in [
+                    ReferenceVelocity::LowerPriority,
+                    ReferenceVelocity::Previous,
+                ] {
+                    for escape in [Escape::None, Escape::tangential(2.0).unwrap()] {
+                        let mut template = Controller::<f64, Builtin<f64, 2>, 2, 2>::new(scheme)
+                            .with_speed_limit(5.0)
+                            .unwrap();
+                        let o = Obstacle::point(Vector2::new(20.0, -5.0), 8.0, 10.0).unwrap();
+                        let o = o.with_gain(10.0).unwrap().with_rule(rule);
+                        template
+                            .push(o.with_reference(reference).with_escape(escape).into())
+                            .unwrap();
+                        let goal = Goal::new(Vector2::new(40.0, -3.0), 1.0).unwrap();
+                        template.push(goal.into()).unwrap();
+                        let mut running = template.clone();
+                        let same = points
+                            .iter()
+                            .all(|p| running.step(p) == template.clone().step(p));
+                        if template.is_memoryless() {
+                            assert!(same, "{scheme} {rule:?} {reference:?} {escape:?}");
+                        } else {
+                            memoryful_differs |= !same;
+                        }
+                    }
+                }
+            }
+        }
+        // The flag is not vacuous: some controller it calls memoryful does remember.
+        assert!(memoryful_differs);
     }
 }

@@ -9,7 +9,7 @@ use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-use crate::convert::{point, points, vector};
+use crate::convert::{point, points_array, vector};
 use crate::error::{core, invalid, unknown_scheme, wrong_type};
 use crate::scenario::PyScenario;
 use crate::task::{extract_task, task_object};
@@ -279,15 +279,34 @@ impl PyController {
         P: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let py = slf.py();
-        let ps = points(P, "P")?;
+        let array = points_array(P, "P")?;
+        // Read NumPy's own buffer when it is contiguous (row-major), else one copy.
+        let view = array.as_array();
+        let copied: Vec<f64>;
+        let ps: &[f64] = match view.as_slice() {
+            Some(flat) => flat,
+            None => {
+                copied = view.iter().copied().collect();
+                &copied
+            }
+        };
         // Work on a copy and drop the borrow before releasing the GIL, so that
         // other threads may step this controller meanwhile.
         let base = slf.try_borrow()?.inner.clone();
-        let n = ps.len();
+        let n = ps.len() / 2;
         let flat = py.detach(move || {
-            let mut out = Vec::with_capacity(2 * ps.len());
-            for p in &ps {
-                let v = base.clone().step(p);
+            let mut out = Vec::with_capacity(2 * n);
+            // One scratch controller. A memoryless one gives every row its own
+            // command as it is; otherwise it is reset to `base` before each row
+            // (`clone_from` copies only the tasks in use, where `clone` would
+            // move all 64 slots).
+            let memoryless = base.is_memoryless();
+            let mut scratch = base.clone();
+            for row in ps.chunks_exact(2) {
+                if !memoryless {
+                    scratch.clone_from(&base);
+                }
+                let v = scratch.step(&Vector2::new(row[0], row[1]));
                 out.push(v.x);
                 out.push(v.y);
             }

@@ -86,8 +86,12 @@ pub fn optional_point(
     }
 }
 
-/// Finite planar points from an array-like of shape (N, 2), row by row.
-pub fn points(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<Vector2<f64>>> {
+/// A validated (N, 2) array of finite points, still NumPy's memory (no copy
+/// for a float64 array), for batch calls that read it with the GIL released.
+pub fn points_array<'py>(
+    obj: &Bound<'py, PyAny>,
+    what: &str,
+) -> PyResult<PyArrayLikeDyn<'py, f64, AllowTypeChange>> {
     let a = float_array(obj, what, "an array-like of shape (N, 2)")?;
     let view = a.as_array();
     let shape = view.shape();
@@ -97,18 +101,26 @@ pub fn points(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<Vector2<f64>>>
             format!("expected shape (N, 2), got shape {}", shape_text(shape)),
         ));
     }
-    let mut out = Vec::with_capacity(shape[0]);
-    for i in 0..shape[0] {
-        let p = Vector2::new(view[[i, 0]], view[[i, 1]]);
-        if !p.iter().all(|x| x.is_finite()) {
+    for (i, row) in view.outer_iter().enumerate() {
+        if !row.iter().all(|x| x.is_finite()) {
             return Err(invalid(
                 &format!("{what}[{i}]"),
-                format!("must be finite, got [{}, {}]", p.x, p.y),
+                format!("must be finite, got [{}, {}]", row[0], row[1]),
             ));
         }
-        out.push(p);
     }
-    Ok(out)
+    drop(view);
+    Ok(a)
+}
+
+/// Finite planar points from an array-like of shape (N, 2), row by row.
+pub fn points(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<Vector2<f64>>> {
+    let a = points_array(obj, what)?;
+    let view = a.as_array();
+    Ok(view
+        .outer_iter()
+        .map(|row| Vector2::new(row[0], row[1]))
+        .collect())
 }
 
 /// A planar vector as a new float64 array of shape (2,).

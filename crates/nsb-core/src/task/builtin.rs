@@ -39,6 +39,14 @@ impl<T: Real, const N: usize> Task<T, N> for Builtin<T, N> {
         }
     }
 
+    fn is_memoryless(&self) -> bool {
+        match self {
+            Builtin::Goal(g) => g.is_memoryless(),
+            Builtin::Obstacle(o) => o.is_memoryless(),
+            Builtin::WallFollow(w) => w.is_memoryless(),
+        }
+    }
+
     fn reset(&mut self) {
         match self {
             Builtin::Goal(g) => g.reset(),

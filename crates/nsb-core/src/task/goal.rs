@@ -94,6 +94,10 @@ impl<T: Real, const N: usize> Task<T, N> for Goal<T, N> {
         }
     }
 
+    fn is_memoryless(&self) -> bool {
+        true
+    }
+
     fn advance(&mut self, dt: T) {
         self.target += self.target_velocity * dt;
     }

@@ -141,6 +141,15 @@ pub trait Task<T: Real, const N: usize> {
     /// Forgets any state kept between steps.
     fn reset(&mut self) {}
 
+    /// Whether the task's output depends only on the [`Context`] of the step,
+    /// not on state left by earlier steps, nor on `ctx.previous`. Batch
+    /// evaluation ([`Controller::is_memoryless`](crate::Controller::is_memoryless))
+    /// then needs no copy of the controller per point. The default, `false`,
+    /// is always safe.
+    fn is_memoryless(&self) -> bool {
+        false
+    }
+
     /// Advances the task's own motion by `dt` after a step (a moving obstacle
     /// or goal); the default does nothing.
     fn advance(&mut self, dt: T) {

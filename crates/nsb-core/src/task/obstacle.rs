@@ -234,6 +234,14 @@ impl<T: Real, const N: usize> Task<T, N> for Obstacle<T, N> {
         }
     }
 
+    /// Memoryless unless it keeps hysteresis memory, an escape side, or reads
+    /// the previous command.
+    fn is_memoryless(&self) -> bool {
+        !matches!(self.rule, Rule::Hysteresis { .. })
+            && matches!(self.escape, Escape::None)
+            && self.reference == ReferenceVelocity::LowerPriority
+    }
+
     fn reset(&mut self) {
         self.was_active = false;
         self.escape_side = None;
