@@ -25,9 +25,14 @@ test:
 doc:
 	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --workspace --no-deps
 
-## nsb-core builds for a Cortex-M4F with no std and no allocator.
+## The paper's scenario (the README's first command).
+paper:
+	$(CARGO) run --release -- run scenarios/paper.toml
+
+## nsb-core builds for a Cortex-M4F with no std and no allocator (also with `serde`).
 embedded:
 	$(CARGO) build -p nsb-core --no-default-features --target thumbv7em-none-eabihf --release
+	$(CARGO) build -p nsb-core --no-default-features --features serde --target thumbv7em-none-eabihf --release
 
 ## The Cortex-M4F firmware (examples/firmware, its own workspace): lint, run it
 ## under QEMU (mps2-an386), then check its output bit for bit against the host.

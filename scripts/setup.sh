@@ -10,6 +10,8 @@ for c in rustfmt clippy; do
 done
 # QEMU runs the Cortex-M4F firmware (`make firmware`).
 if ! command -v qemu-system-arm >/dev/null; then
-  apt-get update
-  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends qemu-system-arm
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y --no-install-recommends qemu-system-arm
 fi
