@@ -101,12 +101,15 @@ pub fn points_array<'py>(
             format!("expected shape (N, 2), got shape {}", shape_text(shape)),
         ));
     }
-    for (i, row) in view.outer_iter().enumerate() {
-        if !row.iter().all(|x| x.is_finite()) {
-            return Err(invalid(
-                &format!("{what}[{i}]"),
-                format!("must be finite, got [{}, {}]", row[0], row[1]),
-            ));
+    // One flat pass (a slice walk for a contiguous array); rows only to name the bad one.
+    if !view.iter().all(|x| x.is_finite()) {
+        for (i, row) in view.outer_iter().enumerate() {
+            if !row.iter().all(|x| x.is_finite()) {
+                return Err(invalid(
+                    &format!("{what}[{i}]"),
+                    format!("must be finite, got [{}, {}]", row[0], row[1]),
+                ));
+            }
         }
     }
     drop(view);
