@@ -25,14 +25,17 @@ fn collinear(scheme: Scheme, escape: Escape<f64>, wall_follow: bool) -> Summary<
         c.push(WallFollow::new(shape, 8.5, 5.0, 0.5).unwrap().into())
             .unwrap();
     }
-    c.push(
-        Goal::new(v(40.0, 0.0), 1.0)
-            .unwrap()
-            .with_max_speed(5.0)
-            .unwrap()
-            .into(),
-    )
-    .unwrap();
+    to_the_goal_at_40_0(c)
+}
+
+/// Adds the goal at [40, 0] below `c`'s tasks and runs from the origin, with
+/// the stall detector on.
+fn to_the_goal_at_40_0(mut c: Planar) -> Summary<f64, 4> {
+    let goal = Goal::new(v(40.0, 0.0), 1.0)
+        .unwrap()
+        .with_max_speed(5.0)
+        .unwrap();
+    c.push(goal.into()).unwrap();
     let settings = Settings::new(0.05, v(40.0, 0.0), 0.8, 60.0)
         .unwrap()
         .with_stall(Stall::new(20, 0.05).unwrap());
@@ -350,18 +353,7 @@ fn tangential_escape_keeps_its_side_at_a_flat_wall() {
         .unwrap()
         .with_escape(Escape::tangential(3.0).unwrap());
     c.push(wall.into()).unwrap();
-    c.push(
-        Goal::new(v(40.0, 0.0), 1.0)
-            .unwrap()
-            .with_max_speed(5.0)
-            .unwrap()
-            .into(),
-    )
-    .unwrap();
-    let settings = Settings::new(0.05, v(40.0, 0.0), 0.8, 60.0)
-        .unwrap()
-        .with_stall(Stall::new(20, 0.05).unwrap());
-    let s = Simulation::new(c, Holonomic::new(v(0.0, 0.0)).unwrap(), settings).run();
+    let s = to_the_goal_at_40_0(c);
     assert_eq!(s.outcome(), Outcome::Reached, "{s:?}");
     assert!(s.min_clearance(0).unwrap() >= 3.0 - 0.25 - 1e-9, "{s:?}");
 }
