@@ -21,6 +21,15 @@ KINDS = ("trajectory", "velocity", "distance", "angles", "activation", "wheels")
 Results = Union[Result, Sequence[Result]]
 
 
+def _finish(ax: Axes, xlabel: str, ylabel: str, title: str) -> None:
+    """Labels, title, legend and grid: the same finish for every panel."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(fontsize="small")
+    ax.grid(True, alpha=0.3)
+
+
 def _pyplot() -> Any:
     try:
         import matplotlib.pyplot as plt
@@ -103,11 +112,7 @@ def _trajectory(ax: Axes, runs: list[Result]) -> None:
     ax.plot(*start, "ko", ms=5, label="start")
     ax.plot(*goal, "k*", ms=10, label="goal")
     ax.set_aspect("equal", adjustable="datalim")
-    ax.set_xlabel("x [cm]")
-    ax.set_ylabel("y [cm]")
-    ax.set_title("Trajectory")
-    ax.legend(fontsize="small")
-    ax.grid(True, alpha=0.3)
+    _finish(ax, "x [cm]", "y [cm]", "Trajectory")
 
 
 def _wheels(ax: Axes, runs: list[Result]) -> None:
@@ -118,11 +123,7 @@ def _wheels(ax: Axes, runs: list[Result]) -> None:
         prefix = f"{run.scheme.upper()} " if len(runs) > 1 else ""
         ax.plot(run.t, run.wheels[:, 0], lw=1.2, label=f"{prefix}left wheel")
         ax.plot(run.t, run.wheels[:, 1], lw=1.2, ls="--", label=f"{prefix}right wheel")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("wheel speed [cm/s]")
-    ax.set_title("Wheel speeds")
-    ax.legend(fontsize="small")
-    ax.grid(True, alpha=0.3)
+    _finish(ax, "t [s]", "wheel speed [cm/s]", "Wheel speeds")
 
 
 def _velocity(ax: Axes, runs: list[Result]) -> None:
@@ -134,11 +135,7 @@ def _velocity(ax: Axes, runs: list[Result]) -> None:
             speed = np.where(t.active, np.linalg.norm(t.velocity, axis=1), np.nan)
             ax.plot(run.t, speed, lw=1, label=f"{prefix}{t.name} ‖v_i‖ (active)")
         ax.plot(run.t, np.linalg.norm(run.v, axis=1), lw=2, label=f"{prefix}command ‖v‖")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("speed [cm/s]")
-    ax.set_title("Velocities")
-    ax.legend(fontsize="small")
-    ax.grid(True, alpha=0.3)
+    _finish(ax, "t [s]", "speed [cm/s]", "Velocities")
 
 
 def _distance(ax: Axes, runs: list[Result], task: int | str | None) -> None:
@@ -149,11 +146,7 @@ def _distance(ax: Axes, runs: list[Result], task: int | str | None) -> None:
     o = cast(Obstacle, _obstacle(runs[0], task).task)
     ax.axhline(o.d, color="tab:red", ls="--", label=f"d = {o.d:g}")
     ax.axhline(o.thr, color="tab:orange", ls=":", label=f"thr = {o.thr:g}")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("clearance σ [cm]")
-    ax.set_title("Distance to the obstacle")
-    ax.legend(fontsize="small")
-    ax.grid(True, alpha=0.3)
+    _finish(ax, "t [s]", "clearance σ [cm]", "Distance to the obstacle")
 
 
 def _angles(ax: Axes, runs: list[Result], task: int | str | None) -> None:
@@ -164,11 +157,7 @@ def _angles(ax: Axes, runs: list[Result], task: int | str | None) -> None:
         # Obstacle traces always carry θ and rng (NaN where θ is undefined).
         ax.plot(run.t, cast(np.ndarray, t.theta), lw=1.5, label=f"{prefix}θ")
         ax.plot(run.t, cast(np.ndarray, t.rng), lw=1.5, ls="--", label=f"{prefix}rng")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("angle [rad]")
-    ax.set_title("θ and rng")
-    ax.legend(fontsize="small")
-    ax.grid(True, alpha=0.3)
+    _finish(ax, "t [s]", "angle [rad]", "θ and rng")
 
 
 def _activation(ax: Axes, runs: list[Result], task: int | str | None) -> None:
@@ -179,11 +168,7 @@ def _activation(ax: Axes, runs: list[Result], task: int | str | None) -> None:
         speed = np.where(t.active, np.linalg.norm(t.velocity, axis=1), 0.0)
         ax.step(run.t, t.activation, where="post", lw=1.5, label=f"{prefix}activation")
         ax.plot(run.t, speed, lw=1, label=f"{prefix}‖v_{t.name}‖ when active [cm/s]")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("activation / speed")
-    ax.set_title("Obstacle avoidance activation")
-    ax.legend(fontsize="small")
-    ax.grid(True, alpha=0.3)
+    _finish(ax, "t [s]", "activation / speed", "Obstacle avoidance activation")
 
 
 def plot(
