@@ -12,9 +12,9 @@ use clap::{Parser, Subcommand, ValueEnum};
 use nsb_core::Scheme;
 
 use crate::output::{csv, table, write_atomic};
-use crate::scenario::Scenario;
-use crate::summary::RunSummary;
-use crate::trace::{Trace, simulate};
+use nsb_scenario::scenario::Scenario;
+use nsb_scenario::summary::RunSummary;
+use nsb_scenario::trace::{Trace, simulate};
 
 const EXAMPLES: &str = "\
 Examples:

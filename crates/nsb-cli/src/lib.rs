@@ -3,15 +3,6 @@
 
 #[cfg(feature = "cli")]
 pub mod cli;
-pub mod outline;
 pub mod output;
 #[cfg(feature = "plot")]
 pub mod plot;
-pub mod robot;
-pub mod scenario;
-pub mod summary;
-pub mod trace;
-
-pub use scenario::{MAX_TASKS, PlanarController, Scenario, ScenarioError};
-pub use summary::RunSummary;
-pub use trace::{Row, TaskRow, Trace, simulate};

@@ -51,7 +51,7 @@ fn refuses(text: &str, fragments: &[&str]) {
         assert!(!out.exists(), "{sub} wrote output for a bad scenario");
     }
     // The library says the same, with the origin it is given.
-    let err = nsb_cli::scenario::Scenario::from_path(Path::new(&origin)).unwrap_err();
+    let err = nsb_scenario::scenario::Scenario::from_path(Path::new(&origin)).unwrap_err();
     for f in fragments {
         assert!(
             err.to_string().contains(f),
@@ -62,7 +62,7 @@ fn refuses(text: &str, fragments: &[&str]) {
 
 #[test]
 fn the_base_scenario_is_valid() {
-    nsb_cli::scenario::Scenario::from_toml_str(BASE, "<base>").unwrap();
+    nsb_scenario::scenario::Scenario::from_toml_str(BASE, "<base>").unwrap();
 }
 
 #[test]

@@ -4,9 +4,9 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use assert_cmd::Command;
-use nsb_cli::scenario::Scenario;
-use nsb_cli::trace::simulate;
 use nsb_core::{Scheme, paper};
+use nsb_scenario::scenario::Scenario;
+use nsb_scenario::trace::simulate;
 use predicates::prelude::*;
 
 fn scenarios_dir() -> PathBuf {
@@ -108,7 +108,7 @@ fn run_writes_table_csv_json_and_plots_for_every_shipped_scenario() {
             ("activation", "activation level [-]"),
         ];
         let wheels = [("wheels", "speed [cm/s]")];
-        let unicycle = matches!(s.model(), nsb_cli::scenario::Model::Unicycle(_));
+        let unicycle = matches!(s.model(), nsb_scenario::scenario::Model::Unicycle(_));
         let wheel_svg = out.path().join(format!("{}-wheels.svg", s.name));
         assert_eq!(wheel_svg.exists(), unicycle, "{}", path.display());
         let extra: &[(&str, &str)] = if unicycle { &wheels } else { &[] };

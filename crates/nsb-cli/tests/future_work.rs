@@ -7,8 +7,8 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use assert_cmd::Command;
-use nsb_cli::scenario::Scenario;
 use nsb_core::nalgebra::Vector2;
+use nsb_scenario::scenario::Scenario;
 
 fn scenario_path(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../scenarios/{name}.toml"))
@@ -115,7 +115,7 @@ fn collinear_stuck_reports_stuck_in_the_json() {
 fn unicycle_wheel_speeds_never_exceed_the_limit() {
     let r = run("unicycle");
     let s = Scenario::from_path(&scenario_path("unicycle")).unwrap();
-    let nsb_cli::scenario::Model::Unicycle(u) = s.model() else {
+    let nsb_scenario::scenario::Model::Unicycle(u) = s.model() else {
         panic!("unicycle.toml is not a unicycle")
     };
     let limit = u.max_wheel_speed.unwrap();
@@ -147,7 +147,7 @@ fn unicycle_look_ahead_point_moves_as_the_heading_says() {
     // is parallel to (cos φ_k, sin φ_k), with length v·Δt = (l + r)/2·Δt.
     let r = run("unicycle");
     let s = Scenario::from_path(&scenario_path("unicycle")).unwrap();
-    let nsb_cli::scenario::Model::Unicycle(u) = s.model() else {
+    let nsb_scenario::scenario::Model::Unicycle(u) = s.model() else {
         panic!()
     };
     let (x, y, h) = (
@@ -253,7 +253,7 @@ fn corridor_rounds_corners_without_chattering() {
     // box is never engaged.
     let s = Scenario::from_path(&scenario_path("corridor")).unwrap();
     for scheme in [nsb_core::Scheme::Nsb, nsb_core::Scheme::NsbStrict] {
-        let t = nsb_cli::trace::simulate(&s, scheme);
+        let t = nsb_scenario::trace::simulate(&s, scheme);
         assert_eq!(t.summary.outcome, "reached");
         let switches: Vec<usize> = (0..3).map(|i| t.activation_switches(i)).collect();
         assert_eq!(switches, [2, 0, 2], "{scheme}");

@@ -14,9 +14,9 @@ use crate::error::{core, invalid, unknown_scheme, wrong_type};
 use crate::scenario::PyScenario;
 use crate::task::{extract_task, task_object};
 
-use nsb_cli::TaskRow;
-use nsb_cli::scenario::kind_name;
-pub use nsb_cli::{MAX_TASKS, PlanarController as Planar};
+use nsb_scenario::TaskRow;
+use nsb_scenario::scenario::kind_name;
+pub use nsb_scenario::{MAX_TASKS, PlanarController as Planar};
 
 /// Parses a scheme name: "lcs", "msc", "nsb" or "nsb-strict".
 pub fn scheme_from(name: &str) -> PyResult<Scheme> {

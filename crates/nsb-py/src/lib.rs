@@ -2,7 +2,7 @@
 //! Python package `nsb` (see `python/nsb/__init__.py` and `_nsb.pyi`).
 //!
 //! Every class here is a thin wrapper: it converts Python values to the
-//! core's types, calls `nsb-core` (or the scenario library `nsb_cli`), and
+//! core's types, calls `nsb-core` (or the scenario library `nsb_scenario`), and
 //! converts the result back to NumPy arrays. All error mapping is in
 //! [`error`].
 #![deny(missing_docs)]

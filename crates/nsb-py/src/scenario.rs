@@ -3,9 +3,9 @@
 
 use std::path::PathBuf;
 
-use nsb_cli::Scenario;
-use nsb_cli::scenario::Model;
 use nsb_core::nalgebra::Vector2;
+use nsb_scenario::Scenario;
+use nsb_scenario::scenario::Model;
 use numpy::PyArray1;
 use pyo3::exceptions::PyOSError;
 use pyo3::prelude::*;

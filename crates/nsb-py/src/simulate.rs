@@ -1,7 +1,7 @@
 //! `nsb.simulate`: one closed-loop run recorded by the scenario library's
 //! `Trace` (the very data the command line writes to CSV), as NumPy arrays.
 
-use nsb_cli::trace::{Trace, simulate as run};
+use nsb_scenario::trace::{Trace, simulate as run};
 use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;

@@ -9,8 +9,8 @@ use std::fmt::Write;
 use nsb_core::nalgebra::Vector2;
 use nsb_core::task::Obstacle;
 
-use crate::scenario::{Model, Scenario};
-use crate::trace::Trace;
+use nsb_scenario::scenario::{Model, Scenario};
+use nsb_scenario::trace::Trace;
 
 /// The CSV header for `scenario`: `t,x,y,vx,vy`; for a unicycle
 /// `heading,wheel_left,wheel_right`; then for every task
@@ -53,7 +53,8 @@ fn cell(out: &mut String, x: f64) {
 ///
 /// # Example
 /// ```
-/// use nsb_cli::{scenario::Scenario, trace::simulate, output::csv};
+/// use nsb_scenario::{scenario::Scenario, trace::simulate};
+/// use nsb_cli::output::csv;
 /// let s = Scenario::from_path("../../scenarios/paper.toml".as_ref()).unwrap();
 /// let text = csv::render(&s, &simulate(&s, nsb_core::Scheme::Nsb));
 /// let mut lines = text.lines();

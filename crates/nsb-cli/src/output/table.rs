@@ -2,9 +2,9 @@
 
 use std::fmt::Write;
 
-use crate::scenario::Scenario;
-use crate::summary::RunSummary;
-use crate::trace::Trace;
+use nsb_scenario::scenario::Scenario;
+use nsb_scenario::summary::RunSummary;
+use nsb_scenario::trace::Trace;
 
 /// Decimals that show every multiple of `dt` exactly (2 for 50 ms, at most 6).
 fn time_decimals(dt: f64) -> usize {
@@ -22,7 +22,8 @@ fn time_decimals(dt: f64) -> usize {
 ///
 /// # Example
 /// ```
-/// use nsb_cli::{scenario::Scenario, trace::simulate, output::table};
+/// use nsb_scenario::{scenario::Scenario, trace::simulate};
+/// use nsb_cli::output::table;
 /// let s = Scenario::from_path("../../scenarios/paper.toml".as_ref()).unwrap();
 /// let traces: Vec<_> = s.schemes().iter().map(|&k| simulate(&s, k)).collect();
 /// let text = table::render(&s, &traces);

@@ -5,8 +5,8 @@
 use super::error::PlotError;
 use super::panels::{HLine, Panel, Series, render};
 use super::style::{COMMAND, DETECTION, FORBIDDEN, scheme_colour, task_colour};
-use crate::scenario::Scenario;
-use crate::trace::{Row, Trace};
+use nsb_scenario::scenario::Scenario;
+use nsb_scenario::trace::{Row, Trace};
 
 /// The time axis description.
 const TIME: &str = "time t [s]";

@@ -14,8 +14,8 @@ mod trajectory;
 
 pub use error::PlotError;
 
-use crate::scenario::{Model, Scenario};
-use crate::trace::Trace;
+use nsb_scenario::scenario::{Model, Scenario};
+use nsb_scenario::trace::Trace;
 
 /// One rendered figure: `kind` names it (`trajectory`, `zoom`, `velocity`,
 /// `distance`, `angles`, `activation`, and `wheels` for a unicycle); files
@@ -33,7 +33,8 @@ pub struct Figure {
 ///
 /// # Example
 /// ```
-/// use nsb_cli::{scenario::Scenario, trace::simulate, plot};
+/// use nsb_scenario::{scenario::Scenario, trace::simulate};
+/// use nsb_cli::plot;
 /// let s = Scenario::from_path("../../scenarios/paper.toml".as_ref()).unwrap();
 /// let traces: Vec<_> = s.schemes().iter().map(|&k| simulate(&s, k)).collect();
 /// let figs = plot::render_all(&s, &traces).unwrap();

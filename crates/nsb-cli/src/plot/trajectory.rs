@@ -11,9 +11,9 @@ use nsb_core::task::Shape;
 
 use super::error::PlotError;
 use super::style::{CAPTION, DETECTION, FONT, FORBIDDEN, LABEL, TITLE, WIDTH, scheme_colour};
-use crate::outline::{outline, shifted};
-use crate::scenario::Scenario;
-use crate::trace::Trace;
+use nsb_scenario::outline::{outline, shifted};
+use nsb_scenario::scenario::Scenario;
+use nsb_scenario::trace::Trace;
 
 /// A rectangle of the plane.
 #[derive(Clone, Copy, Debug)]

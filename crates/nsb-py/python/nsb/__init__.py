@@ -1,6 +1,6 @@
 """nsb: Null-Space-based Behavioural control for mobile robots, from Python.
 
-The Rust core (``nsb-core``) and scenario library (``nsb_cli``) behind a thin
+The Rust core (``nsb-core``) and scenario library (``nsb-scenario``) behind a thin
 NumPy interface:
 
 - :class:`Goal`, :class:`Obstacle` (points, circles, walls, boxes; moving or

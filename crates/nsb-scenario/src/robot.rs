@@ -23,7 +23,7 @@ impl PlanarRobot {
     ///
     /// # Example
     /// ```
-    /// use nsb_cli::{robot::PlanarRobot, scenario::Scenario};
+    /// use nsb_scenario::{robot::PlanarRobot, scenario::Scenario};
     /// use nsb_core::robot::Robot;
     /// let s = Scenario::from_path("../../scenarios/unicycle.toml".as_ref()).unwrap();
     /// let r = PlanarRobot::for_scenario(&s);

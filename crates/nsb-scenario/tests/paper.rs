@@ -4,9 +4,9 @@
 
 use std::path::Path;
 
-use nsb_cli::scenario::Scenario;
-use nsb_cli::trace::simulate;
 use nsb_core::{Scheme, paper};
+use nsb_scenario::scenario::Scenario;
+use nsb_scenario::trace::simulate;
 
 fn paper_scenario() -> Scenario {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/paper.toml");

@@ -63,7 +63,7 @@ fn corners(shape: &Shape<f64, 2>) -> Vec<(f64, f64)> {
 ///
 /// # Example
 /// ```
-/// use nsb_cli::outline::outline;
+/// use nsb_scenario::outline::outline;
 /// use nsb_core::task::Shape;
 /// use nsb_core::nalgebra::Vector2;
 /// let wall = Shape::segment(Vector2::new(0.0, 0.0), Vector2::new(10.0, 0.0)).unwrap();

@@ -118,7 +118,7 @@ impl Trace {
 ///
 /// # Example
 /// ```
-/// use nsb_cli::{scenario::Scenario, trace::simulate};
+/// use nsb_scenario::{scenario::Scenario, trace::simulate};
 /// use nsb_core::Scheme;
 /// let s = Scenario::from_path("../../scenarios/paper.toml".as_ref()).unwrap();
 /// let trace = simulate(&s, Scheme::Msc);

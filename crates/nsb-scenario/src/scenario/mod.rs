@@ -4,7 +4,7 @@
 //!
 //! # Example
 //! ```
-//! use nsb_cli::scenario::Scenario;
+//! use nsb_scenario::scenario::Scenario;
 //! use nsb_core::Scheme;
 //! let s = Scenario::from_toml_str(r#"
 //!     [robot]

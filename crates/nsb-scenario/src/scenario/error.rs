@@ -23,7 +23,7 @@ pub enum ErrorKind {
 ///
 /// # Example
 /// ```
-/// use nsb_cli::scenario::Scenario;
+/// use nsb_scenario::scenario::Scenario;
 /// let text = "[robot]\nstart = [0.0, 0.0]\n[simulation]\ndt = -1.0\n";
 /// let err = Scenario::from_toml_str(text, "bad.toml").unwrap_err();
 /// assert_eq!(

@@ -69,7 +69,7 @@ impl RunSummary {
     ///
     /// # Example
     /// ```
-    /// assert_eq!(nsb_cli::summary::RunSummary::paper_time(2.2, 0.05), 2.25);
+    /// assert_eq!(nsb_scenario::summary::RunSummary::paper_time(2.2, 0.05), 2.25);
     /// ```
     pub fn paper_time(t: f64, dt: f64) -> f64 {
         // Round to the sample grid so that 2.2 + 0.05 prints as 2.25.

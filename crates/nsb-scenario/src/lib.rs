@@ -1,0 +1,12 @@
+#![doc = include_str!("../README.md")]
+#![deny(missing_docs)]
+
+pub mod outline;
+pub mod robot;
+pub mod scenario;
+pub mod summary;
+pub mod trace;
+
+pub use scenario::{MAX_TASKS, PlanarController, Scenario, ScenarioError};
+pub use summary::RunSummary;
+pub use trace::{Row, TaskRow, Trace, simulate};
