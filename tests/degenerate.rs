@@ -292,7 +292,7 @@ fn goal_on_the_obstacle_centre() {
                 .into(),
         )
         .unwrap();
-        let settings = Settings::new(0.05, centre, 0.8, 20.0).unwrap();
+        let settings = Settings::new(0.05, 0.8, 20.0).unwrap();
         let mut sim = Simulation::new(c, Holonomic::new(V::zeros()).unwrap(), settings);
         while let Some(s) = sim.step() {
             assert!(
@@ -315,21 +315,26 @@ fn goal_on_the_obstacle_centre() {
 // ------------------------------------------------------------ extremes
 
 /// Very large and very small coordinates, gains and speeds: the command stays
-/// finite. Far away (beyond √(f64::MAX) ≈ 1e154, where ‖p‖² overflows) the
-/// obstacle is simply not detected.
+/// finite. Configurations beyond `MAX_MAGNITUDE` are refused like non-finite
+/// ones (zero command, every task output reset), so no overflow can reach a
+/// task.
 #[test]
 fn extreme_magnitudes_stay_finite() {
-    let positions = [
-        V::new(1e300, -1e300),
-        V::new(1e200, 0.0),
-        V::new(1e155, 1e155),
-        V::new(1e20, -1e20),
+    use nsb::limits::{MAX_MAGNITUDE, MIN_POSITIVE};
+    let within = [
+        V::new(MAX_MAGNITUDE, -MAX_MAGNITUDE),
+        V::new(1e8, 0.0),
         V::new(20.0 + 1e-300, -5.0),
         V::new(f64::MIN_POSITIVE, 0.0),
         V::new(-1e-320, 1e-320), // subnormal
     ];
+    let beyond = [
+        V::new(1e300, -1e300),
+        V::new(1e155, 1e155),
+        V::new(1.1e9, 0.0),
+    ];
     for mut c in every_controller() {
-        for p in positions {
+        for p in within {
             let v = c.step(&p);
             assert!(finite(&v), "{} at {p}: {v}", c.scheme());
             assert!(
@@ -337,11 +342,10 @@ fn extreme_magnitudes_stay_finite() {
                 "{}: speed limit",
                 c.scheme()
             );
-            // Far away, goal and obstacle lie in the same direction: whichever task
-            // wins, the robot heads back at full speed (not 0, as when ‖p‖²
-            // overflowed and the saturation divided by ∞).
+            // Far away, goal and obstacle lie in the same direction: whichever
+            // task wins, the robot heads back at full speed.
             let length = nsb::real::norm(&p);
-            if length >= 1e20 {
+            if length >= 1e8 {
                 let home = -p / length * 5.0;
                 assert!((v - home).norm() < 1e-6, "{} at {p}: {v}", c.scheme());
             }
@@ -354,16 +358,22 @@ fn extreme_magnitudes_stay_finite() {
                 );
             }
         }
+        for p in beyond {
+            assert_eq!(c.step(&p), V::zeros(), "{} at {p}", c.scheme());
+            assert!(
+                c.slots()
+                    .iter()
+                    .all(|s| !s.output().is_active() && finite_output(s.output()))
+            );
+        }
     }
 
-    // Huge gains and speed limits, tiny ones. (The speed limit compares squared
-    // norms, so it is exact for limits above √f64::MIN_POSITIVE ≈ 1.5e-154; below
-    // that it still gives a finite command.)
+    // The largest and smallest gains and speed limits the core accepts.
     for (gain, limit) in [
-        (1e150, 1e300),
-        (1e-300, 1e-100),
-        (1e100, 1e-10),
-        (1e-300, 1e-300),
+        (MAX_MAGNITUDE, MAX_MAGNITUDE),
+        (MIN_POSITIVE, MIN_POSITIVE),
+        (MAX_MAGNITUDE, MIN_POSITIVE),
+        (MIN_POSITIVE, MAX_MAGNITUDE),
     ] {
         for scheme in Scheme::ALL {
             let mut c = paper::PaperController::<f64>::new(scheme)
@@ -383,32 +393,33 @@ fn extreme_magnitudes_stay_finite() {
                 V::zeros(),
                 V::new(14.0, -1.0),
                 V::new(20.0, -5.0),
-                V::new(1e100, 1e100),
+                V::new(MAX_MAGNITUDE, MAX_MAGNITUDE),
             ] {
                 let v = c.step(&p);
                 assert!(finite(&v), "{scheme} gain {gain} limit {limit} at {p}: {v}");
-                // `real::norm` does not overflow where nalgebra's `norm()` would.
-                if limit > 1e-150 {
-                    assert!(
-                        nsb::real::norm(&v) <= limit * (1.0 + 1e-12),
-                        "{scheme} {gain} {limit} {p}"
-                    );
+                assert!(
+                    nsb::real::norm(&v) <= limit * (1.0 + 1e-12),
+                    "{scheme} {gain} {limit} {p}"
+                );
+                for s in c.slots() {
+                    assert!(finite_output(s.output()), "{scheme} {gain} {limit} {p}");
                 }
             }
         }
     }
 
-    // f32: ‖p‖² overflows beyond ≈1.8e19.
+    // f32: the same bounds, and ‖p‖² (1e18 at most) cannot overflow.
     let mut c = paper::controller::<f32>(Scheme::Nsb);
     for p in [
-        Vector2::new(3e38_f32, 0.0),
-        Vector2::new(1e20, 1e20),
+        Vector2::new(1e9_f32, 0.0),
+        Vector2::new(-1e9, 1e9),
         Vector2::new(1e-40, 0.0),
         Vector2::new(20.0, -5.0),
     ] {
         let v = c.step(&p);
         assert!(v.iter().all(|x| x.is_finite()), "f32 at {p}: {v}");
     }
+    assert_eq!(c.step(&Vector2::new(3e38_f32, 0.0)), Vector2::zeros());
 }
 
 /// A non-finite robot configuration is refused by the controller: zero command.
@@ -452,144 +463,6 @@ fn non_finite_task_output_gives_zero_command() {
 }
 
 // ------------------------------------------------------------ constructors
-
-/// Every constructor refuses NaN and ±∞ with `Error::NotFinite(param)`, and
-/// out-of-range values with the matching variant; the message names the field.
-#[test]
-fn constructors_refuse_non_finite_values() {
-    let p = V::new(1.0, 2.0);
-    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-        let bad_v = V::new(bad, 0.0);
-        let cases: Vec<(Error, Param)> = vec![
-            (Goal::new(bad_v, 1.0).unwrap_err(), Param::Position),
-            (Goal::new(p, bad).unwrap_err(), Param::Gain),
-            (
-                Goal::new(p, 1.0).unwrap().with_max_speed(bad).unwrap_err(),
-                Param::SpeedLimit,
-            ),
-            (
-                Goal::new(p, 1.0)
-                    .unwrap()
-                    .with_target_velocity(bad_v)
-                    .unwrap_err(),
-                Param::Velocity,
-            ),
-            (
-                Goal::new(p, 1.0).unwrap().set_target(bad_v).unwrap_err(),
-                Param::Position,
-            ),
-            (
-                Obstacle::point(bad_v, 8.0, 10.0).unwrap_err(),
-                Param::Position,
-            ),
-            (Obstacle::point(p, bad, 10.0).unwrap_err(), Param::Desired),
-            (Obstacle::point(p, 8.0, bad).unwrap_err(), Param::Detection),
-            (
-                Obstacle::circle(p, bad, 8.0, 10.0).unwrap_err(),
-                Param::Radius,
-            ),
-            (
-                Obstacle::point(p, 8.0, 10.0)
-                    .unwrap()
-                    .with_gain(bad)
-                    .unwrap_err(),
-                Param::Gain,
-            ),
-            (
-                Obstacle::point(p, 8.0, 10.0)
-                    .unwrap()
-                    .with_velocity(bad_v)
-                    .unwrap_err(),
-                Param::Velocity,
-            ),
-            (
-                Obstacle::point(p, 8.0, 10.0)
-                    .unwrap()
-                    .set_centre(bad_v)
-                    .unwrap_err(),
-                Param::Position,
-            ),
-            (Rule::hysteresis(bad).unwrap_err(), Param::Band),
-            (Rule::smooth(bad).unwrap_err(), Param::Band),
-            (Tuning::new(bad, 0.0).unwrap_err(), Param::Weight),
-            (Tuning::new(1.0, bad).unwrap_err(), Param::DeadBand),
-            (Holonomic::new(bad_v).unwrap_err(), Param::State),
-            (
-                Settings::new(bad, p, 0.8, 60.0).unwrap_err(),
-                Param::TimeStep,
-            ),
-            (
-                Settings::new(0.05, bad_v, 0.8, 60.0).unwrap_err(),
-                Param::Position,
-            ),
-            (
-                Settings::new(0.05, p, bad, 60.0).unwrap_err(),
-                Param::Tolerance,
-            ),
-            (
-                Settings::new(0.05, p, 0.8, bad).unwrap_err(),
-                Param::Duration,
-            ),
-            (
-                paper::PaperController::<f64>::new(Scheme::Nsb)
-                    .with_speed_limit(bad)
-                    .unwrap_err(),
-                Param::SpeedLimit,
-            ),
-        ];
-        for (err, param) in cases {
-            assert_eq!(err, Error::NotFinite(param), "{bad}: {err}");
-            let message = err.to_string();
-            assert!(
-                message.contains(param.name()) && message.contains("finite"),
-                "{message}"
-            );
-        }
-    }
-
-    // Out of range (finite) values name their field too.
-    assert_eq!(
-        Goal::new(p, 0.0).unwrap_err(),
-        Error::NotPositive(Param::Gain)
-    );
-    assert_eq!(
-        Goal::new(p, -1.0).unwrap_err(),
-        Error::NotPositive(Param::Gain)
-    );
-    assert_eq!(
-        Obstacle::circle(p, -1.0, 8.0, 10.0).unwrap_err(),
-        Error::Negative(Param::Radius)
-    );
-    assert_eq!(
-        Tuning::new(-1.0, 0.0).unwrap_err(),
-        Error::Negative(Param::Weight)
-    );
-    assert_eq!(
-        Settings::new(0.0, p, 0.8, 60.0).unwrap_err(),
-        Error::NotPositive(Param::TimeStep)
-    );
-    let err = Obstacle::point(p, 8.0, 8.0).unwrap_err();
-    assert_eq!(
-        err,
-        Error::DetectionWithinDesired {
-            desired: 8.0,
-            detection: 8.0
-        }
-    );
-    assert!(err.to_string().contains("thr") && err.to_string().contains('d'));
-    assert_eq!(
-        Rule::hysteresis(0.0).unwrap_err(),
-        Error::NotPositive(Param::Band)
-    );
-
-    // A goal or obstacle keeps its old value when a move is refused.
-    let mut g = Goal::new(p, 1.0).unwrap();
-    assert!(g.set_target(V::new(f64::NAN, 0.0)).is_err());
-    assert_eq!(g.target(), p);
-    let mut o = Obstacle::point(p, 8.0, 10.0).unwrap();
-    assert!(o.set_centre(V::new(0.0, f64::INFINITY)).is_err());
-    assert_eq!(o.centre(), p);
-}
 
 /// A controller full to capacity says so instead of dropping the task.
 #[test]

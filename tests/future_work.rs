@@ -36,7 +36,7 @@ fn to_the_goal_at_40_0(mut c: Planar) -> Summary<f64, 4> {
         .with_max_speed(5.0)
         .unwrap();
     c.push(goal.into()).unwrap();
-    let settings = Settings::new(0.05, v(40.0, 0.0), 0.8, 60.0)
+    let settings = Settings::new(0.05, 0.8, 60.0)
         .unwrap()
         .with_stall(Stall::new(20, 0.05).unwrap());
     Simulation::new(c, Holonomic::new(v(0.0, 0.0)).unwrap(), settings).run()
@@ -218,7 +218,7 @@ fn corridor_nsb_passes_a_gap_without_touching_the_boxes() {
             .into(),
     )
     .unwrap();
-    let settings = Settings::new(0.05, v(45.0, 2.0), 0.8, 60.0).unwrap();
+    let settings = Settings::new(0.05, 0.8, 60.0).unwrap();
     let s = Simulation::new(c, Holonomic::new(v(0.0, 8.0)).unwrap(), settings).run();
     assert!(s.reached_goal(), "{s:?}");
     for i in 0..2 {
@@ -356,4 +356,36 @@ fn tangential_escape_keeps_its_side_at_a_flat_wall() {
     let s = to_the_goal_at_40_0(c);
     assert_eq!(s.outcome(), Outcome::Reached, "{s:?}");
     assert!(s.min_clearance(0).unwrap() >= 3.0 - 0.25 - 1e-9, "{s:?}");
+}
+
+/// A moving goal has one source of truth: the run ends when the robot is
+/// within tolerance of where the goal task's target is *now*, not of where it
+/// started (a robot passing the start point does not end the run).
+#[test]
+fn a_moving_goal_ends_the_run_where_it_is_now() {
+    let start_goal = v(20.0, 0.0);
+    let goal = Goal::new(start_goal, 1.0)
+        .unwrap()
+        .with_max_speed(5.0)
+        .unwrap()
+        .with_target_velocity(v(0.0, 1.5))
+        .unwrap();
+    let mut c = Planar::new(Scheme::Nsb).with_speed_limit(5.0).unwrap();
+    c.push(goal.into()).unwrap();
+    let settings = Settings::new(0.05, 0.8, 60.0).unwrap();
+    let mut sim = Simulation::new(c, Holonomic::new(v(0.0, 0.0)).unwrap(), settings);
+    let mut closest_to_start_goal = f64::INFINITY;
+    while let Some(s) = sim.step() {
+        closest_to_start_goal = closest_to_start_goal.min((s.position - start_goal).norm());
+    }
+    assert!(sim.summary().reached_goal(), "{:?}", sim.summary());
+    let end = sim.robot().position();
+    let goal_now = sim.controller().goal().unwrap();
+    assert!((end - goal_now).norm() < 0.8, "{end} vs {goal_now}");
+    // The goal moved on by 1.5 cm/s for the whole run, and the robot never
+    // came near where it started.
+    let t = sim.summary().time(sim.summary().steps());
+    assert_relative_eq!(goal_now.y, 1.5 * t, epsilon = 1e-9);
+    assert!(goal_now.y > 5.0, "{goal_now}");
+    assert!(closest_to_start_goal > 2.0, "{closest_to_start_goal}");
 }

@@ -189,7 +189,7 @@ fn stuck_simulation(scheme: Scheme) -> (usize, bool) {
         .with_max_speed(5.0)
         .unwrap()
         .into();
-    let settings = Settings::new(0.05, Vector2::new(60.0, -5.0), 0.8, 0.05 * STEPS as f64).unwrap();
+    let settings = Settings::new(0.05, 0.8, 0.05 * STEPS as f64).unwrap();
     let robot = Holonomic::new(Vector2::new(0.0, -5.0)).unwrap();
     let mut sim = Simulation::new(c, robot, settings);
     let mut n = 0;
@@ -208,7 +208,7 @@ fn unicycle_steps(scheme: Scheme) -> usize {
             .unwrap()
             .with_max_wheel_speed(6.0)
             .unwrap();
-        let settings = Settings::new(0.05, Vector2::new(40.0, -3.0), 0.8, 60.0)
+        let settings = Settings::new(0.05, 0.8, 60.0)
             .unwrap()
             .with_stall(Stall::new(40, 0.05).unwrap());
         let mut sim = Simulation::new(big_controller(scheme), robot, settings);

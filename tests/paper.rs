@@ -156,7 +156,7 @@ fn paper_module_is_the_table() {
             .with_max_speed(5.0)
             .unwrap();
         c.push(goal.into()).unwrap();
-        let settings = Settings::new(0.05, V::new(40.0, -3.0), 0.8, 60.0).unwrap();
+        let settings = Settings::new(0.05, 0.8, 60.0).unwrap();
         let by_hand = record(Simulation::new(
             c,
             Holonomic::new(V::zeros()).unwrap(),

@@ -8,7 +8,9 @@
 //! below make that explicit, so that `σ1 < d` is part of every rule but
 //! [`Rule::Always`].
 
-use crate::error::{Error, Param, positive};
+use crate::error::{Error, Param};
+use crate::limits::check;
+use crate::names::names;
 use crate::real::{Real, lit, sqrt};
 
 /// Which velocity `v_d` the geometric test of eq. (17) compares with `r`.
@@ -25,6 +27,65 @@ pub enum ReferenceVelocity {
     LowerPriority,
     /// The velocity commanded at the previous step (zero at the first step).
     Previous,
+}
+
+names!(ReferenceVelocity, "reference velocity", [
+    LowerPriority => "lower_priority",
+    Previous => "previous",
+]);
+
+/// Which activation [`Rule`], without its parameters: what a scenario file or
+/// Python names with `activation = "..."`.
+///
+/// # Example
+/// ```
+/// use nsb_core::activation::{Rule, RuleKind};
+/// let kind: RuleKind = "hysteresis".parse().unwrap();
+/// assert_eq!(kind.rule(Some(0.5_f64)), Rule::hysteresis(0.5));
+/// assert!(kind.rule::<f64>(None).is_err()); // a hysteresis needs its band
+/// assert_eq!(Rule::<f64>::Geometric.kind().name(), "geometric");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum RuleKind {
+    /// [`Rule::Always`].
+    Always,
+    /// [`Rule::Inside`].
+    Inside,
+    /// [`Rule::Geometric`].
+    Geometric,
+    /// [`Rule::Hysteresis`].
+    Hysteresis,
+    /// [`Rule::Smooth`].
+    Smooth,
+}
+
+names!(RuleKind, "activation rule", [
+    Always => "always",
+    Inside => "inside",
+    Geometric => "geometric",
+    Hysteresis => "hysteresis",
+    Smooth => "smooth",
+]);
+
+impl RuleKind {
+    /// Whether the rule takes a `band`.
+    pub fn needs_band(self) -> bool {
+        matches!(self, RuleKind::Hysteresis | RuleKind::Smooth)
+    }
+
+    /// The rule of this kind with `band`, which exactly the rules that
+    /// [need one](RuleKind::needs_band) must be given.
+    pub fn rule<T: Real>(self, band: Option<T>) -> Result<Rule<T>, Error> {
+        match (self, band) {
+            (RuleKind::Always, None) => Ok(Rule::Always),
+            (RuleKind::Inside, None) => Ok(Rule::Inside),
+            (RuleKind::Geometric, None) => Ok(Rule::Geometric),
+            (RuleKind::Hysteresis, Some(b)) => Rule::hysteresis(b),
+            (RuleKind::Smooth, Some(b)) => Rule::smooth(b),
+            (kind, Some(_)) => Err(Error::BandNotApplicable(kind)),
+            (kind, None) => Err(Error::BandRequired(kind)),
+        }
+    }
 }
 
 /// When an obstacle task is active.
@@ -70,18 +131,37 @@ pub enum Rule<T> {
 }
 
 impl<T: Real> Rule<T> {
-    /// [`Rule::Hysteresis`] with a validated band (finite, `> 0`).
+    /// [`Rule::Hysteresis`] with a validated band (see [`Param::bound`]).
     pub fn hysteresis(band: T) -> Result<Self, Error> {
         Ok(Rule::Hysteresis {
-            band: positive(band, Param::Band)?,
+            band: check(band, Param::Band)?,
         })
     }
 
-    /// [`Rule::Smooth`] with a validated band (finite, `> 0`).
+    /// [`Rule::Smooth`] with a validated band (see [`Param::bound`]).
     pub fn smooth(band: T) -> Result<Self, Error> {
         Ok(Rule::Smooth {
-            band: positive(band, Param::Band)?,
+            band: check(band, Param::Band)?,
         })
+    }
+
+    /// The rule's kind (its name).
+    pub fn kind(&self) -> RuleKind {
+        match self {
+            Rule::Always => RuleKind::Always,
+            Rule::Inside => RuleKind::Inside,
+            Rule::Geometric => RuleKind::Geometric,
+            Rule::Hysteresis { .. } => RuleKind::Hysteresis,
+            Rule::Smooth { .. } => RuleKind::Smooth,
+        }
+    }
+
+    /// The band of a hysteresis or smooth rule.
+    pub fn band(&self) -> Option<T> {
+        match *self {
+            Rule::Hysteresis { band } | Rule::Smooth { band } => Some(band),
+            _ => None,
+        }
     }
 
     /// The activation level in `[0, 1]` for `approach`; `was_active` is whether

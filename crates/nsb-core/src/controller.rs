@@ -4,7 +4,8 @@ use heapless::Vec;
 use nalgebra::SVector;
 
 use crate::coordination::{Scheme, Tuning, lcs, msc, nsb};
-use crate::error::{Error, Param, positive};
+use crate::error::{Error, Param};
+use crate::limits::{check, in_range};
 use crate::linalg::saturate;
 use crate::real::Real;
 use crate::task::{Context, Task, TaskOutput};
@@ -118,9 +119,9 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
         }
     }
 
-    /// Saturates the commanded velocity's norm at `limit` (finite, `> 0`).
+    /// Saturates the commanded velocity's norm at `limit`.
     pub fn with_speed_limit(mut self, limit: T) -> Result<Self, Error> {
-        self.speed_limit = Some(positive(limit, Param::SpeedLimit)?);
+        self.speed_limit = Some(check(limit, Param::SpeedLimit)?);
         Ok(self)
     }
 
@@ -170,6 +171,11 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
         self.previous
     }
 
+    /// Where the highest-priority goal task is now (see [`Task::goal`]), if any.
+    pub fn goal(&self) -> Option<SVector<T, N>> {
+        self.slots.iter().find_map(|s| s.task.goal())
+    }
+
     /// Whether a step's command depends only on `p` and the tasks'
     /// parameters, not on earlier steps: every task is
     /// [memoryless](Task::is_memoryless). Then stepping the controller at many
@@ -206,12 +212,18 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
     /// One control step at configuration `p`: the commanded velocity.
     ///
     /// Each task's contribution is then in [`Controller::slots`]. A
-    /// configuration with a NaN or infinite entry is refused: the command is
-    /// zero and no task is evaluated. A combined command that is not finite
-    /// (a task returned NaN or overflowed) is replaced by zero as well; the
-    /// offending output stays visible in the slots.
+    /// configuration with an entry that is NaN, infinite or beyond
+    /// [`MAX_MAGNITUDE`](crate::limits::MAX_MAGNITUDE) is refused: the command
+    /// is zero and every task's output is reset to inactive (no task is
+    /// evaluated, so no stale or non-finite output remains). A combined
+    /// command that is not finite (a task of your own returned NaN or
+    /// overflowed) is replaced by zero as well; the offending output stays
+    /// visible in the slots.
     pub fn step(&mut self, p: &SVector<T, N>) -> SVector<T, N> {
-        if !p.iter().all(|x| x.is_finite()) {
+        if !in_range(p) {
+            for s in &mut self.slots {
+                s.output = TaskOutput::inactive();
+            }
             self.previous = SVector::zeros();
             return self.previous;
         }

@@ -1,8 +1,16 @@
 //! The core's error type: small, `Copy`, no `String`, so it works without an allocator.
+//!
+//! Every parameter a constructor takes is a [`Param`], and every `Param` has
+//! its allowed [`Bound`] (see [`crate::limits`]): front ends (the scenario
+//! files, Python) print the core's messages and add only *where* the value
+//! came from.
 
 use core::fmt;
 
-/// A parameter that can be rejected, named so that messages can point at it.
+use crate::activation::RuleKind;
+use crate::limits::Bound;
+
+/// A parameter that can be rejected, named as scenario files and Python call it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Param {
@@ -14,32 +22,59 @@ pub enum Param {
     Detection,
     /// An obstacle radius `R`.
     Radius,
-    /// An obstacle or goal position.
+    /// An obstacle or goal position, or a polygon vertex.
     Position,
-    /// A feed-forward velocity (σ̇_d in eq. 4).
+    /// A feed-forward velocity (σ̇_d in eq. 4) of a moving obstacle or goal.
     Velocity,
-    /// A speed limit (the paper's 5 cm/s saturation).
+    /// The saturation of a controller's command (the paper's 5 cm/s).
     SpeedLimit,
+    /// The saturation of a goal task's velocity.
+    MaxSpeed,
     /// The hysteresis or smoothing band of an activation rule.
     Band,
     /// An MSC weight.
     Weight,
     /// An LCS dead-band.
     DeadBand,
-    /// A damping factor μ of the damped pseudo-inverse.
-    Damping,
     /// The integration time step Δt.
     TimeStep,
     /// The goal tolerance of a simulation.
     Tolerance,
     /// The duration limit of a simulation.
     Duration,
-    /// A robot configuration.
+    /// A robot configuration (a start position, or a position to step at).
     State,
+    /// A unicycle's initial heading φ.
+    Heading,
+    /// A unicycle's look-ahead distance `b`.
+    LookAhead,
+    /// A unicycle's wheel base `L`.
+    WheelBase,
+    /// A unicycle's wheel-speed limit.
+    MaxWheelSpeed,
+    /// The largest speed of a tangential escape.
+    EscapeSpeed,
+    /// The distance within which wall following engages.
+    Engage,
+    /// The speed along the wall of wall following.
+    WallSpeed,
+    /// The half-angle of wall following's engagement cone.
+    Cone,
+    /// The stall detector's window, in steps.
+    StallWindow,
+    /// The least displacement over a stall window that counts as progress.
+    MinDisplacement,
 }
 
 impl Param {
-    /// The parameter's name as used in docs and scenario files.
+    /// The parameter's name as scenario files and Python use it.
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::Param;
+    /// assert_eq!(Param::Detection.name(), "thr");
+    /// assert_eq!(Param::Engage.name(), "engage");
+    /// ```
     pub fn name(self) -> &'static str {
         match self {
             Param::Gain => "gain",
@@ -49,15 +84,50 @@ impl Param {
             Param::Position => "position",
             Param::Velocity => "velocity",
             Param::SpeedLimit => "speed_limit",
+            Param::MaxSpeed => "max_speed",
             Param::Band => "band",
             Param::Weight => "weight",
             Param::DeadBand => "dead_band",
-            Param::Damping => "damping",
             Param::TimeStep => "dt",
             Param::Tolerance => "goal_tolerance",
             Param::Duration => "duration",
             Param::State => "state",
+            Param::Heading => "heading",
+            Param::LookAhead => "look_ahead",
+            Param::WheelBase => "wheel_base",
+            Param::MaxWheelSpeed => "max_wheel_speed",
+            Param::EscapeSpeed => "tangential",
+            Param::Engage => "engage",
+            Param::WallSpeed => "speed",
+            Param::Cone => "cone",
+            Param::StallWindow => "stall_window",
+            Param::MinDisplacement => "stall_min_displacement",
         }
+    }
+
+    /// The values the parameter accepts (for vectors: each coordinate).
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::Param;
+    /// assert!(Param::Gain.bound().holds(10.0));
+    /// assert!(!Param::Gain.bound().holds(0.0));
+    /// assert!(Param::Weight.bound().holds(0.0));
+    /// ```
+    pub fn bound(self) -> Bound {
+        match self {
+            Param::Position | Param::Velocity | Param::State | Param::Heading => Bound::Magnitude,
+            Param::Radius | Param::Weight | Param::DeadBand => Bound::NonNegative,
+            Param::Cone => Bound::Angle,
+            Param::StallWindow => Bound::Count,
+            _ => Bound::Positive,
+        }
+    }
+}
+
+impl fmt::Display for Param {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
     }
 }
 
@@ -67,10 +137,13 @@ impl Param {
 pub enum Error {
     /// The value is NaN or infinite.
     NotFinite(Param),
-    /// The value must be strictly positive.
-    NotPositive(Param),
-    /// The value must be zero or positive.
-    Negative(Param),
+    /// The value is finite but outside the parameter's [`Bound`].
+    OutOfRange {
+        /// The parameter.
+        param: Param,
+        /// The value given.
+        value: f64,
+    },
     /// The detection distance `thr` must exceed the desired clearance `d` (eq. 16).
     DetectionWithinDesired {
         /// The desired clearance `d`.
@@ -78,6 +151,12 @@ pub enum Error {
         /// The detection distance `thr`.
         detection: f64,
     },
+    /// A segment's two ends are the same point.
+    CoincidentEnds,
+    /// An activation rule that needs a `band` was given none.
+    BandRequired(RuleKind),
+    /// A `band` was given to an activation rule that has none.
+    BandNotApplicable(RuleKind),
     /// A controller holds at most `capacity` tasks.
     CapacityExceeded {
         /// The controller's capacity.
@@ -85,15 +164,46 @@ pub enum Error {
     },
 }
 
+impl Error {
+    /// The parameter the error is about, if it is about one.
+    pub fn param(&self) -> Option<Param> {
+        match *self {
+            Error::NotFinite(p) | Error::OutOfRange { param: p, .. } => Some(p),
+            Error::DetectionWithinDesired { .. } => Some(Param::Detection),
+            Error::BandRequired(_) | Error::BandNotApplicable(_) => Some(Param::Band),
+            Error::CoincidentEnds | Error::CapacityExceeded { .. } => None,
+        }
+    }
+}
+
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Error::NotFinite(p) => write!(f, "`{}` must be a finite number", p.name()),
-            Error::NotPositive(p) => write!(f, "`{}` must be greater than zero", p.name()),
-            Error::Negative(p) => write!(f, "`{}` must not be negative", p.name()),
+        match *self {
+            Error::NotFinite(p) => write!(
+                f,
+                "`{p}` must be a finite number; allowed range: {}",
+                p.bound()
+            ),
+            Error::OutOfRange { param, value } => write!(
+                f,
+                "`{param}` = {value} is out of range; allowed range: {}",
+                param.bound()
+            ),
             Error::DetectionWithinDesired { desired, detection } => write!(
                 f,
                 "`thr` ({detection}) must be greater than `d` ({desired}): the detection zone must contain the forbidden zone"
+            ),
+            Error::CoincidentEnds => f.write_str(
+                "the segment's ends `a` and `b` coincide; give two distinct points (or a circle of radius 0)",
+            ),
+            Error::BandRequired(rule) => write!(
+                f,
+                "activation rule \"{rule}\" needs `band` (how far beyond `d` it reaches); allowed range: {}",
+                Param::Band.bound()
+            ),
+            Error::BandNotApplicable(rule) => write!(
+                f,
+                "`band` applies only to activation rules \"hysteresis\" and \"smooth\", not \"{rule}\""
             ),
             Error::CapacityExceeded { capacity } => {
                 write!(f, "the controller holds at most {capacity} tasks")
@@ -104,43 +214,64 @@ impl fmt::Display for Error {
 
 impl core::error::Error for Error {}
 
-/// Checks that `x` is finite and strictly positive.
-pub(crate) fn positive<T: crate::Real>(x: T, what: Param) -> Result<T, Error> {
-    finite(x, what)?;
-    if x > T::zero() {
-        Ok(x)
-    } else {
-        Err(Error::NotPositive(what))
+/// The error of parsing a name that none of an enum's values has.
+///
+/// It holds no copy of the name (the core does not allocate); front ends
+/// print the name they were given with [`UnknownName::given`].
+///
+/// # Example
+/// ```
+/// use nsb_core::Scheme;
+/// let err = "nsbb".parse::<Scheme>().unwrap_err();
+/// assert_eq!(
+///     err.given("nsbb").to_string(),
+///     "unknown scheme `nsbb`; expected one of lcs, msc, nsb, nsb-strict"
+/// );
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct UnknownName {
+    /// What was being named, e.g. `activation rule`.
+    pub what: &'static str,
+    /// The accepted names, comma-separated.
+    pub expected: &'static str,
+}
+
+impl UnknownName {
+    /// The message for the name `given`.
+    pub fn given<'a>(&self, given: &'a str) -> impl fmt::Display + 'a {
+        let UnknownName { what, expected } = *self;
+        Given {
+            what,
+            expected,
+            given,
+        }
     }
 }
 
-/// Checks that `x` is finite and not negative.
-pub(crate) fn non_negative<T: crate::Real>(x: T, what: Param) -> Result<T, Error> {
-    finite(x, what)?;
-    if x >= T::zero() {
-        Ok(x)
-    } else {
-        Err(Error::Negative(what))
+struct Given<'a> {
+    what: &'static str,
+    expected: &'static str,
+    given: &'a str,
+}
+
+impl fmt::Display for Given<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "unknown {} `{}`; expected one of {}",
+            self.what, self.given, self.expected
+        )
     }
 }
 
-/// Checks that `x` is finite.
-pub(crate) fn finite<T: crate::Real>(x: T, what: Param) -> Result<T, Error> {
-    if x.is_finite() {
-        Ok(x)
-    } else {
-        Err(Error::NotFinite(what))
+impl fmt::Display for UnknownName {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "unknown {}; expected one of {}",
+            self.what, self.expected
+        )
     }
 }
 
-/// Checks that every entry of `v` is finite.
-pub(crate) fn finite_vector<T: crate::Real, const N: usize>(
-    v: nalgebra::SVector<T, N>,
-    what: Param,
-) -> Result<nalgebra::SVector<T, N>, Error> {
-    if v.iter().all(|x| x.is_finite()) {
-        Ok(v)
-    } else {
-        Err(Error::NotFinite(what))
-    }
-}
+impl core::error::Error for UnknownName {}

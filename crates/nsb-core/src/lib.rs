@@ -5,8 +5,11 @@
 pub mod activation;
 pub mod controller;
 pub mod coordination;
+pub mod defaults;
 pub mod error;
+pub mod limits;
 pub mod linalg;
+mod names;
 pub mod paper;
 pub mod prelude;
 pub mod real;

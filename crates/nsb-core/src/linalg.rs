@@ -81,14 +81,6 @@ impl<T: Real, const N: usize> Jacobian<T, N> {
         self.rows * v
     }
 
-    /// `J M` for a square `M` (used by the recursive augmented projector).
-    pub fn times(&self, m: &SMatrix<T, N, N>) -> Self {
-        Self {
-            rows: self.rows * m,
-            dim: self.dim,
-        }
-    }
-
     /// The orthogonal projector onto the row space of `J`, i.e. the exact `J†J`.
     ///
     /// Built by modified Gram–Schmidt on the rows with a rank threshold of
@@ -104,7 +96,7 @@ impl<T: Real, const N: usize> Jacobian<T, N> {
     /// projector `N̄` (the augmented null-space projector of the strict NSB).
     ///
     /// Two details keep strict priority to rounding where the plain
-    /// `self.times(n).row_space_projector()` loses it:
+    /// projector of the product `J N̄` loses it:
     /// - each row is restricted again after it is orthogonalised against the
     ///   task's earlier rows: when a row is nearly in the span of the higher
     ///   tasks (or of its own earlier rows), what is left is short and its

@@ -96,9 +96,9 @@ pub fn controller<T: Real>(scheme: Scheme) -> PaperController<T> {
     controller_with(scheme, Rule::Geometric)
 }
 
-/// The paper's simulation settings (Δt, goal, tolerance, duration limit).
-pub fn settings<T: Real>() -> Settings<T, 2> {
-    match Settings::new(lit(DT), v2(GOAL), lit(GOAL_TOLERANCE), lit(DURATION)) {
+/// The paper's simulation settings (Δt, goal tolerance, duration limit).
+pub fn settings<T: Real>() -> Settings<T> {
+    match Settings::new(lit(DT), lit(GOAL_TOLERANCE), lit(DURATION)) {
         Ok(s) => s,
         Err(_) => unreachable!("the paper's constants are valid"),
     }

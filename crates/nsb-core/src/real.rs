@@ -89,8 +89,14 @@ pub fn norm<T: Real, const N: usize>(v: &SVector<T, N>) -> T {
 }
 
 /// `‖v‖` as `m·‖v/m‖` with `m = max|vᵢ|`: the overflow-free path of [`norm`].
+/// A vector with a NaN entry has a NaN norm (`max` would skip the NaN, and a
+/// zero norm would make a NaN position look like one at the goal).
 #[cold]
 fn scaled_norm<T: Real, const N: usize>(v: &SVector<T, N>) -> T {
+    // NaN is the one value that compares as unordered with itself.
+    if let Some(nan) = v.iter().find(|x| x.partial_cmp(x).is_none()) {
+        return *nan;
+    }
     let m = v.iter().fold(T::zero(), |m, x| m.max(x.abs()));
     if m.is_finite() && m > T::zero() {
         m * sqrt((v / m).norm_squared())

@@ -6,7 +6,8 @@ pub use unicycle::{Unicycle, Wheels};
 
 use nalgebra::SVector;
 
-use crate::error::{Error, Param, finite_vector};
+use crate::error::{Error, Param};
+use crate::limits::check_vector;
 use crate::real::Real;
 
 /// A robot whose controlled point `p ∈ R^N` follows a commanded velocity.
@@ -43,10 +44,10 @@ pub struct Holonomic<T: Real, const N: usize> {
 }
 
 impl<T: Real, const N: usize> Holonomic<T, N> {
-    /// A robot at `start` (finite).
+    /// A robot at `start` (each coordinate within [`Param::State`]'s bound).
     pub fn new(start: SVector<T, N>) -> Result<Self, Error> {
         Ok(Self {
-            position: finite_vector(start, Param::State)?,
+            position: check_vector(start, Param::State)?,
         })
     }
 }

@@ -9,7 +9,8 @@
 use nalgebra::SVector;
 
 use crate::controller::Controller;
-use crate::error::{Error, Param, finite_vector, positive};
+use crate::error::{Error, Param};
+use crate::limits::{check, in_range};
 use crate::real::{Real, norm, to_f64};
 use crate::robot::Robot;
 use crate::task::Task;
@@ -17,9 +18,8 @@ use crate::task::Task;
 /// The fixed settings of a simulation run.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct Settings<T: Real, const N: usize> {
+pub struct Settings<T: Real> {
     dt: T,
-    goal: SVector<T, N>,
     tolerance: T,
     duration: T,
     stall: Option<Stall<T>>,
@@ -38,12 +38,16 @@ pub struct Stall<T> {
 impl<T: Real> Stall<T> {
     /// A detector over `window ≥ 1` steps with threshold `min_displacement > 0`.
     pub fn new(window: usize, min_displacement: T) -> Result<Self, Error> {
-        if window == 0 {
-            return Err(Error::NotPositive(Param::Duration));
+        let steps = window as f64;
+        if !Param::StallWindow.bound().holds(steps) {
+            return Err(Error::OutOfRange {
+                param: Param::StallWindow,
+                value: steps,
+            });
         }
         Ok(Self {
             window,
-            min_displacement: positive(min_displacement, Param::Tolerance)?,
+            min_displacement: check(min_displacement, Param::MinDisplacement)?,
         })
     }
 
@@ -69,17 +73,31 @@ pub enum Outcome {
     Stuck,
     /// The duration limit was hit.
     TimedOut,
+    /// The robot's position became NaN, infinite or larger than
+    /// [`MAX_MAGNITUDE`](crate::limits::MAX_MAGNITUDE): a numerical failure
+    /// (a user task or robot model gone wrong), never taken for arrival.
+    Diverged,
 }
 
-impl<T: Real, const N: usize> Settings<T, N> {
-    /// Time step `dt`, the goal and the distance `tolerance` at which it counts
-    /// as reached, and the `duration` limit; all finite, times and tolerance `> 0`.
-    pub fn new(dt: T, goal: SVector<T, N>, tolerance: T, duration: T) -> Result<Self, Error> {
+crate::names::names!(Outcome, "outcome", [
+    Running => "running",
+    Reached => "reached",
+    Stuck => "stuck",
+    TimedOut => "timed_out",
+    Diverged => "diverged",
+]);
+
+impl<T: Real> Settings<T> {
+    /// Time step `dt`, the distance `tolerance` within which the goal counts
+    /// as reached, and the `duration` limit; each within its [`Param::bound`].
+    ///
+    /// The goal itself is the controller's goal task (see
+    /// [`Controller::goal`]): one source of truth, which moves when the goal does.
+    pub fn new(dt: T, tolerance: T, duration: T) -> Result<Self, Error> {
         Ok(Self {
-            dt: positive(dt, Param::TimeStep)?,
-            goal: finite_vector(goal, Param::Position)?,
-            tolerance: positive(tolerance, Param::Tolerance)?,
-            duration: positive(duration, Param::Duration)?,
+            dt: check(dt, Param::TimeStep)?,
+            tolerance: check(tolerance, Param::Tolerance)?,
+            duration: check(duration, Param::Duration)?,
             stall: None,
         })
     }
@@ -98,11 +116,6 @@ impl<T: Real, const N: usize> Settings<T, N> {
     /// The time step Δt.
     pub fn dt(&self) -> T {
         self.dt
-    }
-
-    /// The goal position.
-    pub fn goal(&self) -> SVector<T, N> {
-        self.goal
     }
 
     /// The goal tolerance.
@@ -291,7 +304,7 @@ impl<T: Real, const CAP: usize> Summary<T, CAP> {
 /// c.push(Goal::new(Vector2::new(40.0, -3.0), 1.0).unwrap()
 ///     .with_max_speed(5.0).unwrap().into()).unwrap();
 /// let robot = Holonomic::new(Vector2::zeros()).unwrap();
-/// let settings = Settings::new(0.05, Vector2::new(40.0, -3.0), 0.8, 60.0).unwrap();
+/// let settings = Settings::new(0.05, 0.8, 60.0).unwrap();
 /// let summary = Simulation::new(c, robot, settings).run();
 /// assert!(summary.reached_goal());
 /// assert_eq!(summary.first_detection(), Some(44)); // t = 2.20 s (paper: 2.25 s)
@@ -301,7 +314,7 @@ impl<T: Real, const CAP: usize> Summary<T, CAP> {
 pub struct Simulation<T: Real, K, R, const N: usize, const CAP: usize> {
     controller: Controller<T, K, N, CAP>,
     robot: R,
-    settings: Settings<T, N>,
+    settings: Settings<T>,
     summary: Summary<T, CAP>,
     checkpoint: SVector<T, N>,
     /// `settings.max_steps()`, computed once: it goes through `f64`, which a
@@ -316,7 +329,7 @@ where
     R: Robot<T, N>,
 {
     /// A run of `controller` on `robot` with `settings`.
-    pub fn new(controller: Controller<T, K, N, CAP>, robot: R, settings: Settings<T, N>) -> Self {
+    pub fn new(controller: Controller<T, K, N, CAP>, robot: R, settings: Settings<T>) -> Self {
         Self {
             checkpoint: robot.position(),
             controller,
@@ -334,9 +347,16 @@ where
         }
         let p = self.robot.position();
         let k = self.summary.steps;
-        if norm(&(p - self.settings.goal)) < self.settings.tolerance {
-            self.summary.outcome = Outcome::Reached;
+        if !in_range(&p) {
+            self.summary.outcome = Outcome::Diverged;
             return None;
+        }
+        // Where the goal is now: a moving goal moves the end of the run.
+        if let Some(goal) = self.controller.goal() {
+            if norm(&(p - goal)) < self.settings.tolerance {
+                self.summary.outcome = Outcome::Reached;
+                return None;
+            }
         }
         if let Some(stall) = self.settings.stall {
             if k > 0 && k % stall.window == 0 {
@@ -387,7 +407,7 @@ where
     }
 
     /// The settings.
-    pub fn settings(&self) -> &Settings<T, N> {
+    pub fn settings(&self) -> &Settings<T> {
         &self.settings
     }
 

@@ -2,7 +2,7 @@
 //! [`nsb_core::sim::Summary`] metrics.
 
 use nsb_core::Scheme;
-use nsb_core::sim::{Outcome, Summary};
+use nsb_core::sim::Summary;
 use serde::Serialize;
 
 use crate::scenario::{MAX_TASKS, Scenario};
@@ -35,7 +35,9 @@ pub struct RunSummary {
     /// Control steps taken.
     pub steps: usize,
     /// How the run ended: `"reached"` (the goal), `"stuck"` (the stall
-    /// detector fired: a local minimum) or `"timed_out"` (the duration limit).
+    /// detector fired: a local minimum), `"timed_out"` (the duration limit)
+    /// or `"diverged"` (the robot's state stopped being finite: a numerical
+    /// failure, never taken for arrival).
     pub outcome: &'static str,
 }
 
@@ -61,7 +63,7 @@ impl RunSummary {
             first_detection_time: summary.first_detection().map(|k| summary.time(k)),
             first_forbidden_time: summary.first_forbidden().map(|k| summary.time(k)),
             steps: summary.steps(),
-            outcome: outcome_name(summary.outcome()),
+            outcome: summary.outcome().name(),
         }
     }
 
@@ -74,15 +76,5 @@ impl RunSummary {
     pub fn paper_time(t: f64, dt: f64) -> f64 {
         // Round to the sample grid so that 2.2 + 0.05 prints as 2.25.
         ((t / dt).round() + 1.0) * dt
-    }
-}
-
-/// The JSON name of a run's end.
-fn outcome_name(outcome: Outcome) -> &'static str {
-    match outcome {
-        Outcome::Reached => "reached",
-        Outcome::Stuck => "stuck",
-        // A finished run is never still running; the time limit is the only other end.
-        Outcome::TimedOut | Outcome::Running => "timed_out",
     }
 }

@@ -8,7 +8,8 @@ pub mod lcs;
 pub mod msc;
 pub mod nsb;
 
-use crate::error::{Error, Param, non_negative};
+use crate::error::{Error, Param};
+use crate::limits::check;
 use crate::real::Real;
 
 /// How the controller combines its prioritised tasks.
@@ -38,49 +39,12 @@ pub enum Scheme {
     NsbStrict,
 }
 
-impl Scheme {
-    /// Every scheme, in the order the paper presents them (strict NSB last).
-    pub const ALL: [Scheme; 4] = [Scheme::Lcs, Scheme::Msc, Scheme::Nsb, Scheme::NsbStrict];
-
-    /// The scheme's name: `lcs`, `msc`, `nsb` or `nsb-strict`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Scheme::Lcs => "lcs",
-            Scheme::Msc => "msc",
-            Scheme::Nsb => "nsb",
-            Scheme::NsbStrict => "nsb-strict",
-        }
-    }
-}
-
-impl core::fmt::Display for Scheme {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-/// The error of parsing an unknown scheme name.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct UnknownScheme;
-
-impl core::fmt::Display for UnknownScheme {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.write_str("unknown scheme: expected one of lcs, msc, nsb, nsb-strict")
-    }
-}
-
-impl core::error::Error for UnknownScheme {}
-
-impl core::str::FromStr for Scheme {
-    type Err = UnknownScheme;
-
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Scheme::ALL
-            .into_iter()
-            .find(|x| x.name() == s || (s == "nsb_strict" && *x == Scheme::NsbStrict))
-            .ok_or(UnknownScheme)
-    }
-}
+crate::names::names!(Scheme, "scheme", [
+    Lcs => "lcs",
+    Msc => "msc",
+    Nsb => "nsb",
+    NsbStrict => "nsb-strict",
+]);
 
 /// Per-task settings of the schemes that need them.
 ///
@@ -102,8 +66,8 @@ impl<T: Real> Tuning<T> {
     /// An MSC `weight` (≥ 0) and an LCS `dead_band` (≥ 0, a speed).
     pub fn new(weight: T, dead_band: T) -> Result<Self, Error> {
         Ok(Self {
-            weight: non_negative(weight, Param::Weight)?,
-            dead_band: non_negative(dead_band, Param::DeadBand)?,
+            weight: check(weight, Param::Weight)?,
+            dead_band: check(dead_band, Param::DeadBand)?,
         })
     }
 
@@ -119,11 +83,12 @@ impl<T: Real> Tuning<T> {
 }
 
 impl<T: Real> Default for Tuning<T> {
-    /// Weight 1, no dead-band.
+    /// Weight [`defaults::WEIGHT`](crate::defaults::WEIGHT), dead-band
+    /// [`defaults::DEAD_BAND`](crate::defaults::DEAD_BAND).
     fn default() -> Self {
         Self {
-            weight: T::one(),
-            dead_band: T::zero(),
+            weight: crate::real::lit(crate::defaults::WEIGHT),
+            dead_band: crate::real::lit(crate::defaults::DEAD_BAND),
         }
     }
 }

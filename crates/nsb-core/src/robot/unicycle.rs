@@ -3,7 +3,8 @@
 
 use nalgebra::{SVector, Vector2};
 
-use crate::error::{Error, Param, finite, positive};
+use crate::error::{Error, Param};
+use crate::limits::{check, check_vector};
 use crate::real::{Real, lit};
 use crate::robot::Robot;
 
@@ -57,16 +58,14 @@ pub struct Unicycle<T: Real> {
 
 impl<T: Real> Unicycle<T> {
     /// A robot with its axle centre at `axle`, `heading` φ (rad), look-ahead
-    /// `b > 0` and wheel base (track width) `L > 0`, with no wheel limit.
+    /// `b > 0` and wheel base (track width) `L > 0`, with no wheel limit;
+    /// each checked against its [`Param::bound`].
     pub fn new(axle: Vector2<T>, heading: T, look_ahead: T, wheel_base: T) -> Result<Self, Error> {
-        if !axle.iter().all(|x| x.is_finite()) {
-            return Err(Error::NotFinite(Param::State));
-        }
         Ok(Self {
-            axle,
-            heading: finite(heading, Param::State)?,
-            look_ahead: positive(look_ahead, Param::Gain)?,
-            wheel_base: positive(wheel_base, Param::Radius)?,
+            axle: check_vector(axle, Param::State)?,
+            heading: wrap(check(heading, Param::Heading)?),
+            look_ahead: check(look_ahead, Param::LookAhead)?,
+            wheel_base: check(wheel_base, Param::WheelBase)?,
             max_wheel_speed: None,
             wheels: Wheels::stopped(),
         })
@@ -84,9 +83,9 @@ impl<T: Real> Unicycle<T> {
         Ok(r)
     }
 
-    /// Limits each wheel's ground speed to `max` (finite, `> 0`).
+    /// Limits each wheel's ground speed to `max`.
     pub fn with_max_wheel_speed(mut self, max: T) -> Result<Self, Error> {
-        self.max_wheel_speed = Some(positive(max, Param::SpeedLimit)?);
+        self.max_wheel_speed = Some(check(max, Param::MaxWheelSpeed)?);
         Ok(self)
     }
 
@@ -175,14 +174,26 @@ impl<T: Real> Robot<T, 2> for Unicycle<T> {
         }
         self.wheels = self.wheels_for(v);
         self.axle += self.forward() * (self.wheels.forward * dt);
-        let mut h = self.heading + self.wheels.turn_rate * dt;
-        let pi = T::pi();
-        let two_pi = T::two_pi();
-        if h > pi {
-            h -= two_pi;
-        } else if h <= -pi {
-            h += two_pi;
-        }
-        self.heading = h;
+        self.heading = wrap(self.heading + self.wheels.turn_rate * dt);
+    }
+}
+
+/// An angle in (−π, π]. One turn is added or removed in the common case
+/// (a step turns less than half a turn); larger angles go through `atan2`,
+/// which keeps any finite angle finite and in range.
+fn wrap<T: Real>(h: T) -> T {
+    let pi = T::pi();
+    let h = if h > pi && h <= pi * lit(3.0) {
+        h - T::two_pi()
+    } else if h <= -pi && h > -pi * lit(3.0) {
+        h + T::two_pi()
+    } else {
+        h
+    };
+    if h > pi || h <= -pi {
+        let (s, c) = h.sin_cos();
+        s.atan2(c)
+    } else {
+        h
     }
 }

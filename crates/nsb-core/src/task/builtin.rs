@@ -1,7 +1,34 @@
 //! The built-in tasks as one type, for controllers whose task list is read at run time.
 
+use nalgebra::SVector;
+
+use crate::names::names;
 use crate::real::Real;
 use crate::task::{Context, Goal, Obstacle, Task, TaskOutput, WallFollow};
+
+/// Which kind of [`Builtin`] task: what a scenario's `kind = "..."` names.
+///
+/// # Example
+/// ```
+/// use nsb_core::task::TaskKind;
+/// assert_eq!("wall_follow".parse::<TaskKind>(), Ok(TaskKind::WallFollow));
+/// assert_eq!(TaskKind::Goal.name(), "goal");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum TaskKind {
+    /// [`Goal`].
+    Goal,
+    /// [`Obstacle`].
+    Obstacle,
+    /// [`WallFollow`].
+    WallFollow,
+}
+
+names!(TaskKind, "task kind", [
+    Goal => "goal",
+    Obstacle => "obstacle",
+    WallFollow => "wall_follow",
+]);
 
 /// Any built-in task. A controller over `Builtin` can hold goals and obstacles
 /// in any mix; dispatch is a `match`, not a virtual call.
@@ -27,6 +54,17 @@ pub enum Builtin<T: Real, const N: usize> {
     Obstacle(Obstacle<T, N>),
     /// Wall following around an obstacle (a local-minimum remedy).
     WallFollow(WallFollow<T, N>),
+}
+
+impl<T: Real, const N: usize> Builtin<T, N> {
+    /// The task's kind.
+    pub fn kind(&self) -> TaskKind {
+        match self {
+            Builtin::Goal(_) => TaskKind::Goal,
+            Builtin::Obstacle(_) => TaskKind::Obstacle,
+            Builtin::WallFollow(_) => TaskKind::WallFollow,
+        }
+    }
 }
 
 impl<T: Real, const N: usize> Task<T, N> for Builtin<T, N> {
@@ -60,6 +98,14 @@ impl<T: Real, const N: usize> Task<T, N> for Builtin<T, N> {
             Builtin::Goal(g) => g.advance(dt),
             Builtin::Obstacle(o) => o.advance(dt),
             Builtin::WallFollow(w) => w.advance(dt),
+        }
+    }
+
+    fn goal(&self) -> Option<SVector<T, N>> {
+        match self {
+            Builtin::Goal(g) => g.goal(),
+            Builtin::Obstacle(o) => o.goal(),
+            Builtin::WallFollow(w) => w.goal(),
         }
     }
 }

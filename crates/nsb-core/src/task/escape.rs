@@ -3,7 +3,8 @@
 
 use nalgebra::SVector;
 
-use crate::error::{Error, Param, positive};
+use crate::error::{Error, Param};
+use crate::limits::check;
 use crate::linalg::planar_tangent;
 use crate::real::{Real, norm, tolerance};
 
@@ -35,10 +36,10 @@ pub enum Escape<T> {
 }
 
 impl<T: Real> Escape<T> {
-    /// [`Escape::Tangential`] with a validated speed (finite, `> 0`).
+    /// [`Escape::Tangential`] with a validated speed (see [`Param::EscapeSpeed`]).
     pub fn tangential(speed: T) -> Result<Self, Error> {
         Ok(Escape::Tangential {
-            speed: positive(speed, Param::Velocity)?,
+            speed: check(speed, Param::EscapeSpeed)?,
         })
     }
 

@@ -2,7 +2,8 @@
 
 use nalgebra::SVector;
 
-use crate::error::{Error, Param, finite_vector, positive};
+use crate::error::{Error, Param};
+use crate::limits::{check, check_vector};
 use crate::linalg::{Jacobian, saturate};
 use crate::real::Real;
 use crate::task::{Context, Measure, Task, TaskOutput};
@@ -31,31 +32,33 @@ pub struct Goal<T: Real, const N: usize> {
 }
 
 impl<T: Real, const N: usize> Goal<T, N> {
-    /// A goal at `target` with CLIK gain `Λ = gain·I` (finite, `> 0`), no saturation.
+    /// A goal at `target` with CLIK gain `Λ = gain·I`, no saturation.
+    /// Every value is checked against its [`Param::bound`].
     pub fn new(target: SVector<T, N>, gain: T) -> Result<Self, Error> {
         Ok(Self {
-            target: finite_vector(target, Param::Position)?,
+            target: check_vector(target, Param::Position)?,
             target_velocity: SVector::zeros(),
-            gain: positive(gain, Param::Gain)?,
+            gain: check(gain, Param::Gain)?,
             max_speed: None,
         })
     }
 
-    /// Saturates the task velocity at `max_speed` (finite, `> 0`; the paper's 5 cm/s).
+    /// Saturates the task velocity at `max_speed` (the paper's 5 cm/s).
     pub fn with_max_speed(mut self, max_speed: T) -> Result<Self, Error> {
-        self.max_speed = Some(positive(max_speed, Param::SpeedLimit)?);
+        self.max_speed = Some(check(max_speed, Param::MaxSpeed)?);
         Ok(self)
     }
 
-    /// The feed-forward term `σ̇_d = ṗ_g` of eq. (4) for a moving goal.
+    /// The feed-forward term `σ̇_d = ṗ_g` of eq. (4) for a moving goal; a
+    /// [`Simulation`](crate::sim::Simulation) also moves the goal by it.
     pub fn with_target_velocity(mut self, velocity: SVector<T, N>) -> Result<Self, Error> {
-        self.target_velocity = finite_vector(velocity, Param::Velocity)?;
+        self.target_velocity = check_vector(velocity, Param::Velocity)?;
         Ok(self)
     }
 
     /// Moves the goal (e.g. a tracked target).
     pub fn set_target(&mut self, target: SVector<T, N>) -> Result<(), Error> {
-        self.target = finite_vector(target, Param::Position)?;
+        self.target = check_vector(target, Param::Position)?;
         Ok(())
     }
 
@@ -100,5 +103,9 @@ impl<T: Real, const N: usize> Task<T, N> for Goal<T, N> {
 
     fn advance(&mut self, dt: T) {
         self.target += self.target_velocity * dt;
+    }
+
+    fn goal(&self) -> Option<SVector<T, N>> {
+        Some(self.target)
     }
 }

@@ -12,11 +12,11 @@ mod obstacle;
 pub mod shape;
 mod wall_follow;
 
-pub use builtin::Builtin;
+pub use builtin::{Builtin, TaskKind};
 pub use escape::Escape;
 pub use goal::Goal;
 pub use obstacle::Obstacle;
-pub use shape::{Polygon, Shape};
+pub use shape::{Polygon, Shape, ShapeKind};
 pub use wall_follow::WallFollow;
 
 use nalgebra::SVector;
@@ -154,5 +154,13 @@ pub trait Task<T: Real, const N: usize> {
     /// or goal); the default does nothing.
     fn advance(&mut self, dt: T) {
         let _ = dt;
+    }
+
+    /// Where the task drives the robot, if it is a goal: a
+    /// [`Simulation`](crate::sim::Simulation) ends when the robot is within
+    /// its tolerance of where this is *now* (a moving goal moves the end
+    /// with it). The default, `None`, is right for every other task.
+    fn goal(&self) -> Option<SVector<T, N>> {
+        None
     }
 }

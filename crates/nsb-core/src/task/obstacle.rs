@@ -3,7 +3,8 @@
 use nalgebra::SVector;
 
 use crate::activation::{Approach, ReferenceVelocity, Rule};
-use crate::error::{Error, Param, finite_vector, positive};
+use crate::error::{Error, Param};
+use crate::limits::{check, check_vector};
 use crate::linalg::Jacobian;
 use crate::real::{Real, norm, to_f64, tolerance};
 use crate::task::escape::Escape;
@@ -55,7 +56,7 @@ pub struct Obstacle<T: Real, const N: usize> {
 
 impl<T: Real, const N: usize> Obstacle<T, N> {
     /// A point obstacle at `centre` with desired clearance `d` and detection
-    /// distance `thr` (`0 < d < thr`), gain 1, the paper's geometric rule and
+    /// distance `thr` (`0 < d < thr`), gain [`defaults::GAIN`](crate::defaults::GAIN), the paper's geometric rule and
     /// the lower-priority reference velocity.
     pub fn point(centre: SVector<T, N>, d: T, thr: T) -> Result<Self, Error> {
         Self::circle(centre, T::zero(), d, thr)
@@ -78,8 +79,8 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
 
     /// An obstacle of any `shape`, with the defaults of [`Obstacle::point`].
     pub fn new(shape: Shape<T, N>, d: T, thr: T) -> Result<Self, Error> {
-        let desired = positive(d, Param::Desired)?;
-        let detection = positive(thr, Param::Detection)?;
+        let desired = check(d, Param::Desired)?;
+        let detection = check(thr, Param::Detection)?;
         if detection <= desired {
             return Err(Error::DetectionWithinDesired {
                 desired: to_f64(desired),
@@ -91,7 +92,7 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
             velocity: SVector::zeros(),
             desired,
             detection,
-            gain: T::one(),
+            gain: crate::real::lit(crate::defaults::GAIN),
             rule: Rule::Geometric,
             reference: ReferenceVelocity::LowerPriority,
             escape: Escape::None,
@@ -100,9 +101,9 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
         })
     }
 
-    /// Sets the CLIK gain λ1 (finite, `> 0`; the paper uses 10).
+    /// Sets the CLIK gain λ1 (the paper uses 10).
     pub fn with_gain(mut self, gain: T) -> Result<Self, Error> {
-        self.gain = positive(gain, Param::Gain)?;
+        self.gain = check(gain, Param::Gain)?;
         Ok(self)
     }
 
@@ -127,13 +128,13 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
     /// The obstacle's own velocity u, fed forward as σ̇_d (eq. 4); the
     /// simulation also moves the shape by it (see [`Task::advance`]).
     pub fn with_velocity(mut self, velocity: SVector<T, N>) -> Result<Self, Error> {
-        self.velocity = finite_vector(velocity, Param::Velocity)?;
+        self.velocity = check_vector(velocity, Param::Velocity)?;
         Ok(self)
     }
 
     /// Moves the obstacle so that its representative point is at `centre`.
     pub fn set_centre(&mut self, centre: SVector<T, N>) -> Result<(), Error> {
-        let delta = finite_vector(centre, Param::Position)? - self.shape.centre();
+        let delta = check_vector(centre, Param::Position)? - self.shape.centre();
         self.shape.translate(&delta);
         Ok(())
     }

@@ -3,7 +3,9 @@
 
 use nalgebra::SVector;
 
-use crate::error::{Error, Param, finite_vector, non_negative};
+use crate::error::{Error, Param};
+use crate::limits::{check, check_vector};
+use crate::names::names;
 use crate::real::{Real, norm, tolerance};
 
 /// The most vertices a [`Polygon`] holds (fixed, so no allocation).
@@ -37,13 +39,18 @@ pub struct Polygon<T: Real, const N: usize> {
 }
 
 /// The problem with a polygon's vertices.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum PolygonError {
     /// Fewer than 3 or more than [`MAX_VERTICES`] vertices.
     VertexCount(usize),
-    /// A vertex is NaN or infinite.
-    NotFinite,
+    /// A vertex is not finite or out of range (see [`crate::limits`]).
+    Vertex {
+        /// The vertex's index in the list given.
+        index: usize,
+        /// What is wrong with it.
+        error: Error,
+    },
     /// The vertices do not form a strictly convex polygon (or repeat a point).
     NotConvex,
 }
@@ -54,7 +61,7 @@ impl core::fmt::Display for PolygonError {
             PolygonError::VertexCount(n) => {
                 write!(f, "a polygon needs 3 to {MAX_VERTICES} vertices, got {n}")
             }
-            PolygonError::NotFinite => f.write_str("polygon vertices must be finite"),
+            PolygonError::Vertex { index, error } => write!(f, "vertex {index}: {error}"),
             PolygonError::NotConvex => {
                 f.write_str("polygon vertices must form a strictly convex polygon, listed in order")
             }
@@ -86,8 +93,9 @@ impl<T: Real, const N: usize> Polygon<T, N> {
         if !(3..=MAX_VERTICES).contains(&n) || N < 2 {
             return Err(PolygonError::VertexCount(n));
         }
-        if vertices.iter().any(|v| v.iter().any(|x| !x.is_finite())) {
-            return Err(PolygonError::NotFinite);
+        for (index, v) in vertices.iter().enumerate() {
+            check_vector(*v, Param::Position)
+                .map_err(|error| PolygonError::Vertex { index, error })?;
         }
         let mut stored = [SVector::zeros(); MAX_VERTICES];
         stored[..n].copy_from_slice(vertices);
@@ -170,21 +178,67 @@ pub enum Shape<T: Real, const N: usize> {
     Polygon(Polygon<T, N>),
 }
 
+/// Which kind of [`Shape`], without its geometry: what `shape = "..."` names.
+///
+/// # Example
+/// ```
+/// use nsb_core::task::ShapeKind;
+/// assert_eq!("segment".parse::<ShapeKind>(), Ok(ShapeKind::Segment));
+/// assert_eq!(ShapeKind::ALL.len(), 3);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ShapeKind {
+    /// [`Shape::Circle`] (radius 0: the paper's point).
+    Circle,
+    /// [`Shape::Segment`].
+    Segment,
+    /// [`Shape::Polygon`].
+    Polygon,
+}
+
+names!(ShapeKind, "obstacle shape", [
+    Circle => "circle",
+    Segment => "segment",
+    Polygon => "polygon",
+]);
+
 impl<T: Real, const N: usize> Shape<T, N> {
-    /// A circle, checking that the centre is finite and the radius `≥ 0`.
+    /// A circle, checking the centre and the radius `≥ 0` against their bounds.
     pub fn circle(centre: SVector<T, N>, radius: T) -> Result<Self, Error> {
         Ok(Shape::Circle {
-            centre: finite_vector(centre, Param::Position)?,
-            radius: non_negative(radius, Param::Radius)?,
+            centre: check_vector(centre, Param::Position)?,
+            radius: check(radius, Param::Radius)?,
         })
     }
 
-    /// A segment, checking that both ends are finite.
+    /// A segment from `a` to `b`, two distinct points within bounds (a
+    /// segment of no length is a point: use a circle of radius 0).
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::{Error, task::Shape};
+    /// use nsb_core::nalgebra::Vector2;
+    /// let p = Vector2::new(1.0, 2.0);
+    /// assert_eq!(Shape::segment(p, p), Err(Error::CoincidentEnds));
+    /// ```
     pub fn segment(a: SVector<T, N>, b: SVector<T, N>) -> Result<Self, Error> {
-        Ok(Shape::Segment {
-            a: finite_vector(a, Param::Position)?,
-            b: finite_vector(b, Param::Position)?,
-        })
+        let (a, b) = (
+            check_vector(a, Param::Position)?,
+            check_vector(b, Param::Position)?,
+        );
+        if a == b {
+            return Err(Error::CoincidentEnds);
+        }
+        Ok(Shape::Segment { a, b })
+    }
+
+    /// The shape's kind (its name in scenario files and Python).
+    pub fn kind(&self) -> ShapeKind {
+        match self {
+            Shape::Circle { .. } => ShapeKind::Circle,
+            Shape::Segment { .. } => ShapeKind::Segment,
+            Shape::Polygon(_) => ShapeKind::Polygon,
+        }
     }
 
     /// The closest point of the shape to `p`, with σ1 and its gradient.

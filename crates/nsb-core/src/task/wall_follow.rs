@@ -2,7 +2,8 @@
 
 use nalgebra::SVector;
 
-use crate::error::{Error, Param, finite_vector, positive};
+use crate::error::{Error, Param};
+use crate::limits::{check, check_vector};
 use crate::linalg::{Jacobian, planar_tangent};
 use crate::real::{Real, norm, tolerance};
 use crate::task::shape::Shape;
@@ -52,15 +53,12 @@ impl<T: Real, const N: usize> WallFollow<T, N> {
     /// engaging when the goal velocity is within `cone ∈ (0, π/2]` rad of
     /// pointing straight into the obstacle.
     pub fn new(shape: Shape<T, N>, engage: T, speed: T, cone: T) -> Result<Self, Error> {
-        let cone = positive(cone, Param::Band)?;
-        if cone > T::frac_pi_2() {
-            return Err(Error::NotPositive(Param::Band));
-        }
+        let cone = check(cone, Param::Cone)?;
         Ok(Self {
             shape,
             velocity: SVector::zeros(),
-            engage: positive(engage, Param::Desired)?,
-            speed: positive(speed, Param::Velocity)?,
+            engage: check(engage, Param::Engage)?,
+            speed: check(speed, Param::WallSpeed)?,
             cone,
             cos_cone: cone.cos(),
             side: None,
@@ -69,7 +67,7 @@ impl<T: Real, const N: usize> WallFollow<T, N> {
 
     /// Moves the followed shape at `velocity` (the obstacle's own velocity).
     pub fn with_velocity(mut self, velocity: SVector<T, N>) -> Result<Self, Error> {
-        self.velocity = finite_vector(velocity, Param::Velocity)?;
+        self.velocity = check_vector(velocity, Param::Velocity)?;
         Ok(self)
     }
 

@@ -29,7 +29,6 @@ mod raw;
 
 use std::path::Path;
 
-use nsb_core::nalgebra::Vector2;
 use nsb_core::sim::{Settings, Stall};
 use nsb_core::task::{Builtin, Goal, Obstacle, Shape, WallFollow};
 use nsb_core::{Controller, Scheme, Tuning};
@@ -293,16 +292,11 @@ impl Scenario {
             .map(|s| ((s.window / self.dt).round() as usize).max(1))
     }
 
-    /// The simulation settings: Δt, goal, goal tolerance, duration limit and
-    /// the stall detector.
-    pub fn settings(&self) -> Settings<f64, 2> {
-        let settings = Settings::new(
-            self.dt,
-            Vector2::from(self.goal),
-            self.goal_tolerance,
-            self.duration,
-        )
-        .unwrap_or_else(|_| unreachable!("the settings were validated"));
+    /// The simulation settings: Δt, goal tolerance, duration limit and the
+    /// stall detector (the goal is the goal task's, wherever it is).
+    pub fn settings(&self) -> Settings<f64> {
+        let settings = Settings::new(self.dt, self.goal_tolerance, self.duration)
+            .unwrap_or_else(|_| unreachable!("the settings were validated"));
         match (self.stall, self.stall_steps()) {
             (Some(s), Some(steps)) => settings.with_stall(
                 Stall::new(steps, s.min_displacement)
