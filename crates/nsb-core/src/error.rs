@@ -186,12 +186,15 @@ impl fmt::Display for Error {
             ),
             Error::OutOfRange { param, value } => write!(
                 f,
-                "`{param}` = {value} is out of range; allowed range: {}",
+                "`{param}` = {} is out of range; allowed range: {}",
+                Number(value),
                 param.bound()
             ),
             Error::DetectionWithinDesired { desired, detection } => write!(
                 f,
-                "`thr` ({detection}) must be greater than `d` ({desired}): the detection zone must contain the forbidden zone"
+                "`thr` ({}) must be greater than `d` ({}): the detection zone must contain the forbidden zone",
+                Number(detection),
+                Number(desired)
             ),
             Error::CoincidentEnds => f.write_str(
                 "the segment's ends `a` and `b` coincide; give two distinct points (or a circle of radius 0)",
@@ -213,6 +216,31 @@ impl fmt::Display for Error {
 }
 
 impl core::error::Error for Error {}
+
+/// A value as a person reads it in a message: plain for everyday magnitudes,
+/// in exponent form beyond them (`1e300`, not three hundred digits).
+///
+/// # Example
+/// ```
+/// use nsb_core::error::Number;
+/// assert_eq!(Number(8.5).to_string(), "8.5");
+/// assert_eq!(Number(-1e300).to_string(), "-1e300");
+/// assert_eq!(Number(1e-12).to_string(), "1e-12");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Number(pub f64);
+
+impl fmt::Display for Number {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let x = self.0;
+        let magnitude = x.abs();
+        if magnitude != 0.0 && !(1e-6..1e15).contains(&magnitude) {
+            write!(f, "{x:e}")
+        } else {
+            write!(f, "{x}")
+        }
+    }
+}
 
 /// The error of parsing a name that none of an enum's values has.
 ///

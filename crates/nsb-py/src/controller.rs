@@ -15,7 +15,6 @@ use crate::scenario::PyScenario;
 use crate::task::{extract_task, task_object};
 
 use nsb_scenario::TaskRow;
-use nsb_scenario::scenario::kind_name;
 pub use nsb_scenario::{MAX_TASKS, PlanarController as Planar};
 
 /// Parses a scheme name: "lcs", "msc", "nsb" or "nsb-strict".
@@ -37,7 +36,7 @@ impl Contribution {
     /// Reads a slot's latest output, evaluated at `position`.
     pub fn of(slot: &Slot<f64, Builtin<f64, 2>, 2>, position: &Vector2<f64>) -> Self {
         Self {
-            kind: kind_name(&slot.task),
+            kind: slot.task.kind().name(),
             row: TaskRow::from_output(&slot.task, slot.output(), position),
         }
     }

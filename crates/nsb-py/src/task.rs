@@ -2,8 +2,9 @@
 //! immutable Python values, each with the scheme settings (MSC weight, LCS
 //! dead-band) it carries into a controller.
 
-use nsb_core::Tuning;
-use nsb_core::activation::{ReferenceVelocity, Rule};
+use nsb_core::{Tuning, defaults};
+use nsb_core::activation::{ReferenceVelocity, Rule, RuleKind};
+use nsb_core::error::UnknownName;
 use nsb_core::nalgebra::Vector2;
 use nsb_core::task::{Builtin, Escape, Goal, Obstacle, Polygon, Shape, WallFollow};
 use nsb_scenario::outline::outline;
@@ -15,65 +16,17 @@ use pyo3::types::{PyDict, PyDictMethods};
 use crate::convert::{optional_point, point, points, vector};
 use crate::error::{core, invalid, wrong_type};
 
-/// The rule names, as in scenario files.
-const RULES: &str = "\"always\", \"inside\", \"geometric\", \"hysteresis\", \"smooth\"";
-
-/// Builds an activation rule from its name and optional band.
+/// The activation rule named `name`, with `band` for the rules that take one.
 fn rule_from(name: &str, band: Option<f64>) -> PyResult<Rule<f64>> {
-    let need_band = |make: fn(f64) -> Result<Rule<f64>, nsb_core::Error>| match band {
-        Some(b) => make(b).map_err(|e| core("Obstacle", e)),
-        None => Err(invalid(
-            "Obstacle",
-            format!("activation {name:?} needs a `band` (how far beyond `d` it reaches, > 0)"),
-        )),
-    };
-    let no_band = |rule: Rule<f64>| match band {
-        None => Ok(rule),
-        Some(_) => Err(invalid(
-            "Obstacle",
-            format!("activation {name:?} takes no `band`; only \"hysteresis\" and \"smooth\" do"),
-        )),
-    };
-    match name {
-        "always" => no_band(Rule::Always),
-        "inside" => no_band(Rule::Inside),
-        "geometric" => no_band(Rule::Geometric),
-        "hysteresis" => need_band(Rule::hysteresis),
-        "smooth" => need_band(Rule::smooth),
-        _ => Err(invalid(
-            "Obstacle",
-            format!("unknown activation rule {name:?}: expected one of {RULES}"),
-        )),
-    }
-}
-
-/// The name and band of a rule.
-pub fn rule_parts(rule: &Rule<f64>) -> (&'static str, Option<f64>) {
-    match *rule {
-        Rule::Always => ("always", None),
-        Rule::Inside => ("inside", None),
-        Rule::Geometric => ("geometric", None),
-        Rule::Hysteresis { band } => ("hysteresis", Some(band)),
-        Rule::Smooth { band } => ("smooth", Some(band)),
-    }
+    let kind: RuleKind = name
+        .parse()
+        .map_err(|e: UnknownName| invalid("Obstacle: activation", e.given(name)))?;
+    kind.rule(band).map_err(|e| core("Obstacle", e))
 }
 
 fn reference_from(name: &str) -> PyResult<ReferenceVelocity> {
-    match name {
-        "lower_priority" => Ok(ReferenceVelocity::LowerPriority),
-        "previous" => Ok(ReferenceVelocity::Previous),
-        _ => Err(invalid(
-            "Obstacle",
-            format!("unknown reference {name:?}: expected \"lower_priority\" or \"previous\""),
-        )),
-    }
-}
-
-fn reference_name(r: ReferenceVelocity) -> &'static str {
-    match r {
-        ReferenceVelocity::LowerPriority => "lower_priority",
-        ReferenceVelocity::Previous => "previous",
-    }
+    name.parse()
+        .map_err(|e: UnknownName| invalid("Obstacle: reference", e.given(name)))
 }
 
 /// Move to a goal, eq. (19)–(22): `v = ṗ_g + Λ (p_g − p)`, saturated at `max_speed`.
@@ -172,10 +125,10 @@ impl PyGoal {
 
 fn tuning_repr(t: &Tuning<f64>) -> String {
     let mut s = String::new();
-    if t.weight() != 1.0 {
+    if t.weight() != defaults::WEIGHT {
         s += &format!(", weight={}", t.weight());
     }
-    if t.dead_band() != 0.0 {
+    if t.dead_band() != defaults::DEAD_BAND {
         s += &format!(", dead_band={}", t.dead_band());
     }
     s
@@ -272,12 +225,6 @@ impl PyObstacle {
     ) -> PyResult<Self> {
         let a = point(a, "Obstacle.segment: a")?;
         let b = point(b, "Obstacle.segment: b")?;
-        if a == b {
-            return Err(invalid(
-                "Obstacle.segment",
-                "a and b coincide; give two distinct points (or a circle of radius 0)",
-            ));
-        }
         let shape = Shape::segment(a, b).map_err(|e| core("Obstacle.segment", e))?;
         let common = Common {
             gain,
@@ -333,7 +280,7 @@ impl PyObstacle {
     /// The shape: "circle", "segment" or "polygon".
     #[getter]
     fn shape(&self) -> &'static str {
-        shape_name(self.inner.shape())
+        self.inner.shape().kind().name()
     }
 
     /// The shape's defining points, shape (k, 2): a circle's centre (k = 1),
@@ -410,19 +357,19 @@ impl PyObstacle {
     /// The activation rule's name.
     #[getter]
     fn activation(&self) -> &'static str {
-        rule_parts(&self.inner.rule()).0
+        self.inner.rule().kind().name()
     }
 
     /// The band of the "hysteresis" and "smooth" rules, else None.
     #[getter]
     fn band(&self) -> Option<f64> {
-        rule_parts(&self.inner.rule()).1
+        self.inner.rule().band()
     }
 
     /// The reference velocity of the geometric test: "lower_priority" or "previous".
     #[getter]
     fn reference(&self) -> &'static str {
-        reference_name(self.inner.reference())
+        self.inner.reference().name()
     }
 
     /// The obstacle's own velocity, shape (2,).
@@ -460,13 +407,12 @@ impl PyObstacle {
             s += &format!(", radius={}", o.radius());
         }
         s += &format!(", gain={}", o.gain());
-        let (rule, band) = rule_parts(&o.rule());
-        s += &format!(", activation={rule:?}");
-        if let Some(b) = band {
+        s += &format!(", activation={:?}", o.rule().kind().name());
+        if let Some(b) = o.rule().band() {
             s += &format!(", band={b}");
         }
-        if o.reference() != ReferenceVelocity::LowerPriority {
-            s += &format!(", reference={:?}", reference_name(o.reference()));
+        if o.reference() != ReferenceVelocity::default() {
+            s += &format!(", reference={:?}", o.reference().name());
         }
         let v = o.velocity();
         if v != Vector2::zeros() {
@@ -552,14 +498,6 @@ fn escape_from(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Escape<f64>> {
     Ok(escape)
 }
 
-fn shape_name(shape: &Shape<f64, 2>) -> &'static str {
-    match shape {
-        Shape::Circle { .. } => "circle",
-        Shape::Segment { .. } => "segment",
-        Shape::Polygon(_) => "polygon",
-    }
-}
-
 fn shape_points(shape: &Shape<f64, 2>) -> Vec<[f64; 2]> {
     match shape {
         Shape::Circle { centre, .. } => vec![[centre.x, centre.y]],
@@ -619,12 +557,6 @@ impl PyWallFollow {
             .map_err(|_| wrong_type("WallFollow: obstacle", "nsb.Obstacle", obstacle))?
             .get()
             .inner;
-        if !(cone > 0.0 && cone <= std::f64::consts::FRAC_PI_2) {
-            return Err(invalid(
-                "WallFollow: cone",
-                format!("must be in (0, π/2] rad, got {cone}"),
-            ));
-        }
         let inner = WallFollow::new(*o.shape(), engage.unwrap_or(o.detection()), speed, cone)
             .and_then(|w| w.with_velocity(o.velocity()))
             .map_err(|e| core("WallFollow", e))?;
@@ -653,7 +585,7 @@ impl PyWallFollow {
     /// The followed shape: "circle", "segment" or "polygon".
     #[getter]
     fn shape(&self) -> &'static str {
-        shape_name(self.inner.shape())
+        self.inner.shape().kind().name()
     }
 
     /// The followed shape's defining points, shape (k, 2) (see `Obstacle.vertices`).
@@ -684,7 +616,7 @@ impl PyWallFollow {
         let w = &self.inner;
         format!(
             "WallFollow(<{} obstacle>, speed={}, engage={}, cone={}{})",
-            shape_name(w.shape()),
+            w.shape().kind().name(),
             w.speed(),
             w.engage(),
             w.cone(),
