@@ -200,8 +200,11 @@ fn every_parameter_is_named_in_its_errors() {
             );
             let message = err.to_string();
             assert!(
-                message.contains(&format!("`{}` = {}", c.param.name(), nsb::error::Number(bad)))
-                    && message.contains(&format!("allowed range: {bound}")),
+                message.contains(&format!(
+                    "`{}` = {}",
+                    c.param.name(),
+                    nsb::error::Number(bad)
+                )) && message.contains(&format!("allowed range: {bound}")),
                 "{}: {message}",
                 c.what
             );

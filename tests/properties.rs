@@ -134,7 +134,7 @@ fn pseudo_inverse<const N: usize>(j: &Jacobian<f64, N>, damping: f64) -> SMatrix
 fn check_projector<const N: usize>(spec: &JacobianSpec) -> Result<(), TestCaseError> {
     let j = spec.jacobian::<N>();
     let n = j.null_space_projector();
-    let jm = *j.padded();
+    let jm = j.padded();
     let scale = 1.0 + jm.norm();
     prop_assert!((n - n.transpose()).norm() < 1e-12, "not symmetric: {n}");
     prop_assert!((n * n - n).norm() < 1e-12, "not idempotent: {n}");
@@ -156,7 +156,7 @@ fn moore_penrose<const N: usize>(
     j: &Jacobian<f64, N>,
     tolerance: f64,
 ) -> Result<(), TestCaseError> {
-    let a = *j.padded();
+    let a = j.padded();
     let p = pseudo_inverse(j, 0.0);
     prop_assert!((a * p * a - a).norm() < tolerance, "J J† J ≠ J");
     prop_assert!((p * a * p - p).norm() < tolerance, "J† J J† ≠ J†");
@@ -208,7 +208,7 @@ fn check_damped<const N: usize>(
     // And it is the damped least-squares solution Jᵀ (J Jᵀ + μ² I)⁻¹ y, up to the
     // directions below the rank threshold, which the library drops (each worth at
     // most σ/μ² · ‖y‖ with σ below the threshold).
-    let a = *j.padded();
+    let a = j.padded();
     let reference = a.transpose()
         * (a * a.transpose() + SMatrix::<f64, N, N>::identity() * (mu * mu))
             .try_inverse()
@@ -246,7 +246,7 @@ fn check_f32<const N: usize>(spec: &JacobianSpec, mu: f32, y: &[f64]) -> Result<
     let rows: Vec<SVector<f32, N>> = spec.rows::<N>().iter().map(|r| r.cast::<f32>()).collect();
     let j = Jacobian::<f32, N>::from_rows(&rows).unwrap();
     let n = j.null_space_projector();
-    let jm = *j.padded();
+    let jm = j.padded();
     let scale = 1.0 + jm.norm();
     prop_assert!((n - n.transpose()).norm() < 1e-5, "not symmetric: {n}");
     prop_assert!((n * n - n).norm() < 1e-5, "not idempotent: {n}");

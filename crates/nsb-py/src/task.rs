@@ -2,11 +2,11 @@
 //! immutable Python values, each with the scheme settings (MSC weight, LCS
 //! dead-band) it carries into a controller.
 
-use nsb_core::{Tuning, defaults};
 use nsb_core::activation::{ReferenceVelocity, Rule, RuleKind};
 use nsb_core::error::UnknownName;
 use nsb_core::nalgebra::Vector2;
 use nsb_core::task::{Builtin, Escape, Goal, Obstacle, Polygon, Shape, WallFollow};
+use nsb_core::{Tuning, defaults};
 use nsb_scenario::outline::outline;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};

@@ -49,8 +49,7 @@ pub fn nested<T: Real, const N: usize>(
     if below.iter().all(|x| *x == T::zero()) {
         return out.velocity * a + below;
     }
-    let projected = below - out.jacobian.row_space_projector() * below * a;
-    out.velocity * a + projected
+    out.velocity * a + out.jacobian.project_out(&below, a)
 }
 
 /// The strict (augmented-projector) NSB over tasks in priority order, highest first.

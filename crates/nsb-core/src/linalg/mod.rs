@@ -1,0 +1,109 @@
+//! Allocation-free linear algebra for task Jacobians: pseudo-inverses (eq. 3),
+//! null-space projectors (eq. 9) and norm saturation.
+//!
+//! Every matrix is a fixed-size nalgebra type. A [`Jacobian`] is stored by
+//! its structure (one row, a few rows, the identity, a team's barycenter or
+//! formation), so that applying a projector costs what the task uses.
+
+mod basis;
+mod jacobian;
+
+pub use jacobian::{Jacobian, MAX_ROWS};
+
+use nalgebra::SVector;
+
+use crate::real::{Real, norm, sqrt, tolerance};
+
+/// The unit tangent `t̂ ⟂ r̂` obtained by turning `r̂` a quarter turn
+/// counter-clockwise in the plane of the first two coordinates, or `None`
+/// when `N < 2` or `r̂` has no component in that plane.
+///
+/// # Example
+/// ```
+/// use nsb_core::linalg::planar_tangent;
+/// use nsb_core::nalgebra::Vector2;
+/// assert_eq!(planar_tangent(&Vector2::new(1.0, 0.0)), Some(Vector2::new(0.0, 1.0)));
+/// ```
+pub fn planar_tangent<T: Real, const N: usize>(r_hat: &SVector<T, N>) -> Option<SVector<T, N>> {
+    if N < 2 {
+        return None;
+    }
+    let mut t = SVector::<T, N>::zeros();
+    t[0] = -r_hat[1];
+    t[1] = r_hat[0];
+    let length = norm(&t);
+    (length > tolerance::<T>()).then(|| t / length)
+}
+
+/// Scales `v` down to norm `max` if it is longer; shorter vectors pass unchanged.
+///
+/// This is the velocity saturation of the paper's section IV (5 cm/s), which
+/// keeps the direction of `v`. A non-positive `max` gives the zero vector.
+/// Squared norms are compared, so the limit is exact for `max` above
+/// `√T::MIN_POSITIVE` (≈1.5e-154 for `f64`, 1.1e-19 for `f32`); a `v` whose
+/// squared norm overflows is scaled with the overflow-free [`norm`].
+///
+/// # Example
+/// ```
+/// use nsb_core::linalg::saturate;
+/// use nsb_core::nalgebra::Vector2;
+/// let v = saturate(Vector2::new(30.0, 40.0), 5.0);
+/// assert!((v - Vector2::new(3.0, 4.0)).norm() < 1e-12);
+/// ```
+pub fn saturate<T: Real, const N: usize>(v: SVector<T, N>, max: T) -> SVector<T, N> {
+    if max <= T::zero() {
+        return SVector::zeros();
+    }
+    let n2 = v.norm_squared();
+    if !n2.is_finite() {
+        // ‖v‖² overflowed (huge entries): scale by the overflow-free norm, so the
+        // direction is kept instead of collapsing to `v · (max/∞) = 0`.
+        let length = norm(&v);
+        if length > max { v * (max / length) } else { v }
+    } else if n2 > max * max {
+        v * (max / sqrt(n2))
+    } else {
+        v
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Matrix2, SMatrix, Vector2};
+
+    /// Entries whose squares overflow: the norm and the saturation keep the
+    /// direction (before, `‖v‖² = ∞` made `saturate` return the zero vector and
+    /// an obstacle's r̂ = offset/∞ = 0, hence 0·∞ = NaN in its velocity).
+    #[test]
+    fn huge_vectors_keep_their_direction() {
+        let v = Vector2::new(3e200_f64, -4e200);
+        assert!((norm(&v) / 5e200 - 1.0).abs() < 1e-15);
+        let s = saturate(v, 5.0);
+        assert!((s - Vector2::new(3.0, -4.0)).norm() < 1e-12, "{s}");
+        let v32 = Vector2::new(3e30_f32, 4e30);
+        assert!((saturate(v32, 5.0) - Vector2::new(3.0, 4.0)).norm() < 1e-5);
+        // An infinite entry has an infinite norm, a NaN entry a NaN one.
+        assert_eq!(norm(&Vector2::new(f64::INFINITY, 1.0)), f64::INFINITY);
+        assert!(norm(&Vector2::new(f64::NAN, 1.0)).is_nan());
+        // A limit whose square overflows still passes shorter vectors unchanged.
+        assert_eq!(
+            saturate(Vector2::new(1e100, 0.0), 1e300),
+            Vector2::new(1e100, 0.0)
+        );
+    }
+
+    /// `restricted_row_space_projector(I)` is `row_space_projector`, and with a
+    /// projector it spans exactly the restricted rows.
+    #[test]
+    fn restricted_projector() {
+        let j = Jacobian::<f64, 2>::from_row(Vector2::new(1.0, 1.0));
+        let identity = SMatrix::<f64, 2, 2>::identity();
+        assert!(
+            (j.restricted_row_space_projector(&identity) - j.row_space_projector()).norm() < 1e-15
+        );
+        let n = Jacobian::from_row(Vector2::new(1.0, 0.0)).null_space_projector();
+        let p = j.restricted_row_space_projector(&n);
+        assert!((p - Matrix2::new(0.0, 0.0, 0.0, 1.0)).norm() < 1e-15, "{p}");
+    }
+}
