@@ -6,7 +6,7 @@ use nalgebra::SVector;
 use crate::coordination::{Scheme, Tuning, lcs, msc, nsb};
 use crate::error::{Error, Param};
 use crate::limits::{check, in_range};
-use crate::linalg::saturate;
+use crate::linalg::{saturate, saturate_robots};
 use crate::real::Real;
 use crate::task::{Context, Task, TaskOutput};
 
@@ -61,6 +61,7 @@ pub struct Controller<T: Real, K, const N: usize, const CAP: usize> {
     scheme: Scheme,
     slots: Vec<Slot<T, K, N>, CAP>,
     speed_limit: Option<T>,
+    robot_speed_limit: Option<T>,
     previous: SVector<T, N>,
 }
 
@@ -70,6 +71,7 @@ impl<T: Real, K: Clone, const N: usize, const CAP: usize> Clone for Controller<T
             scheme: self.scheme,
             slots: self.slots.clone(),
             speed_limit: self.speed_limit,
+            robot_speed_limit: self.robot_speed_limit,
             previous: self.previous,
         }
     }
@@ -95,6 +97,7 @@ impl<T: Real, K: Clone, const N: usize, const CAP: usize> Clone for Controller<T
     fn clone_from(&mut self, source: &Self) {
         self.scheme = source.scheme;
         self.speed_limit = source.speed_limit;
+        self.robot_speed_limit = source.robot_speed_limit;
         self.previous = source.previous;
         self.slots.truncate(source.slots.len());
         let kept = self.slots.len();
@@ -115,6 +118,7 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
             scheme,
             slots: Vec::new(),
             speed_limit: None,
+            robot_speed_limit: None,
             previous: SVector::zeros(),
         }
     }
@@ -154,6 +158,36 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
     /// The speed limit, if any.
     pub fn speed_limit(&self) -> Option<T> {
         self.speed_limit
+    }
+
+    /// Limits every robot of a team (`N = 2n`, see [`crate::task::team`]) to
+    /// `limit` by scaling the *whole* command, `v ← v · min(1, limit / maxᵢ ‖vᵢ‖)`,
+    /// rather than clipping robots one by one: a common scale keeps the
+    /// command's direction, so every task keeps the share of it that the
+    /// priorities gave it (clipping one robot alone would, e.g., move the
+    /// barycenter or break a keep-apart). Applied after
+    /// [`with_speed_limit`](Controller::with_speed_limit) if both are set.
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::prelude::*;
+    /// use nsb_core::task::team::{Barycenter, Team};
+    /// use nsb_core::nalgebra::{Vector2, Vector4};
+    /// let mut c = Controller::<f64, Team<f64, 4>, 4, 1>::new(Scheme::Nsb)
+    ///     .with_robot_speed_limit(1.0).unwrap();
+    /// c.push(Barycenter::new(Vector2::new(10.0, 0.0), 1.0).unwrap().into()).unwrap();
+    /// let v = c.step(&Vector4::zeros());
+    /// assert!((v - Vector4::new(1.0, 0.0, 1.0, 0.0)).norm() < 1e-12);
+    /// ```
+    pub fn with_robot_speed_limit(mut self, limit: T) -> Result<Self, Error> {
+        crate::task::team::robots::<N>()?;
+        self.robot_speed_limit = Some(check(limit, Param::SpeedLimit)?);
+        Ok(self)
+    }
+
+    /// The per-robot speed limit of a team, if any.
+    pub fn robot_speed_limit(&self) -> Option<T> {
+        self.robot_speed_limit
     }
 
     /// The tasks in priority order (highest first), with their latest outputs.
@@ -247,6 +281,10 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
         };
         let v = match self.speed_limit {
             Some(limit) => saturate(v, limit),
+            None => v,
+        };
+        let v = match self.robot_speed_limit {
+            Some(limit) => saturate_robots(v, limit),
             None => v,
         };
         // A task whose output overflowed or was NaN (a user task's bug, an absurd

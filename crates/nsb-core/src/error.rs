@@ -64,6 +64,8 @@ pub enum Param {
     StallWindow,
     /// The least displacement over a stall window that counts as progress.
     MinDisplacement,
+    /// A team's desired spread (a squared length).
+    Spread,
 }
 
 impl Param {
@@ -102,6 +104,7 @@ impl Param {
             Param::Cone => "cone",
             Param::StallWindow => "stall_window",
             Param::MinDisplacement => "stall_min_displacement",
+            Param::Spread => "spread",
         }
     }
 
@@ -117,7 +120,7 @@ impl Param {
     pub fn bound(self) -> Bound {
         match self {
             Param::Position | Param::Velocity | Param::State | Param::Heading => Bound::Magnitude,
-            Param::Radius | Param::Weight | Param::DeadBand => Bound::NonNegative,
+            Param::Radius | Param::Weight | Param::DeadBand | Param::Spread => Bound::NonNegative,
             Param::Cone => Bound::Angle,
             Param::StallWindow => Bound::Count,
             _ => Bound::Positive,
@@ -162,6 +165,23 @@ pub enum Error {
         /// The controller's capacity.
         capacity: usize,
     },
+    /// A team task needs a configuration of planar robots, `N = 2n`.
+    NotATeam {
+        /// The configuration's dimension `N`.
+        dim: usize,
+    },
+    /// A team task names a robot the team does not have.
+    NoSuchRobot {
+        /// The index given.
+        robot: usize,
+        /// How many robots the team has.
+        robots: usize,
+    },
+    /// A task between two robots names the same robot twice.
+    SameRobot {
+        /// The index given twice.
+        robot: usize,
+    },
 }
 
 impl Error {
@@ -171,7 +191,11 @@ impl Error {
             Error::NotFinite(p) | Error::OutOfRange { param: p, .. } => Some(p),
             Error::DetectionWithinDesired { .. } => Some(Param::Detection),
             Error::BandRequired(_) | Error::BandNotApplicable(_) => Some(Param::Band),
-            Error::CoincidentEnds | Error::CapacityExceeded { .. } => None,
+            Error::CoincidentEnds
+            | Error::CapacityExceeded { .. }
+            | Error::NotATeam { .. }
+            | Error::NoSuchRobot { .. }
+            | Error::SameRobot { .. } => None,
         }
     }
 }
@@ -210,6 +234,18 @@ impl fmt::Display for Error {
             ),
             Error::CapacityExceeded { capacity } => {
                 write!(f, "the controller holds at most {capacity} tasks")
+            }
+            Error::NotATeam { dim } => write!(
+                f,
+                "a team task needs two coordinates per planar robot (N = 2n ≥ 2), but N = {dim}"
+            ),
+            Error::NoSuchRobot { robot, robots } => write!(
+                f,
+                "robot {robot} does not exist: the team has {robots} robots (0 to {})",
+                robots.saturating_sub(1)
+            ),
+            Error::SameRobot { robot } => {
+                write!(f, "a pair task needs two different robots, got robot {robot} twice")
             }
         }
     }

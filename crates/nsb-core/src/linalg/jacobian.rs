@@ -319,12 +319,12 @@ impl<T: Real, const N: usize> Jacobian<T, N> {
 }
 
 /// `n = N/2`, the number of robots of a team configuration.
-fn robots<T: Real, const N: usize>() -> T {
+pub(crate) fn robots<T: Real, const N: usize>() -> T {
     lit::<T>((N / 2) as f64)
 }
 
 /// The mean x and mean y of the robots of `v = [x₁, y₁, …, xₙ, yₙ]`.
-fn means<T: Real, const N: usize>(v: &SVector<T, N>) -> (T, T) {
+pub(crate) fn means<T: Real, const N: usize>(v: &SVector<T, N>) -> (T, T) {
     let (mut x, mut y) = (T::zero(), T::zero());
     for pair in v.as_slice().chunks_exact(2) {
         x += pair[0];
@@ -336,7 +336,7 @@ fn means<T: Real, const N: usize>(v: &SVector<T, N>) -> (T, T) {
 
 /// `(11ᵀ/n ⊗ I₂) v`: every robot's block replaced by the mean of all blocks
 /// (the barycenter projector `J_b†J_b` applied without forming it).
-fn spread_means<T: Real, const N: usize>(v: &SVector<T, N>) -> SVector<T, N> {
+pub(crate) fn spread_means<T: Real, const N: usize>(v: &SVector<T, N>) -> SVector<T, N> {
     let (x, y) = means(v);
     SVector::from_fn(|k, _| if k % 2 == 0 { x } else { y })
 }

@@ -6,7 +6,7 @@
 //! formation), so that applying a projector costs what the task uses.
 
 mod basis;
-mod jacobian;
+pub(crate) mod jacobian;
 
 pub use jacobian::{Jacobian, MAX_ROWS};
 
@@ -62,6 +62,30 @@ pub fn saturate<T: Real, const N: usize>(v: SVector<T, N>, max: T) -> SVector<T,
         if length > max { v * (max / length) } else { v }
     } else if n2 > max * max {
         v * (max / sqrt(n2))
+    } else {
+        v
+    }
+}
+
+/// Scales the team command `v = [v₁; …; vₙ]` by one factor so that no
+/// robot's `‖vᵢ‖` exceeds `max` (see
+/// [`Controller::with_robot_speed_limit`](crate::Controller::with_robot_speed_limit)).
+///
+/// # Example
+/// ```
+/// use nsb_core::linalg::saturate_robots;
+/// use nsb_core::nalgebra::Vector4;
+/// let v = saturate_robots(Vector4::new(3.0, 4.0, 1.0, 0.0), 1.0);
+/// assert!((v - Vector4::new(0.6, 0.8, 0.2, 0.0)).norm() < 1e-12);
+/// ```
+pub fn saturate_robots<T: Real, const N: usize>(v: SVector<T, N>, max: T) -> SVector<T, N> {
+    let fastest = v
+        .as_slice()
+        .chunks_exact(2)
+        .map(|b| norm(&nalgebra::Vector2::new(b[0], b[1])))
+        .fold(T::zero(), |m, s| m.max(s));
+    if fastest > max {
+        v * (max / fastest)
     } else {
         v
     }

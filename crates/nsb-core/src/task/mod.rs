@@ -10,6 +10,7 @@ pub mod escape;
 mod goal;
 mod obstacle;
 pub mod shape;
+pub mod team;
 mod wall_follow;
 
 pub use builtin::{Builtin, TaskKind};
@@ -64,6 +65,9 @@ pub enum Measure<T: Real, const N: usize> {
     Position(SVector<T, N>),
     /// A distance task (eq. 10) with the geometry of eq. (16)–(18).
     Distance(Approach<T>),
+    /// The norm of the task error `‖σ̃‖ = ‖σ_d − σ‖` (eq. 5) of a task that
+    /// tracks a target (a team's barycenter, formation or spread).
+    Error(T),
 }
 
 /// One task's result at one step.
