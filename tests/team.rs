@@ -41,9 +41,12 @@ fn direction() -> impl Strategy<Value = P> {
     prop::collection::vec(-1.0..1.0_f64, N).prop_map(|v| P::from_column_slice(&v))
 }
 
-/// The task function σ(p) of each team task, written from its definition
-/// (not from the code under test), and the task's Jacobian from the code.
-fn task_functions() -> Vec<(&'static str, Box<dyn Fn(&P) -> P>, Team<f64, N>)> {
+/// A task's name, its task function σ(p) written from the definition (not
+/// from the code under test, padded to N), and the task.
+type TaskFunction = (&'static str, Box<dyn Fn(&P) -> P>, Team<f64, N>);
+
+/// Every team task with its task function.
+fn task_functions() -> Vec<TaskFunction> {
     let mean = |p: &P| team::barycenter(p);
     let obstacle = Obstacle::circle(Vector2::new(3.0, -2.0), 1.0, 0.5, 2.0).unwrap();
     vec![
