@@ -205,6 +205,29 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
         self.previous
     }
 
+    /// The first task of full rank (see [`Task::is_full_rank`]) that has
+    /// tasks below it, with how many: under NSB those tasks are silently
+    /// ignored (the full-rank task's null space is `{0}`), which is almost
+    /// always a mistake in the priority order. Front ends warn about it.
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::prelude::*;
+    /// use nsb_core::nalgebra::Vector2;
+    /// let mut c = Controller::<f64, Builtin<f64, 2>, 2, 2>::new(Scheme::Nsb);
+    /// c.push(Goal::new(Vector2::new(40.0, -3.0), 1.0)?.into())?;
+    /// c.push(Obstacle::point(Vector2::new(20.0, -5.0), 8.0, 10.0)?.into())?;
+    /// assert_eq!(c.shadowed(), Some((0, 1))); // the goal hides the obstacle
+    /// # Ok::<(), nsb_core::Error>(())
+    /// ```
+    pub fn shadowed(&self) -> Option<(usize, usize)> {
+        let last = self.slots.len().checked_sub(1)?;
+        self.slots[..last]
+            .iter()
+            .position(|s| s.task.is_full_rank())
+            .map(|i| (i, last - i))
+    }
+
     /// Where the highest-priority goal task is now (see [`Task::goal`]), if any.
     pub fn goal(&self) -> Option<SVector<T, N>> {
         self.slots.iter().find_map(|s| s.task.goal())

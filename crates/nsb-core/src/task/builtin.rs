@@ -108,6 +108,10 @@ impl<T: Real, const N: usize> Task<T, N> for Builtin<T, N> {
             Builtin::WallFollow(w) => w.goal(),
         }
     }
+
+    fn is_full_rank(&self) -> bool {
+        matches!(self, Builtin::Goal(_))
+    }
 }
 
 impl<T: Real, const N: usize> From<Goal<T, N>> for Builtin<T, N> {

@@ -108,4 +108,8 @@ impl<T: Real, const N: usize> Task<T, N> for Goal<T, N> {
     fn goal(&self) -> Option<SVector<T, N>> {
         Some(self.target)
     }
+
+    fn is_full_rank(&self) -> bool {
+        true
+    }
 }

@@ -167,4 +167,12 @@ pub trait Task<T: Real, const N: usize> {
     fn goal(&self) -> Option<SVector<T, N>> {
         None
     }
+
+    /// Whether the task's Jacobian has full rank `N` at every configuration
+    /// (go-to-goal, `J = I`): its null space is `{0}`, so under NSB every task
+    /// ranked below it is ignored (see [`Controller::shadowed`](crate::Controller::shadowed)).
+    /// The default, `false`, claims nothing.
+    fn is_full_rank(&self) -> bool {
+        false
+    }
 }
