@@ -134,7 +134,7 @@ fn empty_task_list() {
 fn missing_task_list() {
     refuses(
         "[robot]\nstart = [0.0, 0.0]\n",
-        &["bad.toml: tasks: the task list is empty"],
+        &["bad.toml:1:1: tasks: the task list is empty"],
     );
 }
 
@@ -293,8 +293,9 @@ fn run_too_long_to_record() {
     refuses(
         &text,
         &[
-            "bad.toml:3:12: simulation.duration: duration / dt = 100000000 steps for 2 tasks",
-            "more than the 20000000 allowed",
+            "bad.toml:3:12: simulation.duration: duration / dt = 100000000 steps × (2 tasks + 1) \
+             × 3 schemes = 900000000 records, more than the limit of 5000000",
+            "--max-records",
         ],
     );
 }

@@ -3,23 +3,25 @@
 use std::fmt;
 use std::ops::Range;
 
-use toml::de::{DeTable, DeValue};
+use super::locate::{key_path, line_column};
 
 /// What kind of failure a [`ScenarioError`] is, so that callers can choose
 /// an exit code or an exception class.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum ErrorKind {
-    /// The file could not be read.
+    /// The file could not be read, or is larger than a scenario file may be.
     Io,
-    /// The text is not valid TOML, or a key or value has the wrong type.
+    /// The text is not UTF-8 or not valid TOML, or a key or value has the
+    /// wrong type.
     Syntax,
     /// The TOML is well formed but a value is out of range or inconsistent.
     Invalid,
 }
 
-/// A refused scenario. `Display` gives the whole message:
-/// `<file>:<line>:<col>: <field path>: <problem>` (line and column when known).
+/// A refused scenario. `Display` gives the whole message on one line:
+/// `<file>:<line>:<col>: <field path>: <problem>`. Only a file that could not
+/// be read ([`ErrorKind::Io`]) has neither place nor field: `<file>: <problem>`.
 ///
 /// # Example
 /// ```
@@ -38,10 +40,17 @@ pub struct ScenarioError {
     position: Option<(usize, usize)>,
     field: String,
     problem: String,
+    /// The operating system's error, when reading the file failed.
+    io: Option<(std::io::ErrorKind, Option<i32>)>,
 }
 
+/// Field of messages about the text itself rather than one key.
+const WHOLE_TEXT: &str = "toml";
+
 impl ScenarioError {
-    /// An error of `kind` at `field`, located by the byte `span` of `text` if known.
+    /// An error of `kind` at `field`, located by the byte `span` of `text`;
+    /// without a span (something missing from the whole file) at line 1,
+    /// column 1.
     pub(crate) fn new(
         kind: ErrorKind,
         origin: &str,
@@ -50,12 +59,18 @@ impl ScenarioError {
         field: impl Into<String>,
         problem: impl Into<String>,
     ) -> Self {
+        let field = one_line(&field.into());
         Self {
             kind,
             origin: origin.to_owned(),
-            position: span.map(|s| line_column(text, s.start)),
-            field: field.into(),
-            problem: problem.into(),
+            position: Some(span.map_or((1, 1), |s| line_column(text, s.start))),
+            field: if field.is_empty() {
+                WHOLE_TEXT.to_owned()
+            } else {
+                field
+            },
+            problem: one_line(&problem.into()),
+            io: None,
         }
     }
 
@@ -66,8 +81,40 @@ impl ScenarioError {
             origin: origin.to_owned(),
             position: None,
             field: String::new(),
-            problem: format!("cannot read the scenario file: {err}"),
+            problem: one_line(&format!("cannot read the scenario file: {err}")),
+            io: Some((err.kind(), err.raw_os_error())),
         }
+    }
+
+    /// The file is larger than `limit` bytes.
+    pub(crate) fn too_large(origin: &str, limit: u64) -> Self {
+        Self {
+            kind: ErrorKind::Io,
+            origin: origin.to_owned(),
+            position: None,
+            field: String::new(),
+            problem: format!(
+                "larger than {limit} bytes, the most a scenario file may have; is it the right file?"
+            ),
+            io: None,
+        }
+    }
+
+    /// The file's bytes are not UTF-8: `valid` is the text before byte
+    /// `byte`, the first that is not.
+    pub(crate) fn not_utf8(origin: &str, valid: &str, byte: u8) -> Self {
+        let offset = valid.len();
+        let problem = format!(
+            "not UTF-8 text (byte 0x{byte:02x} at offset {offset}); save the file as UTF-8"
+        );
+        Self::new(
+            ErrorKind::Syntax,
+            origin,
+            valid,
+            Some(offset..offset),
+            WHOLE_TEXT,
+            problem,
+        )
     }
 
     /// A TOML syntax or type error, with the field path recovered from its span.
@@ -75,11 +122,9 @@ impl ScenarioError {
         let span = err.span();
         let field = span
             .as_ref()
-            .map(|s| field_at(text, s.start))
+            .map(|s| key_path(text, s.start))
             .unwrap_or_default();
-        // toml's messages end with a newline and may hold several lines; keep one.
-        let problem = err.message().trim().replace('\n', "; ");
-        Self::new(ErrorKind::Syntax, origin, text, span, field, problem)
+        Self::new(ErrorKind::Syntax, origin, text, span, field, err.message())
     }
 
     /// What kind of failure this is.
@@ -92,12 +137,14 @@ impl ScenarioError {
         &self.origin
     }
 
-    /// The 1-based line and column of the offending text, when known.
+    /// The 1-based line and column of the offending text: `None` only for a
+    /// file that could not be read.
     pub fn position(&self) -> Option<(usize, usize)> {
         self.position
     }
 
-    /// The dotted path of the offending key, e.g. `tasks[0].d` (empty for the whole file).
+    /// The dotted path of the offending key, e.g. `tasks[0].d`; `toml` for
+    /// the text as a whole; empty for a file that could not be read.
     pub fn field(&self) -> &str {
         &self.field
     }
@@ -105,6 +152,19 @@ impl ScenarioError {
     /// What is wrong, including the allowed range for out-of-range values.
     pub fn problem(&self) -> &str {
         &self.problem
+    }
+
+    /// The kind of the operating system's error, when the file could not be
+    /// read (`NotFound` for a missing file), so that callers can map it to
+    /// their own (Python's `FileNotFoundError`).
+    pub fn io_error_kind(&self) -> Option<std::io::ErrorKind> {
+        self.io.map(|(kind, _)| kind)
+    }
+
+    /// The operating system's error code (`errno`), when the file could not
+    /// be read and the system gave one.
+    pub fn raw_os_error(&self) -> Option<i32> {
+        self.io.and_then(|(_, code)| code)
     }
 }
 
@@ -123,92 +183,12 @@ impl fmt::Display for ScenarioError {
 
 impl std::error::Error for ScenarioError {}
 
-/// The 1-based line and column (in characters) of byte `offset` in `text`.
-pub(crate) fn line_column(text: &str, offset: usize) -> (usize, usize) {
-    let offset = offset.min(text.len());
-    let before = text.get(..offset).unwrap_or(text);
-    let line = before.matches('\n').count() + 1;
-    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-    let col = before[line_start..].chars().count() + 1;
-    (line, col)
-}
-
-/// The dotted key path (`tasks[1].gain`) of the innermost key or value whose
-/// text contains byte `offset`: toml's serde errors carry a span but not the path.
-fn field_at(text: &str, offset: usize) -> String {
-    let Ok(root) = DeTable::parse(text) else {
-        return String::new();
-    };
-    let mut path = String::new();
-    walk_table(root.get_ref(), offset, &mut path);
-    path
-}
-
-fn walk_table(table: &DeTable<'_>, offset: usize, path: &mut String) {
-    for (key, value) in table {
-        let in_key = key.span().contains(&offset);
-        let in_value = value.span().contains(&offset) || covers(value.get_ref(), offset);
-        if in_key || in_value {
-            if !path.is_empty() {
-                path.push('.');
-            }
-            path.push_str(key.get_ref());
-            if !in_key {
-                walk_value(value.get_ref(), offset, path);
-            }
-            return;
-        }
-    }
-}
-
-fn walk_value(value: &DeValue<'_>, offset: usize, path: &mut String) {
-    match value {
-        DeValue::Table(t) => walk_table(t, offset, path),
-        DeValue::Array(items) => {
-            for (i, item) in items.iter().enumerate() {
-                if item.span().contains(&offset) || covers(item.get_ref(), offset) {
-                    path.push_str(&format!("[{i}]"));
-                    walk_value(item.get_ref(), offset, path);
-                    return;
-                }
-            }
-        }
-        _ => {}
-    }
-}
-
-/// Whether a table's entries (which for `[header]` tables may lie outside the
-/// table's own span) contain `offset`.
-fn covers(value: &DeValue<'_>, offset: usize) -> bool {
-    match value {
-        DeValue::Table(t) => t.iter().any(|(k, v)| {
-            k.span().contains(&offset) || v.span().contains(&offset) || covers(v.get_ref(), offset)
-        }),
-        DeValue::Array(items) => items
-            .iter()
-            .any(|v| v.span().contains(&offset) || covers(v.get_ref(), offset)),
-        _ => false,
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn line_column_counts_from_one() {
-        let text = "a = 1\nbc = 2\n";
-        assert_eq!(line_column(text, 0), (1, 1));
-        assert_eq!(line_column(text, 6), (2, 1));
-        assert_eq!(line_column(text, 11), (2, 6));
-    }
-
-    #[test]
-    fn field_path_reaches_array_of_tables() {
-        let text = "[[tasks]]\nkind = \"goal\"\n\n[[tasks]]\nkind = \"obstacle\"\nd = 8.0\n";
-        let at = text.find("8.0").unwrap();
-        assert_eq!(field_at(text, at), "tasks[1].d");
-        let at = text.find("\"goal\"").unwrap();
-        assert_eq!(field_at(text, at), "tasks[0].kind");
-    }
+/// `s` on one line: toml's messages end with a newline and may hold several.
+fn one_line(s: &str) -> String {
+    s.trim()
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .collect::<Vec<_>>()
+        .join("; ")
 }

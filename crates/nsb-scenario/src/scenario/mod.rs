@@ -25,7 +25,16 @@
 
 mod build;
 mod error;
+mod limits;
+mod locate;
+mod meta;
+mod point;
 mod raw;
+mod read;
+mod robot;
+mod simulation;
+mod source;
+mod task;
 
 use std::path::Path;
 
@@ -35,6 +44,8 @@ use nsb_core::task::{Builtin, Goal, Obstacle, Shape, WallFollow};
 use nsb_core::{Controller, Scheme, Tuning};
 
 pub use error::{ErrorKind, ScenarioError};
+pub use limits::{DEFAULT_MAX_RECORDS, Limits};
+pub use read::{MAX_FILE_BYTES, read_text};
 
 /// The most tasks a scenario may list (the capacity of [`PlanarController`]).
 pub const MAX_TASKS: usize = 64;
@@ -182,17 +193,34 @@ pub struct Scenario {
 }
 
 impl Scenario {
-    /// Reads and validates the scenario file at `path`.
+    /// Reads ([`read_text`]) and validates the scenario file at `path`,
+    /// within the default [`Limits`].
     pub fn from_path(path: &Path) -> Result<Scenario, ScenarioError> {
-        let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::io(&origin, &e))?;
-        Self::from_toml_str(&text, &origin)
+        Self::from_path_with(path, &Limits::default())
     }
 
-    /// Parses and validates a scenario; `origin` names the source in messages
-    /// (a path, or `"<string>"`) and, if it is a path, gives the default name.
+    /// Reads ([`read_text`]) and validates the scenario file at `path`,
+    /// within `limits`.
+    pub fn from_path_with(path: &Path, limits: &Limits) -> Result<Scenario, ScenarioError> {
+        let text = read_text(path)?;
+        Self::from_toml_str_with(&text, &path.display().to_string(), limits)
+    }
+
+    /// Parses and validates a scenario within the default [`Limits`];
+    /// `origin` names the source in messages (a path, or `"<string>"`) and,
+    /// if it is a path, gives the default name.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Scenario, ScenarioError> {
-        build::build(text, origin)
+        Self::from_toml_str_with(text, origin, &Limits::default())
+    }
+
+    /// Parses and validates a scenario within `limits`; `origin` as for
+    /// [`Scenario::from_toml_str`].
+    pub fn from_toml_str_with(
+        text: &str,
+        origin: &str,
+        limits: &Limits,
+    ) -> Result<Scenario, ScenarioError> {
+        build::build(text, origin, limits)
     }
 
     /// Where the scenario was read from.

@@ -3,11 +3,12 @@
 //! [`Scenario`](super::Scenario); the format is documented in
 //! `docs/scenario-format.md`.
 
+use std::ops::Range;
+
 use serde::Deserialize;
 use toml::Spanned;
 
-/// A point `[x, y]`, each coordinate spanned.
-pub(crate) type RawPoint = Spanned<[Spanned<f64>; 2]>;
+pub(crate) use super::point::{Point, RawPoint};
 
 /// The whole file.
 #[derive(Debug, Deserialize)]
@@ -42,7 +43,7 @@ pub(crate) struct RawRobot {
     #[serde(default)]
     pub model: Option<Spanned<String>>,
     #[serde(default)]
-    pub start: Option<Spanned<[Spanned<f64>; 2]>>,
+    pub start: Option<RawPoint>,
     #[serde(default)]
     pub speed_limit: Option<Spanned<f64>>,
     // Unicycle.
@@ -82,61 +83,73 @@ pub(crate) struct RawEscape {
     pub tangential: Option<Spanned<f64>>,
 }
 
-/// One `[[tasks]]` entry. Goal and obstacle keys share one struct so that
-/// every value keeps its span (serde's tagged enums buffer values and lose
-/// them); [`super::build`] refuses keys that do not belong to the `kind`.
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(crate) struct RawTask {
-    pub kind: Spanned<String>,
-    #[serde(default)]
-    pub name: Option<Spanned<String>>,
+/// Declares [`RawTask`] from the list of its optional keys, and from the same
+/// list [`RawTask::given_keys`] and [`RawTask::KEYS`]: a key added to the
+/// struct is one the builder's per-kind check sees, so a kind cannot
+/// silently accept a key it does not read.
+macro_rules! raw_task {
+    ($($key:ident: $ty:ty,)*) => {
+        /// One `[[tasks]]` entry. Goal and obstacle keys share one struct so that
+        /// every value keeps its span (serde's tagged enums buffer values and lose
+        /// them); [`super::task`] refuses keys that do not belong to the `kind`.
+        #[derive(Debug, Deserialize)]
+        #[serde(deny_unknown_fields)]
+        pub(crate) struct RawTask {
+            pub kind: Spanned<String>,
+            $(
+                #[serde(default)]
+                pub $key: Option<Spanned<$ty>>,
+            )*
+        }
+
+        impl RawTask {
+            /// Every optional key of a task entry, in declaration order.
+            #[cfg(test)]
+            pub(crate) const KEYS: &[&str] = &[$(stringify!($key)),*];
+
+            /// The optional keys this entry gives, with their spans, in
+            /// declaration order.
+            pub(crate) fn given_keys(&self) -> Vec<(&'static str, Range<usize>)> {
+                let mut keys = Vec::new();
+                $(
+                    if let Some(v) = &self.$key {
+                        keys.push((stringify!($key), v.span()));
+                    }
+                )*
+                keys
+            }
+        }
+    };
+}
+
+raw_task! {
+    // Every kind.
+    name: String,
     // Goal.
-    #[serde(default)]
-    pub position: Option<Spanned<[Spanned<f64>; 2]>>,
-    #[serde(default)]
-    pub max_speed: Option<Spanned<f64>>,
+    position: Point,
+    max_speed: f64,
     // Obstacle.
-    #[serde(default)]
-    pub centre: Option<Spanned<[Spanned<f64>; 2]>>,
-    #[serde(default)]
-    pub radius: Option<Spanned<f64>>,
-    #[serde(default)]
-    pub d: Option<Spanned<f64>>,
-    #[serde(default)]
-    pub thr: Option<Spanned<f64>>,
-    #[serde(default)]
-    pub activation: Option<Spanned<String>>,
-    #[serde(default)]
-    pub band: Option<Spanned<f64>>,
-    #[serde(default)]
-    pub reference: Option<Spanned<String>>,
-    #[serde(default)]
-    pub shape: Option<Spanned<String>>,
-    #[serde(default)]
-    pub a: Option<Spanned<[Spanned<f64>; 2]>>,
-    #[serde(default)]
-    pub b: Option<Spanned<[Spanned<f64>; 2]>>,
-    #[serde(default)]
-    pub vertices: Option<Spanned<Vec<RawPoint>>>,
-    #[serde(default)]
-    pub velocity: Option<Spanned<[Spanned<f64>; 2]>>,
-    #[serde(default)]
-    pub escape: Option<Spanned<RawEscape>>,
+    centre: Point,
+    radius: f64,
+    d: f64,
+    thr: f64,
+    activation: String,
+    band: f64,
+    reference: String,
+    shape: String,
+    a: Point,
+    b: Point,
+    vertices: Vec<RawPoint>,
+    velocity: Point,
+    escape: RawEscape,
     // Wall following.
-    #[serde(default)]
-    pub obstacle: Option<Spanned<toml::Value>>,
-    #[serde(default)]
-    pub engage: Option<Spanned<f64>>,
-    #[serde(default)]
-    pub speed: Option<Spanned<f64>>,
-    #[serde(default)]
-    pub cone: Option<Spanned<f64>>,
-    // Both.
-    #[serde(default)]
-    pub gain: Option<Spanned<f64>>,
-    #[serde(default)]
-    pub dead_band: Option<Spanned<f64>>,
-    #[serde(default)]
-    pub weight: Option<Spanned<f64>>,
+    obstacle: toml::Value,
+    engage: f64,
+    speed: f64,
+    cone: f64,
+    // Goal and obstacle.
+    gain: f64,
+    // Every kind: the LCS dead-band and the MSC weight.
+    dead_band: f64,
+    weight: f64,
 }

@@ -1,0 +1,127 @@
+//! `[scenario]`: the scenario's name, description and the schemes to run;
+//! and the rule for names (scenario and task names end up in file names
+//! and CSV headers).
+
+use std::path::Path;
+
+use nsb_core::Scheme;
+use toml::Spanned;
+
+use super::error::ScenarioError;
+use super::raw::RawMeta;
+use super::source::Source;
+
+/// What `[scenario]` gives, with its defaults filled in.
+pub(super) struct Meta {
+    pub name: String,
+    pub description: String,
+    pub schemes: Vec<Scheme>,
+}
+
+/// Reads `[scenario]`, if given.
+pub(super) fn meta(
+    src: &Source<'_>,
+    raw: Option<&Spanned<RawMeta>>,
+) -> Result<Meta, ScenarioError> {
+    let Some(meta) = raw else {
+        return Ok(Meta {
+            name: default_name(src.origin),
+            description: String::new(),
+            schemes: default_schemes(),
+        });
+    };
+    let meta = meta.get_ref();
+    let name = match &meta.name {
+        Some(n) => scenario_name(src, n)?,
+        None => default_name(src.origin),
+    };
+    let description = meta
+        .description
+        .as_ref()
+        .map(|d| d.get_ref().clone())
+        .unwrap_or_default();
+    let schemes = match &meta.schemes {
+        Some(s) => parse_schemes(src, s)?,
+        None => default_schemes(),
+    };
+    Ok(Meta {
+        name,
+        description,
+        schemes,
+    })
+}
+
+fn default_schemes() -> Vec<Scheme> {
+    vec![Scheme::Lcs, Scheme::Msc, Scheme::Nsb]
+}
+
+/// The file stem of `origin`, or `scenario` when it is not a path.
+fn default_name(origin: &str) -> String {
+    if origin.starts_with('<') {
+        return "scenario".into();
+    }
+    Path::new(origin)
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .filter(|s| valid_name(s))
+        .unwrap_or("scenario")
+        .to_owned()
+}
+
+/// Names end up in file names and CSV headers: keep them plain.
+pub(super) fn valid_name(s: &str) -> bool {
+    !s.is_empty()
+        && s.len() <= 64
+        && s.chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+}
+
+/// Why `s` is not a [`valid_name`].
+pub(super) fn name_problem(s: &str) -> String {
+    format!("invalid name `{s}`; use 1 to 64 ASCII letters, digits, `_` or `-`")
+}
+
+fn scenario_name(src: &Source<'_>, n: &Spanned<String>) -> Result<String, ScenarioError> {
+    if valid_name(n.get_ref()) {
+        Ok(n.get_ref().clone())
+    } else {
+        Err(src.invalid(Some(n.span()), "scenario.name", name_problem(n.get_ref())))
+    }
+}
+
+fn parse_schemes(
+    src: &Source<'_>,
+    list: &Spanned<Vec<Spanned<String>>>,
+) -> Result<Vec<Scheme>, ScenarioError> {
+    if list.get_ref().is_empty() {
+        return Err(src.invalid(
+            Some(list.span()),
+            "scenario.schemes",
+            "the list is empty; give one or more of lcs, msc, nsb, nsb-strict".into(),
+        ));
+    }
+    let mut out = Vec::new();
+    for (i, s) in list.get_ref().iter().enumerate() {
+        let field = format!("scenario.schemes[{i}]");
+        let scheme = scheme_named(s.get_ref())
+            .ok_or_else(|| src.invalid(Some(s.span()), &field, unknown_scheme(s.get_ref())))?;
+        if out.contains(&scheme) {
+            return Err(src.invalid(
+                Some(s.span()),
+                &field,
+                format!("scheme `{scheme}` is listed twice"),
+            ));
+        }
+        out.push(scheme);
+    }
+    Ok(out)
+}
+
+/// The scheme a scenario file names `name`.
+fn scheme_named(name: &str) -> Option<Scheme> {
+    name.parse().ok()
+}
+
+fn unknown_scheme(name: &str) -> String {
+    format!("unknown scheme `{name}`; expected one of lcs, msc, nsb, nsb-strict")
+}

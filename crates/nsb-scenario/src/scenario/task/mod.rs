@@ -1,0 +1,255 @@
+//! `[[tasks]]`: the task list, each entry's kind, name and tuning, the
+//! one-goal rule and the geometry no scheme could cope with. One builder per
+//! kind: [`goal`], [`obstacle`], [`wall_follow`].
+
+mod entry;
+mod goal;
+mod obstacle;
+mod wall_follow;
+
+#[cfg(test)]
+mod tests;
+
+use std::ops::Range;
+
+use nsb_core::Tuning;
+use nsb_core::nalgebra::Vector2;
+use nsb_core::task::Builtin;
+use toml::Spanned;
+
+use super::error::ScenarioError;
+use super::meta::{name_problem, valid_name};
+use super::raw::RawTask;
+use super::simulation::SimulationPart;
+use super::source::{Bound, Source};
+use super::{MAX_TASKS, TaskSpec};
+use entry::Entry;
+
+/// The task list as the file gives it.
+pub(super) type RawList = Spanned<Vec<Spanned<RawTask>>>;
+
+/// The task kinds a scenario file can list.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    Goal,
+    Obstacle,
+    WallFollow,
+}
+
+/// The task kind scenario files name `name`.
+fn kind_named(name: &str) -> Option<Kind> {
+    match name {
+        "goal" => Some(Kind::Goal),
+        "obstacle" => Some(Kind::Obstacle),
+        "wall_follow" => Some(Kind::WallFollow),
+        _ => None,
+    }
+}
+
+/// The list, refused if missing, empty or longer than [`MAX_TASKS`].
+pub(super) fn list<'r>(
+    src: &Source<'_>,
+    raw: Option<&'r RawList>,
+) -> Result<&'r RawList, ScenarioError> {
+    let empty = "the task list is empty; give at least one [[tasks]] entry of kind \"goal\"";
+    let list = match raw {
+        Some(t) if !t.get_ref().is_empty() => t,
+        Some(t) => return Err(src.invalid(Some(t.span()), "tasks", empty.into())),
+        None => return Err(src.invalid(None, "tasks", empty.into())),
+    };
+    let n = list.get_ref().len();
+    if n > MAX_TASKS {
+        return Err(src.invalid(
+            Some(list.get_ref()[MAX_TASKS].span()),
+            "tasks",
+            format!("too many tasks: {n} given, at most {MAX_TASKS} allowed"),
+        ));
+    }
+    Ok(list)
+}
+
+/// Builds every task in order: a task can refer only to those above it.
+pub(super) fn tasks(src: &Source<'_>, list: &RawList) -> Result<Vec<TaskSpec>, ScenarioError> {
+    let mut tasks = Vec::with_capacity(list.get_ref().len());
+    for i in 0..list.get_ref().len() {
+        let spec = task(&entry(src, list, i), &tasks)?;
+        tasks.push(spec);
+    }
+    Ok(tasks)
+}
+
+fn entry<'a>(src: &'a Source<'a>, list: &'a RawList, i: usize) -> Entry<'a> {
+    let t = &list.get_ref()[i];
+    Entry {
+        src,
+        base: format!("tasks[{i}]"),
+        span: Some(t.span()),
+        raw: t.get_ref(),
+    }
+}
+
+fn task(e: &Entry<'_>, earlier: &[TaskSpec]) -> Result<TaskSpec, ScenarioError> {
+    let (src, t) = (e.src, e.raw);
+    let tuning = Tuning::new(
+        src.or(&e.field("weight"), &t.weight, Bound::NonNegative, 1.0)?,
+        src.or(&e.field("dead_band"), &t.dead_band, Bound::NonNegative, 0.0)?,
+    )
+    .map_err(|err| e.core("weight", err))?;
+    let kind_text = t.kind.get_ref().as_str();
+    let Some(kind) = kind_named(kind_text) else {
+        return Err(src.invalid(
+            Some(t.kind.span()),
+            &e.field("kind"),
+            format!(
+                "unknown task kind `{kind_text}`; expected \"goal\", \"obstacle\" or \"wall_follow\""
+            ),
+        ));
+    };
+    let count = earlier.iter().filter(|s| s.kind() == kind_text).count();
+    let (default_name, task) = match kind {
+        Kind::Goal => ("goal".to_owned(), goal::goal(e)?),
+        Kind::Obstacle => (format!("obstacle{}", count + 1), obstacle::obstacle(e)?),
+        Kind::WallFollow => (
+            format!("wall_follow{}", count + 1),
+            wall_follow::wall_follow(e, earlier)?,
+        ),
+    };
+    let name = name(e, default_name, earlier)?;
+    Ok(TaskSpec { name, task, tuning })
+}
+
+/// The task's name: `name`, else `default`; unique in the list.
+fn name(e: &Entry<'_>, default: String, earlier: &[TaskSpec]) -> Result<String, ScenarioError> {
+    let name = match &e.raw.name {
+        None => default,
+        Some(n) if valid_name(n.get_ref()) => n.get_ref().clone(),
+        Some(n) => {
+            return Err(e
+                .src
+                .invalid(Some(n.span()), &e.field("name"), name_problem(n.get_ref())));
+        }
+    };
+    if let Some(j) = earlier.iter().position(|s| s.name == name) {
+        let at = e.raw.name.as_ref().map(|n| n.span()).or(e.span.clone());
+        return Err(e.src.invalid(
+            at,
+            &e.field("name"),
+            format!("task name `{name}` is already used by tasks[{j}]; names must be unique"),
+        ));
+    }
+    Ok(name)
+}
+
+/// The index of the one goal task: the run ends when the robot reaches it.
+pub(super) fn goal_index(
+    src: &Source<'_>,
+    list: &RawList,
+    tasks: &[TaskSpec],
+) -> Result<usize, ScenarioError> {
+    let goals: Vec<usize> = (0..tasks.len())
+        .filter(|&i| tasks[i].goal().is_some())
+        .collect();
+    match goals.as_slice() {
+        [g] => Ok(*g),
+        [] => Err(src.invalid(
+            Some(list.span()),
+            "tasks",
+            "no task of kind \"goal\"; exactly one goal task is required (the run ends there)"
+                .into(),
+        )),
+        [_, second, ..] => Err(src.invalid(
+            Some(list.get_ref()[*second].span()),
+            &format!("tasks[{second}].kind"),
+            format!(
+                "{} goal tasks given; exactly one goal task is allowed (the run ends there)",
+                goals.len()
+            ),
+        )),
+    }
+}
+
+/// Where the robot starts, for the checks that involve it.
+pub(super) struct Start {
+    pub position: [f64; 2],
+    pub span: Range<usize>,
+    /// Whether the robot caps its own speed (`speed_limit`, a wheel limit).
+    pub capped: bool,
+}
+
+/// Refuses geometry no scheme could cope with, and a goal step that diverges:
+/// a goal inside a forbidden zone, a start inside an obstacle or already at
+/// the goal.
+pub(super) fn check(
+    src: &Source<'_>,
+    list: &RawList,
+    tasks: &[TaskSpec],
+    goal: usize,
+    start: &Start,
+    sim: &SimulationPart,
+) -> Result<(), ScenarioError> {
+    let target = goal_position(&tasks[goal]);
+    let goal_span = list.get_ref()[goal]
+        .get_ref()
+        .position
+        .as_ref()
+        .map(|p| p.span());
+    for (i, t) in tasks.iter().enumerate() {
+        let Some(o) = t.obstacle() else { continue };
+        let clearance = |p: [f64; 2]| o.shape().nearest(&Vector2::from(p)).clearance;
+        let g = clearance(target);
+        if g < o.desired() {
+            return Err(src.invalid(
+                goal_span.clone(),
+                &format!("tasks[{goal}].position"),
+                format!(
+                    "the goal lies inside the forbidden zone of obstacle `{}` (tasks[{i}]): \
+                     its clearance is {g}, less than d = {}; move the goal or the obstacle",
+                    t.name,
+                    o.desired()
+                ),
+            ));
+        }
+        let s = clearance(start.position);
+        if s <= 0.0 {
+            return Err(src.invalid(
+                Some(start.span.clone()),
+                "robot.start",
+                format!(
+                    "the start lies inside obstacle `{}` (tasks[{i}]): distance to its surface {s}",
+                    t.name
+                ),
+            ));
+        }
+    }
+    check_start(src, start, target, sim.goal_tolerance)?;
+    goal::check_step(&entry(src, list, goal), &tasks[goal], sim, start.capped)
+}
+
+/// Refuses a start already within the goal tolerance.
+fn check_start(
+    src: &Source<'_>,
+    start: &Start,
+    goal: [f64; 2],
+    tolerance: f64,
+) -> Result<(), ScenarioError> {
+    let to_goal = (Vector2::from(goal) - Vector2::from(start.position)).norm();
+    if to_goal < tolerance {
+        return Err(src.invalid(
+            Some(start.span.clone()),
+            "robot.start",
+            format!(
+                "the start is already within goal_tolerance = {tolerance} of the goal \
+                 (distance {to_goal}); there is nothing to simulate"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The target of a goal task.
+pub(super) fn goal_position(spec: &TaskSpec) -> [f64; 2] {
+    match &spec.task {
+        Builtin::Goal(g) => [g.target().x, g.target().y],
+        _ => unreachable!("goal_index returns a goal task"),
+    }
+}
