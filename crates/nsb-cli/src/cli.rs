@@ -12,7 +12,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 use nsb_core::Scheme;
 
 use crate::output::{csv, table, write_atomic};
-use nsb_scenario::scenario::Scenario;
+use nsb_scenario::scenario::{DEFAULT_MAX_RECORDS, Limits, Scenario};
 use nsb_scenario::summary::RunSummary;
 use nsb_scenario::trace::{Trace, simulate};
 
@@ -65,6 +65,10 @@ pub enum Command {
     Check {
         /// The scenario file (TOML).
         file: PathBuf,
+        /// Refuse a scenario whose runs would record more task values than
+        /// this (steps × (tasks + 1) × schemes; a run keeps them in memory).
+        #[arg(long, value_name = "N", default_value_t = DEFAULT_MAX_RECORDS)]
+        max_records: u64,
     },
 }
 
@@ -85,6 +89,10 @@ pub struct RunArgs {
     /// Do not draw the SVG plots.
     #[arg(long)]
     pub no_plots: bool,
+    /// Refuse a scenario whose runs would record more task values than this
+    /// (steps × (tasks + 1) × schemes; a run keeps them in memory).
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_MAX_RECORDS)]
+    pub max_records: u64,
 }
 
 /// `--scheme`.
@@ -123,8 +131,9 @@ fn runtime(message: String) -> Failure {
     Failure { code: 1, message }
 }
 
-fn read(path: &Path) -> Result<Scenario, Failure> {
-    Scenario::from_path(path).map_err(|e| Failure {
+fn read(path: &Path, max_records: u64) -> Result<Scenario, Failure> {
+    let limits = Limits::default().with_max_records(max_records);
+    Scenario::from_path_with(path, &limits).map_err(|e| Failure {
         code: 2,
         message: e.to_string(),
     })
@@ -134,7 +143,7 @@ fn read(path: &Path) -> Result<Scenario, Failure> {
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Check { file } => check(&file),
+        Command::Check { file, max_records } => check(&file, max_records),
         Command::Run(args) => run(&args),
     };
     match result {
@@ -146,8 +155,8 @@ pub fn main() -> ExitCode {
     }
 }
 
-fn check(file: &Path) -> Result<(), Failure> {
-    let s = read(file)?;
+fn check(file: &Path, max_records: u64) -> Result<(), Failure> {
+    let s = read(file, max_records)?;
     let schemes: Vec<&str> = s.schemes().iter().map(|k| k.name()).collect();
     println!(
         "{}: ok (scenario `{}`: {} tasks, {} obstacles; schemes {})",
@@ -171,7 +180,7 @@ fn schemes(s: &Scenario, choice: SchemeChoice) -> Vec<Scheme> {
 }
 
 fn run(args: &RunArgs) -> Result<(), Failure> {
-    let scenario = read(&args.file)?;
+    let scenario = read(&args.file, args.max_records)?;
     let traces: Vec<Trace> = schemes(&scenario, args.scheme)
         .into_iter()
         .map(|k| simulate(&scenario, k))

@@ -30,9 +30,14 @@ fn replace(from: &str, to: &str) -> String {
 /// Runs `nsb run` and `nsb check` on `text` and checks the message holds
 /// every fragment (the file name is prepended as `bad.toml`).
 fn refuses(text: &str, fragments: &[&str]) {
+    refuses_bytes(text.as_bytes(), fragments);
+}
+
+/// [`refuses`] for a file of any bytes.
+fn refuses_bytes(bytes: &[u8], fragments: &[&str]) {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("bad.toml");
-    fs::write(&file, text).unwrap();
+    fs::write(&file, bytes).unwrap();
     let out = dir.path().join("out");
     let origin = file.display().to_string();
     for sub in ["run", "check"] {
@@ -44,6 +49,7 @@ fn refuses(text: &str, fragments: &[&str]) {
         let assert = cmd.assert().code(2).stdout(predicate::str::is_empty());
         let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
         assert!(stderr.starts_with("error: bad.toml"), "{stderr}");
+        assert_eq!(stderr.lines().count(), 1, "not one line: {stderr}");
         assert!(!stderr.contains("panicked"), "{stderr}");
         for f in fragments {
             assert!(stderr.contains(f), "missing `{f}` in: {stderr}");
@@ -271,8 +277,78 @@ fn negative_gain() {
 fn toml_syntax_error() {
     refuses(
         &format!("{BASE}\nthis is = not toml\n"),
-        &["bad.toml:14:6:"],
+        &["bad.toml:14:6: tasks[1]: key with no value, expected `=`"],
     );
+}
+
+#[test]
+fn toml_syntax_error_in_a_value() {
+    refuses(
+        &replace("d = 8.0", "d = 8.0.0"),
+        &["bad.toml:7:8: tasks[0].d: invalid float, expected nothing"],
+    );
+}
+
+#[test]
+fn missing_robot_table() {
+    refuses(
+        &BASE.replace("[robot]\nstart = [0.0, 0.0]\n", ""),
+        &["bad.toml:1:1: robot: missing: the [robot] table with start = [x, y] is required"],
+    );
+}
+
+#[test]
+fn point_with_an_extra_item() {
+    refuses(
+        &replace("start = [0.0, 0.0]", "start = [0.0, 0.0, \"junk\"]"),
+        &["bad.toml:2:9: robot.start: expected [x, y], 2 numbers, got 3 items"],
+    );
+    refuses(
+        &replace("position = [40.0, -3.0]", "position = [40.0, -3.0, 1.0]"),
+        &["bad.toml:12:12: tasks[1].position: expected [x, y], 2 numbers, got 3 items"],
+    );
+    refuses(
+        &replace(
+            "centre = [20.0, -5.0]",
+            "shape = \"polygon\"\nvertices = [[18.0, -9.0], [26.0, -9.0, 0.0], [26.0, -1.0]]",
+        ),
+        &["bad.toml:7:27: tasks[0].vertices[1]: expected [x, y], 2 numbers, got 3 items"],
+    );
+}
+
+#[test]
+fn file_that_is_not_utf8() {
+    let mut bytes = BASE.as_bytes().to_vec();
+    let at = BASE.find("-5.0").unwrap();
+    bytes[at] = 0xff;
+    refuses_bytes(
+        &bytes,
+        &[&format!(
+            "bad.toml:6:17: toml: not UTF-8 text (byte 0xff at offset {at}); save the file as UTF-8"
+        )],
+    );
+}
+
+#[cfg(unix)]
+#[test]
+fn endless_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    for sub in ["check", "run"] {
+        let mut cmd = Command::cargo_bin("nsb").unwrap();
+        cmd.args([sub, "/dev/zero"]);
+        if sub == "run" {
+            cmd.arg("--out").arg(&out);
+        }
+        cmd.assert()
+            .code(2)
+            .stdout(predicate::str::is_empty())
+            .stderr(
+                "error: /dev/zero: larger than 1048576 bytes, the most a scenario file may have; \
+                 is it the right file?\n",
+            );
+        assert!(!out.exists());
+    }
 }
 
 #[test]
@@ -298,6 +374,91 @@ fn run_too_long_to_record() {
             "--max-records",
         ],
     );
+}
+
+#[test]
+fn record_limit_flag() {
+    let paper = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/paper.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let nsb = |sub: &str, max: &str| {
+        let mut cmd = Command::cargo_bin("nsb").unwrap();
+        cmd.arg(sub).arg(&paper).args(["--max-records", max]);
+        if sub == "run" {
+            cmd.arg("--no-plots").arg("--out").arg(&out);
+        }
+        cmd.assert()
+    };
+    // 1200 steps × (2 tasks + 1) × 3 schemes = 10800 records.
+    for sub in ["check", "run"] {
+        nsb(sub, "10")
+            .code(2)
+            .stdout(predicate::str::is_empty())
+            .stderr(predicate::str::contains(
+                "paper.toml:30:12: simulation.duration: duration / dt = 1200 steps × (2 tasks + 1) \
+                 × 3 schemes = 10800 records, more than the limit of 10",
+            ))
+            .stderr(predicate::str::contains("--max-records"));
+        assert!(!out.exists(), "{sub} wrote output over the limit");
+    }
+    nsb("check", "10800").code(0);
+    nsb("run", "10800").code(0);
+    assert!(out.join("paper-nsb.csv").exists());
+}
+
+#[test]
+fn record_limit_flag_takes_a_count() {
+    Command::cargo_bin("nsb")
+        .unwrap()
+        .args(["check", "x.toml", "--max-records", "many"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(
+            "invalid value 'many' for '--max-records <N>'",
+        ));
+}
+
+/// dt = 1e300: the goal's first step overshoots by 1e300 times its distance.
+const HUGE_STEP: &str = "[simulation]\ndt = 1e300\nduration = 1e301\n\n";
+
+#[test]
+fn huge_time_step_with_an_uncapped_goal() {
+    refuses(
+        &format!("{HUGE_STEP}{BASE}"),
+        &[
+            "bad.toml:2:6: simulation.dt: dt × gain × max(1, weight) = 1e300 for the goal \
+             task `goal` (tasks[1]) must be less than 2 when nothing caps the speed",
+        ],
+    );
+}
+
+#[test]
+fn huge_time_step_with_a_capped_goal_has_a_finite_path_length() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("step.toml");
+    let text = format!(
+        "{HUGE_STEP}{}",
+        replace(
+            "position = [40.0, -3.0]",
+            "position = [40.0, -3.0]\nmax_speed = 5.0"
+        )
+    );
+    fs::write(&file, text).unwrap();
+    let assert = Command::cargo_bin("nsb")
+        .unwrap()
+        .arg("run")
+        .arg(&file)
+        .args(["--format", "json", "--no-plots", "--out"])
+        .arg(dir.path().join("out"))
+        .assert()
+        .code(0);
+    let json: serde_json::Value = serde_json::from_slice(&assert.get_output().stdout).unwrap();
+    let runs = json.as_array().unwrap();
+    assert_eq!(runs.len(), 3);
+    for run in runs {
+        let length = run["path_length"].as_f64();
+        assert!(length.is_some_and(f64::is_finite), "{run}");
+    }
 }
 
 // The paper's future work: unicycles, walls and boxes, remedies, stall detector.

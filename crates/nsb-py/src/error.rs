@@ -2,7 +2,7 @@
 //! the module raises one consistent family: [`NsbError`] (a `ValueError`) for
 //! wrong values, `TypeError` for wrong types, and never `PanicException`.
 
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
 pyo3::create_exception!(
@@ -52,4 +52,23 @@ pub fn unknown_scheme(name: &str) -> PyErr {
 /// An invalid scenario: the message is the scenario library's, complete.
 pub fn scenario(err: impl std::fmt::Display) -> PyErr {
     ScenarioError::new_err(err.to_string())
+}
+
+/// A scenario file that could not be read: `OSError` (`FileNotFoundError`
+/// for a missing file) when the operating system refused it, else the
+/// [`ScenarioError`] of an invalid scenario (too large, not UTF-8).
+pub fn scenario_file(err: &nsb_scenario::ScenarioError) -> PyErr {
+    let Some(kind) = err.io_error_kind() else {
+        return scenario(err);
+    };
+    let args = (
+        err.raw_os_error().unwrap_or(0),
+        err.problem().to_owned(),
+        err.origin().to_owned(),
+    );
+    match kind {
+        std::io::ErrorKind::NotFound => PyFileNotFoundError::new_err(args),
+        // OSError picks its subclass from the errno (PermissionError, ...).
+        _ => PyOSError::new_err(args),
+    }
 }

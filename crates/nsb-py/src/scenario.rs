@@ -5,15 +5,14 @@ use std::path::PathBuf;
 
 use nsb_core::nalgebra::Vector2;
 use nsb_scenario::Scenario;
-use nsb_scenario::scenario::Model;
+use nsb_scenario::scenario::{Model, read_text};
 use numpy::PyArray1;
-use pyo3::exceptions::PyOSError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 use crate::controller::{PyController, scheme_from};
 use crate::convert::vector;
-use crate::error::scenario as scenario_error;
+use crate::error::{scenario as scenario_error, scenario_file as scenario_file_error};
 use crate::task::task_object;
 
 /// A parsed and validated scenario: robot, prioritised tasks, simulation
@@ -38,15 +37,14 @@ impl PyScenario {
     /// Raises:
     ///     ScenarioError: The file is not valid TOML or a value is wrong; the
     ///         message is "<file>:<line>:<col>: <field>: <problem>".
-    ///     OSError: The file cannot be read (FileNotFoundError if missing).
+    ///     OSError: The file cannot be read (FileNotFoundError if missing);
+    ///         a file too large or not UTF-8 is a ScenarioError.
     #[staticmethod]
     fn from_toml(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
         let origin = path.display().to_string();
-        // Read here rather than in the library so that a missing file is
-        // Python's usual FileNotFoundError, naming the path.
-        let text = std::fs::read_to_string(&path).map_err(|e| {
-            PyOSError::new_err((e.raw_os_error().unwrap_or(0), e.to_string(), origin.clone()))
-        })?;
+        // Read apart from parsing so that a missing file is Python's usual
+        // FileNotFoundError, naming the path.
+        let text = read_text(&path).map_err(|e| scenario_file_error(&e))?;
         let inner = py
             .detach(|| Scenario::from_toml_str(&text, &origin))
             .map_err(scenario_error)?;
