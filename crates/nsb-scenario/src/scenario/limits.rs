@@ -2,17 +2,20 @@
 //! typo in `duration` or `dt` is refused up front instead of exhausting
 //! memory: the program honours every limit it lets pass.
 
-/// Default [`Limits::max_records`].
+/// Default [`Limits::max_records`]: 5 M, so that a run at the limit stays
+/// well under 2 GB and 30 s.
 ///
 /// A run keeps every step in memory (a [`crate::trace::Trace`] row with a
 /// [`crate::trace::TaskRow`] per task) and `nsb run` renders all its CSV and
 /// SVG text before writing anything, so memory grows with the records of all
-/// schemes together. Measured with `nsb run --release` (CSV, JSON and all
-/// plots; 2 cores, 2025): about 230–255 bytes and 1.0–1.6 µs per record,
-/// whether the records come from one goal task over 2.25 M steps, a goal and
-/// an obstacle over 500 k steps and 3 schemes, or 11 tasks over 94 k steps
-/// and 4 schemes. A run at this limit took MEASURED (see
-/// `docs/scenario-format.md`, "Limits").
+/// schemes together. Measured with `nsb run --release` (CSV, JSON and every
+/// plot) at exactly 5 M records on a 2-core machine shared with other jobs:
+/// peak memory 1.15–1.28 GB, CPU time 4.2–6.7 s (wall clock 6.5–16.5 s), that
+/// is 230–255 bytes and 0.8–1.3 µs per record, alike for one goal over 2.5 M
+/// steps (holonomic or unicycle, one scheme), a goal and an obstacle over
+/// 556 k steps and 3 schemes, and 11 tasks over 104 k steps and 4 schemes.
+/// The former limit, 2e7 records without counting schemes, let a scenario
+/// pass `nsb check` that then took 112 s and 13 GB.
 pub const DEFAULT_MAX_RECORDS: u64 = 5_000_000;
 
 /// Bounds on what a scenario may ask of the program.
