@@ -9,8 +9,11 @@ use nalgebra::{SMatrix, SVector};
 use crate::linalg::basis::Basis;
 use crate::real::{Real, lit, norm, tolerance};
 
-/// The most rows of a Jacobian given row by row ([`Jacobian::from_rows`]).
-pub const MAX_ROWS: usize = 6;
+/// The most rows of a Jacobian given row by row ([`Jacobian::from_rows`]):
+/// a planar pose (x, y, θ) has three. Every task output holds a Jacobian, so
+/// this bounds the size of all of them; the structured forms (identity,
+/// barycenter, formation) have any number of rows and store none.
+pub const MAX_ROWS: usize = 3;
 
 /// A task Jacobian `J ∈ R^{m×N}` (eq. 2), `1 ≤ m ≤ N`.
 ///
