@@ -176,7 +176,7 @@ fn result(py: Python<'_>, scenario: Py<PyScenario>, trace: Trace) -> PyResult<Py
             py,
             PyTaskTrace {
                 name: spec.name.clone(),
-                kind: spec.kind(),
+                kind: spec.kind().name(),
                 task: task_object(py, &spec.task, spec.tuning)?,
                 sigma: column(py, rows().map(|t| t.sigma).collect())?,
                 velocity: pairs(py, rows().map(|t| t.velocity))?,

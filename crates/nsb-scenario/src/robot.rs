@@ -1,10 +1,10 @@
 //! The robot a scenario drives: either of nsb-core's models behind one type,
 //! so that one [`nsb_core::sim::Simulation`] runs both.
 
-use nsb_core::nalgebra::{SVector, Vector2};
+use nsb_core::nalgebra::SVector;
 use nsb_core::robot::{Holonomic, Robot, Unicycle, Wheels};
 
-use crate::scenario::{Model, Scenario};
+use crate::scenario::Scenario;
 
 /// A scenario's robot: nsb-core's [`Holonomic`] point or [`Unicycle`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -31,22 +31,8 @@ impl PlanarRobot {
     /// assert!(r.heading().is_some());
     /// ```
     pub fn for_scenario(scenario: &Scenario) -> Self {
-        let start = Vector2::from(scenario.start());
-        match scenario.model() {
-            Model::Holonomic => PlanarRobot::Holonomic(
-                Holonomic::new(start).unwrap_or_else(|_| unreachable!("the start was validated")),
-            ),
-            Model::Unicycle(u) => {
-                let r = Unicycle::with_point_at(start, u.heading, u.look_ahead, u.wheel_base)
-                    .unwrap_or_else(|_| unreachable!("the unicycle was validated"));
-                PlanarRobot::Unicycle(match u.max_wheel_speed {
-                    Some(m) => r
-                        .with_max_wheel_speed(m)
-                        .unwrap_or_else(|_| unreachable!("max_wheel_speed was validated")),
-                    None => r,
-                })
-            }
-        }
+        // Built by nsb-core's constructors when the file was read.
+        scenario.robot()
     }
 
     /// The heading φ of a unicycle, rad.

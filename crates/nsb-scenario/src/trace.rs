@@ -33,9 +33,10 @@ impl TaskRow {
     /// and Python's `step_detailed` all read it).
     ///
     /// σ is the obstacle clearance (eq. 10), the goal distance `‖p_g − p‖`,
-    /// or for wall following the clearance to the followed shape as `task`
-    /// holds it now (after a simulation step that is the shape moved on by
-    /// one step, for a moving obstacle).
+    /// or for wall following the clearance to the followed shape, with the
+    /// goal and the shape where `task` holds them: pass the task as it was
+    /// when `out` was computed (a simulation step moves a moving goal or
+    /// shape on by one step).
     pub fn from_output(
         task: &Builtin<f64, 2>,
         out: &TaskOutput<f64, 2>,
@@ -130,8 +131,13 @@ pub fn simulate(scenario: &Scenario, scheme: Scheme) -> Trace {
     let mut sim = Simulation::new(scenario.controller(scheme), robot, scenario.settings());
     let obstacle_slots: Vec<usize> = scenario.obstacles().iter().map(|o| o.task).collect();
     let mut samples = Vec::new();
+    // The tasks as they were at the sample time: a step advances a moving goal
+    // and moving shapes, and σ is measured to where they were when sampled.
+    let mut sampled: Vec<Builtin<f64, 2>> = Vec::new();
     loop {
         // The state at the sample time, before the step moves robot and obstacles.
+        sampled.clear();
+        sampled.extend(sim.controller().slots().iter().map(|slot| slot.task));
         let heading = sim.robot().heading();
         let obstacles = obstacle_slots
             .iter()
@@ -145,7 +151,8 @@ pub fn simulate(scenario: &Scenario, scheme: Scheme) -> Trace {
             .controller()
             .slots()
             .iter()
-            .map(|slot| TaskRow::from_output(&slot.task, slot.output(), &sample.position))
+            .zip(&sampled)
+            .map(|(slot, task)| TaskRow::from_output(task, slot.output(), &sample.position))
             .collect();
         samples.push(Row {
             t: sample.t,

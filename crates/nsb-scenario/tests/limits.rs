@@ -69,7 +69,8 @@ fn without_simulation_values_the_limit_points_at_the_start_of_the_file() {
     );
 }
 
-const UNCAPPED: &str = "[simulation]\ndt = 1e300\nduration = 1e301\n\n[robot]\nstart = [0.0, 0.0]\n\n\
+/// The largest time step and duration allowed: one step of 1e9 s.
+const UNCAPPED: &str = "[simulation]\ndt = 1e9\nduration = 1e9\n\n[robot]\nstart = [0.0, 0.0]\n\n\
     [[tasks]]\nkind = \"obstacle\"\ncentre = [20.0, -5.0]\nd = 8.0\nthr = 10.0\n\n\
     [[tasks]]\nkind = \"goal\"\nposition = [40.0, -3.0]\n";
 
@@ -78,10 +79,20 @@ fn a_huge_time_step_with_an_uncapped_goal_is_refused() {
     let err = Scenario::from_toml_str(UNCAPPED, "dt.toml").unwrap_err();
     assert_eq!(
         err.to_string(),
-        "dt.toml:2:6: simulation.dt: dt × gain × max(1, weight) = 1e300 for the goal task \
+        "dt.toml:2:6: simulation.dt: dt × gain × max(1, weight) = 1000000000 for the goal task \
          `goal` (tasks[1]) must be less than 2 when nothing caps the speed: each step would \
-         overshoot the goal by more than the last, until the position overflows; lower dt or \
+         overshoot the goal by more than the last, until the run diverges; lower dt or \
          gain, or set the goal's max_speed"
+    );
+}
+
+#[test]
+fn a_time_step_beyond_its_bound_is_refused_by_the_range_check() {
+    let text = UNCAPPED.replace("dt = 1e9", "dt = 1e300");
+    let err = Scenario::from_toml_str(&text, "dt.toml").unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "dt.toml:2:6: simulation.dt: `dt` = 1e300 is out of range; allowed range: [1e-9, 1e9]"
     );
 }
 

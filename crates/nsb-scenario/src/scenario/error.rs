@@ -30,7 +30,7 @@ pub enum ErrorKind {
 /// let err = Scenario::from_toml_str(text, "bad.toml").unwrap_err();
 /// assert_eq!(
 ///     err.to_string(),
-///     "bad.toml:4:6: simulation.dt: -1 is out of range; allowed range: (0, ∞)"
+///     "bad.toml:4:6: simulation.dt: `dt` = -1 is out of range; allowed range: [1e-9, 1e9]"
 /// );
 /// ```
 #[derive(Clone, Debug, PartialEq, Eq)]

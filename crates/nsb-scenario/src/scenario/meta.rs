@@ -5,6 +5,7 @@
 use std::path::Path;
 
 use nsb_core::Scheme;
+use nsb_core::error::UnknownName;
 use toml::Spanned;
 
 use super::error::ScenarioError;
@@ -94,17 +95,19 @@ fn parse_schemes(
     list: &Spanned<Vec<Spanned<String>>>,
 ) -> Result<Vec<Scheme>, ScenarioError> {
     if list.get_ref().is_empty() {
+        let names: Vec<&str> = Scheme::ALL.iter().map(|s| s.name()).collect();
         return Err(src.invalid(
             Some(list.span()),
             "scenario.schemes",
-            "the list is empty; give one or more of lcs, msc, nsb, nsb-strict".into(),
+            format!("the list is empty; give one or more of {}", names.join(", ")),
         ));
     }
     let mut out = Vec::new();
     for (i, s) in list.get_ref().iter().enumerate() {
         let field = format!("scenario.schemes[{i}]");
-        let scheme = scheme_named(s.get_ref())
-            .ok_or_else(|| src.invalid(Some(s.span()), &field, unknown_scheme(s.get_ref())))?;
+        let scheme: Scheme = s.get_ref().parse().map_err(|e: UnknownName| {
+            src.invalid(Some(s.span()), &field, e.given(s.get_ref()).to_string())
+        })?;
         if out.contains(&scheme) {
             return Err(src.invalid(
                 Some(s.span()),
@@ -115,13 +118,4 @@ fn parse_schemes(
         out.push(scheme);
     }
     Ok(out)
-}
-
-/// The scheme a scenario file names `name`.
-fn scheme_named(name: &str) -> Option<Scheme> {
-    name.parse().ok()
-}
-
-fn unknown_scheme(name: &str) -> String {
-    format!("unknown scheme `{name}`; expected one of lcs, msc, nsb, nsb-strict")
 }

@@ -28,6 +28,7 @@ mod error;
 mod limits;
 mod locate;
 mod meta;
+mod model;
 mod point;
 mod raw;
 mod read;
@@ -35,57 +36,27 @@ mod robot;
 mod simulation;
 mod source;
 mod task;
+mod warning;
 
 use std::path::Path;
 
-use nsb_core::sim::{Settings, Stall};
-use nsb_core::task::{Builtin, Goal, Obstacle, Shape, WallFollow};
+use nsb_core::sim::Settings;
+use nsb_core::task::{Builtin, Goal, Obstacle, Shape, TaskKind, WallFollow};
 use nsb_core::{Controller, Scheme, Tuning};
+
+use crate::robot::PlanarRobot;
 
 pub use error::{ErrorKind, ScenarioError};
 pub use limits::{DEFAULT_MAX_RECORDS, Limits};
+pub use model::{Model, ModelKind, UnicycleSpec};
 pub use read::{MAX_FILE_BYTES, read_text};
+pub use warning::Warning;
 
 /// The most tasks a scenario may list (the capacity of [`PlanarController`]).
 pub const MAX_TASKS: usize = 64;
 
 /// The controller a scenario builds: any mix of built-in planar tasks.
 pub type PlanarController = Controller<f64, Builtin<f64, 2>, 2, MAX_TASKS>;
-
-/// The robot model of a scenario.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-#[non_exhaustive]
-pub enum Model {
-    /// The paper's holonomic point robot, `ṗ = v` (section III).
-    #[default]
-    Holonomic,
-    /// A differential-drive robot steered through a look-ahead point
-    /// ([`nsb_core::robot::Unicycle`]); `start` is that point.
-    Unicycle(UnicycleSpec),
-}
-
-/// The parameters of a [`Model::Unicycle`] robot.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct UnicycleSpec {
-    /// Initial heading φ, rad (0: facing +x).
-    pub heading: f64,
-    /// Look-ahead distance `b > 0` of the controlled point ahead of the axle, cm.
-    pub look_ahead: f64,
-    /// Wheel base (track width) `L > 0`, cm.
-    pub wheel_base: f64,
-    /// Each wheel's ground-speed limit, cm/s, if any.
-    pub max_wheel_speed: Option<f64>,
-}
-
-impl Model {
-    /// The model's name in scenario files.
-    pub fn name(self) -> &'static str {
-        match self {
-            Model::Holonomic => "holonomic",
-            Model::Unicycle(_) => "unicycle",
-        }
-    }
-}
 
 /// One task of the list, in priority order (highest first).
 #[derive(Clone, Debug, PartialEq)]
@@ -123,19 +94,9 @@ impl TaskSpec {
         }
     }
 
-    /// The kind's name in scenario files: `goal`, `obstacle` or `wall_follow`.
-    pub fn kind(&self) -> &'static str {
-        kind_name(&self.task)
-    }
-}
-
-/// A task's kind as scenario files name it: `goal`, `obstacle` or `wall_follow`.
-pub fn kind_name(task: &Builtin<f64, 2>) -> &'static str {
-    match task {
-        Builtin::Goal(_) => "goal",
-        Builtin::Obstacle(_) => "obstacle",
-        Builtin::WallFollow(_) => "wall_follow",
-        _ => "other",
+    /// The task's kind (its name: `.kind().name()`).
+    pub fn kind(&self) -> TaskKind {
+        self.task.kind()
     }
 }
 
@@ -183,12 +144,15 @@ pub struct Scenario {
     model: Model,
     start: [f64; 2],
     speed_limit: Option<f64>,
-    dt: f64,
-    duration: f64,
-    goal_tolerance: f64,
+    /// The robot at its start, built when the file was read.
+    robot: PlanarRobot,
+    /// Δt, tolerance, duration and stall detector, built when the file was read.
+    settings: Settings<f64>,
     stall: Option<StallSpec>,
     tasks: Vec<TaskSpec>,
-    goal: [f64; 2],
+    /// The index of the goal task in `tasks`.
+    goal: usize,
+    warnings: Vec<Warning>,
 }
 
 impl Scenario {
@@ -249,22 +213,44 @@ impl Scenario {
 
     /// The time step Δt.
     pub fn dt(&self) -> f64 {
-        self.dt
+        self.settings.dt()
     }
 
     /// The duration limit.
     pub fn duration(&self) -> f64 {
-        self.duration
+        self.settings.duration()
     }
 
     /// The distance to the goal at which a run ends.
     pub fn goal_tolerance(&self) -> f64 {
-        self.goal_tolerance
+        self.settings.tolerance()
     }
 
-    /// The goal position (of the scenario's one goal task).
+    /// The goal task (the scenario's one task of kind `goal`).
+    pub fn goal_task(&self) -> &Goal<f64, 2> {
+        match &self.tasks[self.goal].task {
+            Builtin::Goal(g) => g,
+            _ => unreachable!("build() stores the index of a goal task"),
+        }
+    }
+
+    /// The goal position at the start of a run (a moving goal moves on from
+    /// there at [`Scenario::goal_velocity`]; a run ends where it is then).
     pub fn goal(&self) -> [f64; 2] {
-        self.goal
+        let p = self.goal_task().target();
+        [p.x, p.y]
+    }
+
+    /// The goal's own velocity (`[0, 0]` for a fixed goal), cm/s.
+    pub fn goal_velocity(&self) -> [f64; 2] {
+        let v = self.goal_task().target_velocity();
+        [v.x, v.y]
+    }
+
+    /// What the file says that is likely a mistake, though valid: a task of
+    /// full rank ranked above others (see [`Controller::shadowed`]).
+    pub fn warnings(&self) -> &[Warning] {
+        &self.warnings
     }
 
     /// The tasks in priority order, highest first.
@@ -294,19 +280,13 @@ impl Scenario {
 
     /// Exactly the controller the file describes, for `scheme`.
     pub fn controller(&self, scheme: Scheme) -> PlanarController {
-        let mut c = PlanarController::new(scheme);
-        if let Some(limit) = self.speed_limit {
-            // Validated when the file was read.
-            c = c
-                .with_speed_limit(limit)
-                .unwrap_or_else(|_| unreachable!("speed_limit was validated"));
-        }
-        for t in &self.tasks {
-            // At most MAX_TASKS tasks, checked when the file was read.
-            c.push_tuned(t.task, t.tuning)
-                .unwrap_or_else(|_| unreachable!("the task count was validated"));
-        }
-        c
+        build_controller(scheme, self.speed_limit, &self.tasks)
+            .unwrap_or_else(|_| unreachable!("build() built this controller"))
+    }
+
+    /// The robot at its start (see [`PlanarRobot::for_scenario`]).
+    pub(crate) fn robot(&self) -> PlanarRobot {
+        self.robot
     }
 
     /// The stall detector, if on.
@@ -316,21 +296,30 @@ impl Scenario {
 
     /// The stall window in steps, `max(1, round(window / Δt))`, if on.
     pub fn stall_steps(&self) -> Option<usize> {
-        self.stall
-            .map(|s| ((s.window / self.dt).round() as usize).max(1))
+        self.settings.stall().map(|s| s.window())
     }
 
     /// The simulation settings: Δt, goal tolerance, duration limit and the
     /// stall detector (the goal is the goal task's, wherever it is).
     pub fn settings(&self) -> Settings<f64> {
-        let settings = Settings::new(self.dt, self.goal_tolerance, self.duration)
-            .unwrap_or_else(|_| unreachable!("the settings were validated"));
-        match (self.stall, self.stall_steps()) {
-            (Some(s), Some(steps)) => settings.with_stall(
-                Stall::new(steps, s.min_displacement)
-                    .unwrap_or_else(|_| unreachable!("the stall detector was validated")),
-            ),
-            _ => settings,
-        }
+        self.settings
     }
+}
+
+/// The controller of `tasks` under `scheme`: what [`Scenario::controller`]
+/// returns, and what [`build::build`] builds once to validate the file, so
+/// that every scenario read builds without error.
+fn build_controller(
+    scheme: Scheme,
+    speed_limit: Option<f64>,
+    tasks: &[TaskSpec],
+) -> Result<PlanarController, nsb_core::Error> {
+    let mut c = PlanarController::new(scheme);
+    if let Some(limit) = speed_limit {
+        c = c.with_speed_limit(limit)?;
+    }
+    for t in tasks {
+        c.push_tuned(t.task, t.tuning)?;
+    }
+    Ok(c)
 }

@@ -58,7 +58,7 @@ pub(crate) struct RawRobot {
 }
 
 /// `[simulation]`.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawSimulation {
     #[serde(default)]

@@ -1,33 +1,25 @@
 //! `[simulation]`: the time step, the duration limit, the goal tolerance, the
-//! stall detector, and the record limit they imply.
+//! stall detector, and the record limit they imply; built into nsb-core's
+//! [`Settings`] here, so that what passes is what the core accepts.
 
 use std::ops::Range;
 
+use nsb_core::Param;
+use nsb_core::defaults;
+use nsb_core::error::Number;
+use nsb_core::limits::Bound;
+use nsb_core::sim::{Settings, Stall};
 use toml::Spanned;
 
 use super::StallSpec;
 use super::error::ScenarioError;
 use super::limits::Limits;
 use super::raw::RawSimulation;
-use super::source::{Bound, Source, short};
-
-/// Default time step Δt, s (the paper's 50 ms).
-const DEFAULT_DT: f64 = 0.05;
-/// Default duration limit, s.
-const DEFAULT_DURATION: f64 = 60.0;
-/// Default goal tolerance, cm (our choice for the paper, see `nsb_core::paper`).
-const DEFAULT_GOAL_TOLERANCE: f64 = 0.8;
-/// Default stall window, s: twenty 50 ms steps.
-const DEFAULT_STALL_WINDOW: f64 = 1.0;
-/// Default least progress over a stall window, cm: a robot at the paper's
-/// 5 cm/s covers 5 cm a second, one held in a local minimum ~0.
-const DEFAULT_STALL_MIN_DISPLACEMENT: f64 = 0.05;
+use super::source::Source;
 
 /// What `[simulation]` gives, with its defaults filled in.
 pub(super) struct SimulationPart {
-    pub dt: f64,
-    pub duration: f64,
-    pub goal_tolerance: f64,
+    pub settings: Settings<f64>,
     pub stall: Option<StallSpec>,
     /// Where `dt` is written, if it is.
     pub dt_span: Option<Range<usize>>,
@@ -41,36 +33,49 @@ pub(super) fn simulation(
     raw: Option<&Spanned<RawSimulation>>,
 ) -> Result<SimulationPart, ScenarioError> {
     let Some(table) = raw else {
+        let settings = Settings::new(defaults::DT, defaults::GOAL_TOLERANCE, defaults::DURATION)
+            .map_err(|e| src.invalid(None, "simulation", e.to_string()))?;
+        let stall = default_stall();
+        let settings = with_stall(src, settings, &stall, None, &RawSimulation::default())?;
         return Ok(SimulationPart {
-            dt: DEFAULT_DT,
-            duration: DEFAULT_DURATION,
-            goal_tolerance: DEFAULT_GOAL_TOLERANCE,
-            stall: Some(default_stall()),
+            settings,
+            stall: Some(stall),
             dt_span: None,
             length_span: None,
         });
     };
     let s = table.get_ref();
-    let dt = src.or("simulation.dt", &s.dt, Bound::Positive, DEFAULT_DT)?;
+    let dt = src.or("simulation.dt", &s.dt, Param::TimeStep, defaults::DT)?;
     let duration = src.or(
         "simulation.duration",
         &s.duration,
-        Bound::Positive,
-        DEFAULT_DURATION,
+        Param::Duration,
+        defaults::DURATION,
     )?;
     let goal_tolerance = src.or(
         "simulation.goal_tolerance",
         &s.goal_tolerance,
-        Bound::Positive,
-        DEFAULT_GOAL_TOLERANCE,
+        Param::Tolerance,
+        defaults::GOAL_TOLERANCE,
     )?;
+    let settings = Settings::new(dt, goal_tolerance, duration).map_err(|e| {
+        let (key, v) = match e.param() {
+            Some(Param::TimeStep) => ("dt", &s.dt),
+            Some(Param::Tolerance) => ("goal_tolerance", &s.goal_tolerance),
+            _ => ("duration", &s.duration),
+        };
+        let span = v.as_ref().map(|v| v.span()).or(Some(table.span()));
+        src.invalid(span, &format!("simulation.{key}"), e.to_string())
+    })?;
     let stall = stall(src, s)?;
+    let settings = match &stall {
+        Some(spec) => with_stall(src, settings, spec, Some(table.span()), s)?,
+        None => settings,
+    };
     let dt_span = s.dt.as_ref().map(|v| v.span());
     let length_span = s.duration.as_ref().map(|v| v.span()).or(dt_span.clone());
     Ok(SimulationPart {
-        dt,
-        duration,
-        goal_tolerance,
+        settings,
         stall,
         dt_span,
         length_span: length_span.or(Some(table.span())),
@@ -79,24 +84,70 @@ pub(super) fn simulation(
 
 fn default_stall() -> StallSpec {
     StallSpec {
-        window: DEFAULT_STALL_WINDOW,
-        min_displacement: DEFAULT_STALL_MIN_DISPLACEMENT,
+        window: defaults::STALL_WINDOW,
+        min_displacement: defaults::STALL_MIN_DISPLACEMENT,
     }
+}
+
+/// The stall window in steps: `max(1, round(window / dt))`.
+pub(super) fn stall_steps(window: f64, dt: f64) -> usize {
+    // Both within their bounds, the ratio is at most 1e18: no saturation.
+    ((window / dt).round() as usize).max(1)
+}
+
+/// `settings` with the stall detector of `spec`, built by nsb-core's
+/// [`Stall::new`] (the window in whole steps, within [`Param::StallWindow`]'s bound).
+fn with_stall(
+    src: &Source<'_>,
+    settings: Settings<f64>,
+    spec: &StallSpec,
+    table: Option<Range<usize>>,
+    s: &RawSimulation,
+) -> Result<Settings<f64>, ScenarioError> {
+    let steps = stall_steps(spec.window, settings.dt());
+    let stall = Stall::new(steps, spec.min_displacement).map_err(|e| {
+        let (key, v, note) = match e.param() {
+            Some(Param::MinDisplacement) => ("stall_min_displacement", &s.stall_min_displacement, ""),
+            _ => (
+                "stall_window",
+                &s.stall_window,
+                " (the window in steps: stall_window / dt, rounded)",
+            ),
+        };
+        let span = v.as_ref().map(|v| v.span()).or(table);
+        src.invalid(span, &format!("simulation.{key}"), format!("{e}{note}"))
+    })?;
+    Ok(settings.with_stall(stall))
+}
+
+/// The stall window, s: a positive time. nsb-core counts the window in
+/// steps ([`Param::StallWindow`]), so the seconds are checked against
+/// [`Bound::Positive`] here, in the core's words, and the steps by [`Stall::new`].
+fn window(src: &Source<'_>, v: &Option<Spanned<f64>>) -> Result<f64, ScenarioError> {
+    let Some(v) = v else {
+        return Ok(defaults::STALL_WINDOW);
+    };
+    let x = *v.get_ref();
+    let bound = Bound::Positive;
+    let name = Param::StallWindow.name();
+    let problem = if !x.is_finite() {
+        format!("`{name}` must be a finite number; allowed range: {bound} s")
+    } else if !bound.holds(x) {
+        format!("`{name}` = {} is out of range; allowed range: {bound} s", Number(x))
+    } else {
+        return Ok(x);
+    };
+    Err(src.invalid(Some(v.span()), "simulation.stall_window", problem))
 }
 
 /// The stall detector: on unless `stall_detection = false`.
 fn stall(src: &Source<'_>, s: &RawSimulation) -> Result<Option<StallSpec>, ScenarioError> {
-    let window = src.or(
-        "simulation.stall_window",
-        &s.stall_window,
-        Bound::Positive,
-        DEFAULT_STALL_WINDOW,
-    )?;
+    let window = window(src, &s.stall_window)?;
     let min_displacement = src.or(
         "simulation.stall_min_displacement",
         &s.stall_min_displacement,
-        Bound::Positive,
-        DEFAULT_STALL_MIN_DISPLACEMENT,
+        Param::MinDisplacement,
+        defaults::STALL_MIN_DISPLACEMENT,
     )?;
     let on = s.stall_detection.as_ref().is_none_or(|b| *b.get_ref());
     if !on {
@@ -131,9 +182,10 @@ pub(super) fn check_records(
     schemes: usize,
     limits: &Limits,
 ) -> Result<(), ScenarioError> {
-    let steps = (sim.duration / sim.dt).ceil();
+    let settings = &sim.settings;
+    let steps = (settings.duration() / settings.dt()).ceil();
+    // At most 1e18 steps × 65 × 4 (dt and duration within their bounds): finite.
     let records = steps * (tasks + 1) as f64 * schemes as f64;
-    // `records` is at least 2; NaN cannot arise from positive finite inputs.
     if records <= limits.max_records as f64 {
         return Ok(());
     }
@@ -144,8 +196,8 @@ pub(super) fn check_records(
             "duration / dt = {} steps × ({tasks} tasks + 1) × {schemes} schemes = {} records, \
              more than the limit of {} (a run keeps every record in memory); shorten \
              duration, lengthen dt, or raise the limit (`nsb run/check --max-records N`)",
-            short(steps),
-            short(records),
+            Number(steps),
+            Number(records),
             limits.max_records
         ),
     ))

@@ -1,41 +1,16 @@
-//! The text being read and the checks every value goes through: a number in
-//! its allowed range, a point of two finite coordinates, a required key.
+//! The text being read and the checks every value goes through: a number
+//! within its parameter's range ([`Param::bound`], checked by nsb-core's
+//! [`check`]), a point of two such coordinates, a required key. The message
+//! is the core's; the front end adds only where (`file:line:col: field:`).
 
 use std::ops::Range;
 
+use nsb_core::Param;
+use nsb_core::limits::check;
 use toml::Spanned;
 
 use super::error::{ErrorKind, ScenarioError};
 use super::raw::RawPoint;
-
-/// The allowed range of a number.
-#[derive(Clone, Copy)]
-pub(super) enum Bound {
-    /// `(0, ∞)`.
-    Positive,
-    /// `[0, ∞)`.
-    NonNegative,
-    /// Any finite number.
-    Finite,
-}
-
-impl Bound {
-    fn text(self) -> &'static str {
-        match self {
-            Bound::Positive => "(0, ∞)",
-            Bound::NonNegative => "[0, ∞)",
-            Bound::Finite => "any finite number",
-        }
-    }
-
-    fn holds(self, x: f64) -> bool {
-        match self {
-            Bound::Positive => x > 0.0,
-            Bound::NonNegative => x >= 0.0,
-            Bound::Finite => true,
-        }
-    }
-}
 
 /// The text being read, for locating errors.
 pub(super) struct Source<'a> {
@@ -62,61 +37,49 @@ impl Source<'_> {
         )
     }
 
-    /// A finite number within `bound`.
+    /// A number within the bound of `param`.
     pub fn number(
         &self,
         field: &str,
         v: &Spanned<f64>,
-        bound: Bound,
+        param: Param,
     ) -> Result<f64, ScenarioError> {
-        let x = *v.get_ref();
-        if !x.is_finite() {
-            return Err(self.invalid(
-                Some(v.span()),
-                field,
-                format!(
-                    "must be a finite number, got {x}; allowed range: {}",
-                    bound.text()
-                ),
-            ));
-        }
-        if !bound.holds(x) {
-            return Err(self.invalid(
-                Some(v.span()),
-                field,
-                format!("{x} is out of range; allowed range: {}", bound.text()),
-            ));
-        }
-        Ok(x)
+        check(*v.get_ref(), param).map_err(|e| self.invalid(Some(v.span()), field, e.to_string()))
     }
 
-    /// An optional number within `bound`.
+    /// An optional number within the bound of `param`.
     pub fn optional(
         &self,
         field: &str,
         v: &Option<Spanned<f64>>,
-        bound: Bound,
+        param: Param,
     ) -> Result<Option<f64>, ScenarioError> {
-        v.as_ref().map(|v| self.number(field, v, bound)).transpose()
+        v.as_ref().map(|v| self.number(field, v, param)).transpose()
     }
 
-    /// An optional number within `bound`, `default` if not given.
+    /// An optional number within the bound of `param`, `default` if not given.
     pub fn or(
         &self,
         field: &str,
         v: &Option<Spanned<f64>>,
-        bound: Bound,
+        param: Param,
         default: f64,
     ) -> Result<f64, ScenarioError> {
-        Ok(self.optional(field, v, bound)?.unwrap_or(default))
+        Ok(self.optional(field, v, param)?.unwrap_or(default))
     }
 
-    /// A point of two finite coordinates (its length was checked when parsing).
-    pub fn point(&self, field: &str, v: &RawPoint) -> Result<[f64; 2], ScenarioError> {
+    /// A point whose two coordinates are each within the bound of `param`
+    /// (its length was checked when parsing).
+    pub fn point(
+        &self,
+        field: &str,
+        v: &RawPoint,
+        param: Param,
+    ) -> Result<[f64; 2], ScenarioError> {
         let p = v.get_ref();
         Ok([
-            self.number(&format!("{field}[0]"), &p.x, Bound::Finite)?,
-            self.number(&format!("{field}[1]"), &p.y, Bound::Finite)?,
+            self.number(&format!("{field}[0]"), &p.x, param)?,
+            self.number(&format!("{field}[1]"), &p.y, param)?,
         ])
     }
 
@@ -130,15 +93,5 @@ impl Source<'_> {
     ) -> Result<&'v T, ScenarioError> {
         v.as_ref()
             .ok_or_else(|| self.invalid(around, field, format!("missing: {what} is required")))
-    }
-}
-
-/// `x` as messages print it: in full for everyday magnitudes, in exponent
-/// form (`1e300`) where the full form would run to hundreds of digits.
-pub(super) fn short(x: f64) -> String {
-    if x != 0.0 && (x.abs() >= 1e15 || x.abs() < 1e-4) {
-        format!("{x:e}")
-    } else {
-        format!("{x}")
     }
 }

@@ -3,6 +3,8 @@
 
 use std::ops::Range;
 
+use nsb_core::Param;
+
 use super::super::error::ScenarioError;
 use super::super::raw::RawTask;
 use super::super::source::Source;
@@ -26,10 +28,37 @@ impl Entry<'_> {
         format!("{}.{key}", self.base)
     }
 
-    /// An error nsb-core gave for the value of `key`, at the entry.
+    /// Where `key` (or, for `escape.tangential`, its table `escape`) is
+    /// written; the whole entry if it is not.
+    pub fn span_of(&self, key: &str) -> Option<Range<usize>> {
+        let top = key.split('.').next().unwrap_or(key);
+        self.raw
+            .given_keys()
+            .into_iter()
+            .find(|(k, _)| *k == top)
+            .map(|(_, span)| span)
+            .or(self.span.clone())
+    }
+
+    /// An error nsb-core gave for the value of `key`, at that key.
     pub fn core(&self, key: &str, e: nsb_core::Error) -> ScenarioError {
         self.src
-            .invalid(self.span.clone(), &self.field(key), e.to_string())
+            .invalid(self.span_of(key), &self.field(key), e.to_string())
+    }
+
+    /// An error nsb-core gave for one of several values: at the key of its
+    /// parameter in `keys`, else at `fallback`.
+    pub fn core_of(
+        &self,
+        keys: &[(Param, &str)],
+        fallback: &str,
+        e: nsb_core::Error,
+    ) -> ScenarioError {
+        let key = e
+            .param()
+            .and_then(|p| keys.iter().find(|(q, _)| *q == p))
+            .map_or(fallback, |(_, k)| k);
+        self.core(key, e)
     }
 
     /// Refuses the first key this entry gives that is neither in `allowed`

@@ -1,32 +1,44 @@
-//! `kind = "goal"`: move to goal (eq. 19–22), and the step size that keeps
-//! it from diverging.
+//! `kind = "goal"`: move to goal (eq. 19–22), fixed or moving, and the step
+//! size that keeps it from diverging.
 
+use nsb_core::error::Number;
 use nsb_core::nalgebra::Vector2;
-use nsb_core::task::{Builtin, Goal};
+use nsb_core::task::{Builtin, Goal, TaskKind};
+use nsb_core::{Param, defaults};
 
 use super::super::TaskSpec;
 use super::super::error::ScenarioError;
 use super::super::simulation::SimulationPart;
-use super::super::source::{Bound, short};
 use super::entry::Entry;
 
 /// The keys a goal reads besides [`super::entry::EVERY_KIND`].
-pub(crate) const KEYS: &[&str] = &["position", "max_speed", "gain"];
+pub(crate) const KEYS: &[&str] = &["position", "velocity", "max_speed", "gain"];
 
 /// A goal task.
 pub(super) fn goal(e: &Entry<'_>) -> Result<Builtin<f64, 2>, ScenarioError> {
     let (src, t) = (e.src, e.raw);
-    e.only("a task of kind \"goal\"", KEYS)?;
+    e.only(&format!("a task of kind \"{}\"", TaskKind::Goal), KEYS)?;
     let position = src.required(
         &e.field("position"),
         &t.position,
         e.span.clone(),
         "the goal position [x, y]",
     )?;
-    let position = src.point(&e.field("position"), position)?;
-    let gain = src.or(&e.field("gain"), &t.gain, Bound::Positive, 1.0)?;
-    let max_speed = src.optional(&e.field("max_speed"), &t.max_speed, Bound::Positive)?;
-    let mut goal = Goal::new(Vector2::from(position), gain).map_err(|err| e.core("gain", err))?;
+    let position = src.point(&e.field("position"), position, Param::Position)?;
+    let velocity = match &t.velocity {
+        Some(v) => Some(src.point(&e.field("velocity"), v, Param::Velocity)?),
+        None => None,
+    };
+    let gain = src.or(&e.field("gain"), &t.gain, Param::Gain, defaults::GAIN)?;
+    let max_speed = src.optional(&e.field("max_speed"), &t.max_speed, Param::MaxSpeed)?;
+    let keys = [(Param::Position, "position"), (Param::Gain, "gain")];
+    let mut goal =
+        Goal::new(Vector2::from(position), gain).map_err(|err| e.core_of(&keys, "position", err))?;
+    if let Some(v) = velocity {
+        goal = goal
+            .with_target_velocity(Vector2::from(v))
+            .map_err(|err| e.core("velocity", err))?;
+    }
     if let Some(m) = max_speed {
         goal = goal
             .with_max_speed(m)
@@ -37,11 +49,12 @@ pub(super) fn goal(e: &Entry<'_>) -> Result<Builtin<f64, 2>, ScenarioError> {
 
 /// Refuses a goal step that diverges. Away from the obstacles the goal alone
 /// moves the robot, and forward Euler multiplies its distance to the goal by
-/// `|1 − dt·λ|` each step, with λ the gain (times the weight, under MSC). From
+/// `|1 − dt·λ|` each step, with λ the gain (times the weight, under MSC); a
+/// moving goal's feed-forward velocity does not change that factor. From
 /// `dt·λ = 2` on, each step overshoots the goal by as much as the last or
 /// more; with nothing capping the speed (the goal's `max_speed`, or
-/// `capped`: the robot's `speed_limit` or a unicycle's `max_wheel_speed`) the position
-/// grows until it overflows, and a huge `dt` gets there in a few steps.
+/// `capped`: the robot's `speed_limit` or a unicycle's `max_wheel_speed`) the
+/// position grows until the run diverges.
 pub(super) fn check_step(
     e: &Entry<'_>,
     spec: &TaskSpec,
@@ -52,7 +65,8 @@ pub(super) fn check_step(
         return Ok(());
     };
     let weight = spec.tuning.weight().max(1.0);
-    let step = sim.dt * goal.gain() * weight;
+    // Each factor within its bound (at most 1e9): the product is finite.
+    let step = sim.settings.dt() * goal.gain() * weight;
     if capped || goal.max_speed().is_some() || step < 2.0 {
         return Ok(());
     }
@@ -68,9 +82,9 @@ pub(super) fn check_step(
         format!(
             "dt × gain × max(1, weight) = {} for the goal task `{}` ({}) must be less \
              than 2 when nothing caps the speed: each step would overshoot the goal by more \
-             than the last, until the position overflows; lower dt or gain, or set the \
+             than the last, until the run diverges; lower dt or gain, or set the \
              goal's max_speed",
-            short(step),
+            Number(step),
             spec.name,
             e.base
         ),

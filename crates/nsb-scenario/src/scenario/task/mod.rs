@@ -12,39 +12,22 @@ mod tests;
 
 use std::ops::Range;
 
-use nsb_core::Tuning;
+use nsb_core::error::{Number, UnknownName};
 use nsb_core::nalgebra::Vector2;
-use nsb_core::task::Builtin;
+use nsb_core::task::TaskKind;
+use nsb_core::{Param, Tuning, defaults};
 use toml::Spanned;
 
 use super::error::ScenarioError;
 use super::meta::{name_problem, valid_name};
 use super::raw::RawTask;
 use super::simulation::SimulationPart;
-use super::source::{Bound, Source};
+use super::source::Source;
 use super::{MAX_TASKS, TaskSpec};
 use entry::Entry;
 
 /// The task list as the file gives it.
 pub(super) type RawList = Spanned<Vec<Spanned<RawTask>>>;
-
-/// The task kinds a scenario file can list.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Kind {
-    Goal,
-    Obstacle,
-    WallFollow,
-}
-
-/// The task kind scenario files name `name`.
-fn kind_named(name: &str) -> Option<Kind> {
-    match name {
-        "goal" => Some(Kind::Goal),
-        "obstacle" => Some(Kind::Obstacle),
-        "wall_follow" => Some(Kind::WallFollow),
-        _ => None,
-    }
-}
 
 /// The list, refused if missing, empty or longer than [`MAX_TASKS`].
 pub(super) fn list<'r>(
@@ -90,27 +73,28 @@ fn entry<'a>(src: &'a Source<'a>, list: &'a RawList, i: usize) -> Entry<'a> {
 
 fn task(e: &Entry<'_>, earlier: &[TaskSpec]) -> Result<TaskSpec, ScenarioError> {
     let (src, t) = (e.src, e.raw);
-    let tuning = Tuning::new(
-        src.or(&e.field("weight"), &t.weight, Bound::NonNegative, 1.0)?,
-        src.or(&e.field("dead_band"), &t.dead_band, Bound::NonNegative, 0.0)?,
-    )
-    .map_err(|err| e.core("weight", err))?;
-    let kind_text = t.kind.get_ref().as_str();
-    let Some(kind) = kind_named(kind_text) else {
-        return Err(src.invalid(
+    let weight = src.or(&e.field("weight"), &t.weight, Param::Weight, defaults::WEIGHT)?;
+    let dead_band = src.or(
+        &e.field("dead_band"),
+        &t.dead_band,
+        Param::DeadBand,
+        defaults::DEAD_BAND,
+    )?;
+    let keys = [(Param::Weight, "weight"), (Param::DeadBand, "dead_band")];
+    let tuning = Tuning::new(weight, dead_band).map_err(|err| e.core_of(&keys, "weight", err))?;
+    let kind: TaskKind = t.kind.get_ref().parse().map_err(|err: UnknownName| {
+        src.invalid(
             Some(t.kind.span()),
             &e.field("kind"),
-            format!(
-                "unknown task kind `{kind_text}`; expected \"goal\", \"obstacle\" or \"wall_follow\""
-            ),
-        ));
-    };
-    let count = earlier.iter().filter(|s| s.kind() == kind_text).count();
+            err.given(t.kind.get_ref()).to_string(),
+        )
+    })?;
+    let count = earlier.iter().filter(|s| s.kind() == kind).count();
     let (default_name, task) = match kind {
-        Kind::Goal => ("goal".to_owned(), goal::goal(e)?),
-        Kind::Obstacle => (format!("obstacle{}", count + 1), obstacle::obstacle(e)?),
-        Kind::WallFollow => (
-            format!("wall_follow{}", count + 1),
+        TaskKind::Goal => (kind.name().to_owned(), goal::goal(e)?),
+        TaskKind::Obstacle => (format!("{kind}{}", count + 1), obstacle::obstacle(e)?),
+        TaskKind::WallFollow => (
+            format!("{kind}{}", count + 1),
             wall_follow::wall_follow(e, earlier)?,
         ),
     };
@@ -154,8 +138,10 @@ pub(super) fn goal_index(
         [] => Err(src.invalid(
             Some(list.span()),
             "tasks",
-            "no task of kind \"goal\"; exactly one goal task is required (the run ends there)"
-                .into(),
+            format!(
+                "no task of kind \"{}\"; exactly one goal task is required (the run ends there)",
+                TaskKind::Goal
+            ),
         )),
         [_, second, ..] => Err(src.invalid(
             Some(list.get_ref()[*second].span()),
@@ -187,7 +173,9 @@ pub(super) fn check(
     start: &Start,
     sim: &SimulationPart,
 ) -> Result<(), ScenarioError> {
-    let target = goal_position(&tasks[goal]);
+    let Some(target) = tasks[goal].goal().map(|g| g.target()) else {
+        return Ok(());
+    };
     let goal_span = list.get_ref()[goal]
         .get_ref()
         .position
@@ -195,33 +183,35 @@ pub(super) fn check(
         .map(|p| p.span());
     for (i, t) in tasks.iter().enumerate() {
         let Some(o) = t.obstacle() else { continue };
-        let clearance = |p: [f64; 2]| o.shape().nearest(&Vector2::from(p)).clearance;
-        let g = clearance(target);
+        let clearance = |p: &Vector2<f64>| o.shape().nearest(p).clearance;
+        let g = clearance(&target);
         if g < o.desired() {
             return Err(src.invalid(
                 goal_span.clone(),
                 &format!("tasks[{goal}].position"),
                 format!(
                     "the goal lies inside the forbidden zone of obstacle `{}` (tasks[{i}]): \
-                     its clearance is {g}, less than d = {}; move the goal or the obstacle",
+                     its clearance is {}, less than d = {}; move the goal or the obstacle",
                     t.name,
-                    o.desired()
+                    Number(g),
+                    Number(o.desired())
                 ),
             ));
         }
-        let s = clearance(start.position);
+        let s = clearance(&Vector2::from(start.position));
         if s <= 0.0 {
             return Err(src.invalid(
                 Some(start.span.clone()),
                 "robot.start",
                 format!(
-                    "the start lies inside obstacle `{}` (tasks[{i}]): distance to its surface {s}",
-                    t.name
+                    "the start lies inside obstacle `{}` (tasks[{i}]): distance to its surface {}",
+                    t.name,
+                    Number(s)
                 ),
             ));
         }
     }
-    check_start(src, start, target, sim.goal_tolerance)?;
+    check_start(src, start, target, sim.settings.tolerance())?;
     goal::check_step(&entry(src, list, goal), &tasks[goal], sim, start.capped)
 }
 
@@ -229,27 +219,21 @@ pub(super) fn check(
 fn check_start(
     src: &Source<'_>,
     start: &Start,
-    goal: [f64; 2],
+    goal: Vector2<f64>,
     tolerance: f64,
 ) -> Result<(), ScenarioError> {
-    let to_goal = (Vector2::from(goal) - Vector2::from(start.position)).norm();
+    let to_goal = (goal - Vector2::from(start.position)).norm();
     if to_goal < tolerance {
         return Err(src.invalid(
             Some(start.span.clone()),
             "robot.start",
             format!(
-                "the start is already within goal_tolerance = {tolerance} of the goal \
-                 (distance {to_goal}); there is nothing to simulate"
+                "the start is already within goal_tolerance = {} of the goal \
+                 (distance {}); there is nothing to simulate",
+                Number(tolerance),
+                Number(to_goal)
             ),
         ));
     }
     Ok(())
-}
-
-/// The target of a goal task.
-pub(super) fn goal_position(spec: &TaskSpec) -> [f64; 2] {
-    match &spec.task {
-        Builtin::Goal(g) => [g.target().x, g.target().y],
-        _ => unreachable!("goal_index returns a goal task"),
-    }
 }

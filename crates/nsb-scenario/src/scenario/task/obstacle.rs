@@ -2,17 +2,18 @@
 //! reference velocity, motion and local-minimum remedy.
 
 use nsb_core::activation::{ReferenceVelocity, Rule};
+use nsb_core::error::UnknownName;
 use nsb_core::nalgebra::Vector2;
-use nsb_core::task::{Builtin, Escape, Obstacle, Polygon, Shape};
+use nsb_core::task::{Builtin, Escape, Obstacle, Polygon, Shape, ShapeKind};
+use nsb_core::{Error, Param, defaults};
 use toml::Spanned;
 
 use super::super::error::ScenarioError;
 use super::super::raw::RawEscape;
-use super::super::source::Bound;
 use super::entry::Entry;
 
 /// The keys every obstacle reads besides [`super::entry::EVERY_KIND`]; each
-/// shape adds its own ([`ShapeKind::keys`]).
+/// shape adds its own ([`shape_keys`]).
 pub(crate) const KEYS: &[&str] = &[
     "shape",
     "d",
@@ -25,45 +26,18 @@ pub(crate) const KEYS: &[&str] = &[
     "gain",
 ];
 
-/// The obstacle shapes a scenario file can describe.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum ShapeKind {
-    Circle,
-    Segment,
-    Polygon,
-}
+/// The shape of an obstacle that gives no `shape`.
+const DEFAULT_SHAPE: ShapeKind = ShapeKind::Circle;
 
-impl ShapeKind {
-    /// Every shape, for tests.
-    #[cfg(test)]
-    pub(crate) const ALL: [ShapeKind; 3] =
-        [ShapeKind::Circle, ShapeKind::Segment, ShapeKind::Polygon];
+/// The radius of a circle that gives no `radius`: the paper's point obstacle.
+const DEFAULT_RADIUS: f64 = 0.0;
 
-    /// The shape scenario files name `name`.
-    fn named(name: &str) -> Option<Self> {
-        match name {
-            "circle" => Some(ShapeKind::Circle),
-            "segment" => Some(ShapeKind::Segment),
-            "polygon" => Some(ShapeKind::Polygon),
-            _ => None,
-        }
-    }
-
-    /// The keys of this shape's geometry.
-    pub(crate) fn keys(self) -> &'static [&'static str] {
-        match self {
-            ShapeKind::Circle => &["centre", "radius"],
-            ShapeKind::Segment => &["a", "b"],
-            ShapeKind::Polygon => &["vertices"],
-        }
-    }
-
-    fn what(self) -> &'static str {
-        match self {
-            ShapeKind::Circle => "an obstacle of shape \"circle\"",
-            ShapeKind::Segment => "an obstacle of shape \"segment\"",
-            ShapeKind::Polygon => "an obstacle of shape \"polygon\"",
-        }
+/// The keys of a shape's geometry.
+pub(crate) fn shape_keys(kind: ShapeKind) -> &'static [&'static str] {
+    match kind {
+        ShapeKind::Circle => &["centre", "radius"],
+        ShapeKind::Segment => &["a", "b"],
+        ShapeKind::Polygon => &["vertices"],
     }
 }
 
@@ -71,28 +45,34 @@ impl ShapeKind {
 pub(super) fn obstacle(e: &Entry<'_>) -> Result<Builtin<f64, 2>, ScenarioError> {
     let (src, t) = (e.src, e.raw);
     let kind = shape_kind(e)?;
-    let allowed: Vec<&str> = KEYS.iter().chain(kind.keys()).copied().collect();
-    e.only(kind.what(), &allowed)?;
+    let allowed: Vec<&str> = KEYS.iter().chain(shape_keys(kind)).copied().collect();
+    e.only(
+        &format!("an obstacle of shape \"{}\"", kind.name()),
+        &allowed,
+    )?;
     let shape = match kind {
         ShapeKind::Circle => circle(e)?,
         ShapeKind::Segment => segment(e)?,
         ShapeKind::Polygon => polygon(e)?,
     };
-    let (d, thr) = clearances(e)?;
-    let gain = src.or(&e.field("gain"), &t.gain, Bound::Positive, 1.0)?;
-    let band = src.optional(&e.field("band"), &t.band, Bound::Positive)?;
+    let d = number(e, "d", &t.d, Param::Desired, "the desired clearance `d`")?;
+    let thr = number(e, "thr", &t.thr, Param::Detection, "the detection distance `thr`")?;
+    let gain = src.or(&e.field("gain"), &t.gain, Param::Gain, defaults::GAIN)?;
+    let band = src.optional(&e.field("band"), &t.band, Param::Band)?;
     let rule = rule(e, band)?;
     let reference = reference(e)?;
     let velocity = match &t.velocity {
-        Some(v) => src.point(&e.field("velocity"), v)?,
+        Some(v) => src.point(&e.field("velocity"), v, Param::Velocity)?,
         None => [0.0, 0.0],
     };
     let escape = match &t.escape {
         None => Escape::None,
         Some(esc) => escape(e, esc)?,
     };
+    // `thr > d` is the core's check (eq. 16): its error is placed at `thr`.
+    let keys = [(Param::Desired, "d"), (Param::Detection, "thr")];
     let o = Obstacle::new(shape, d, thr)
-        .map_err(|err| e.core("d", err))?
+        .map_err(|err| e.core_of(&keys, "thr", err))?
         .with_gain(gain)
         .map_err(|err| e.core("gain", err))?
         .with_velocity(Vector2::from(velocity))
@@ -103,20 +83,28 @@ pub(super) fn obstacle(e: &Entry<'_>) -> Result<Builtin<f64, 2>, ScenarioError> 
     Ok(o.into())
 }
 
-/// `shape`, `circle` if not given.
+/// A required number of the obstacle, within the bound of `param`.
+fn number(
+    e: &Entry<'_>,
+    key: &str,
+    v: &Option<Spanned<f64>>,
+    param: Param,
+    what: &str,
+) -> Result<f64, ScenarioError> {
+    let raw = e.src.required(&e.field(key), v, e.span.clone(), what)?;
+    e.src.number(&e.field(key), raw, param)
+}
+
+/// `shape`, a circle if not given.
 fn shape_kind(e: &Entry<'_>) -> Result<ShapeKind, ScenarioError> {
-    let name = e
-        .raw
-        .shape
-        .as_ref()
-        .map_or("circle", |s| s.get_ref().as_str());
-    ShapeKind::named(name).ok_or_else(|| {
+    let Some(s) = &e.raw.shape else {
+        return Ok(DEFAULT_SHAPE);
+    };
+    s.get_ref().parse().map_err(|err: UnknownName| {
         e.src.invalid(
-            e.raw.shape.as_ref().map(|s| s.span()),
+            Some(s.span()),
             &e.field("shape"),
-            format!(
-                "unknown obstacle shape `{name}`; expected \"circle\", \"segment\" or \"polygon\""
-            ),
+            err.given(s.get_ref()).to_string(),
         )
     })
 }
@@ -129,9 +117,10 @@ fn circle(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
         e.span.clone(),
         "the obstacle centre [x, y]",
     )?;
-    let centre = src.point(&e.field("centre"), centre)?;
-    let radius = src.or(&e.field("radius"), &t.radius, Bound::NonNegative, 0.0)?;
-    Shape::circle(Vector2::from(centre), radius).map_err(|err| e.core("radius", err))
+    let centre = src.point(&e.field("centre"), centre, Param::Position)?;
+    let radius = src.or(&e.field("radius"), &t.radius, Param::Radius, DEFAULT_RADIUS)?;
+    let keys = [(Param::Position, "centre"), (Param::Radius, "radius")];
+    Shape::circle(Vector2::from(centre), radius).map_err(|err| e.core_of(&keys, "centre", err))
 }
 
 fn segment(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
@@ -148,19 +137,10 @@ fn segment(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
         e.span.clone(),
         "the segment's end `b` [x, y]",
     )?;
-    let a = src.point(&e.field("a"), a_raw)?;
-    let b = src.point(&e.field("b"), b_raw)?;
-    if a == b {
-        return Err(src.invalid(
-            Some(b_raw.span()),
-            &e.field("b"),
-            format!(
-                "the segment's ends coincide at {a:?}; give two distinct points \
-                 (or a circle of radius 0)"
-            ),
-        ));
-    }
-    Shape::segment(Vector2::from(a), Vector2::from(b)).map_err(|err| e.core("a", err))
+    let a = src.point(&e.field("a"), a_raw, Param::Position)?;
+    let b = src.point(&e.field("b"), b_raw, Param::Position)?;
+    // Coincident ends are the core's check: its error is placed at `b`.
+    Shape::segment(Vector2::from(a), Vector2::from(b)).map_err(|err| e.core("b", err))
 }
 
 fn polygon(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
@@ -173,9 +153,11 @@ fn polygon(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
     )?;
     let mut vertices = Vec::with_capacity(v_raw.get_ref().len());
     for (j, v) in v_raw.get_ref().iter().enumerate() {
-        vertices.push(Vector2::from(
-            src.point(&e.field(&format!("vertices[{j}]")), v)?,
-        ));
+        vertices.push(Vector2::from(src.point(
+            &e.field(&format!("vertices[{j}]")),
+            v,
+            Param::Position,
+        )?));
     }
     let polygon = Polygon::new(&vertices).map_err(|err| {
         src.invalid(
@@ -187,117 +169,42 @@ fn polygon(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
     Ok(Shape::Polygon(polygon))
 }
 
-/// The desired clearance `d` and the detection distance `thr > d`.
-fn clearances(e: &Entry<'_>) -> Result<(f64, f64), ScenarioError> {
-    let (src, t) = (e.src, e.raw);
-    let d_raw = src.required(
-        &e.field("d"),
-        &t.d,
-        e.span.clone(),
-        "the desired clearance `d`",
-    )?;
-    let d = src.number(&e.field("d"), d_raw, Bound::Positive)?;
-    let thr_raw = src.required(
-        &e.field("thr"),
-        &t.thr,
-        e.span.clone(),
-        "the detection distance `thr`",
-    )?;
-    let thr = src.number(&e.field("thr"), thr_raw, Bound::Positive)?;
-    if thr <= d {
-        return Err(src.invalid(
-            Some(thr_raw.span()),
-            &e.field("thr"),
-            format!(
-                "thr = {thr} must be greater than d = {d} (the detection zone must contain \
-                 the forbidden zone); allowed range: ({d}, ∞)"
-            ),
-        ));
-    }
-    Ok((d, thr))
-}
-
-/// The activation rule; `band` is required by exactly the hysteresis and
-/// smooth rules.
+/// The activation rule, `geometric` if not given; `band` is required by
+/// exactly the rules that take one (the core's [`RuleKind::rule`](nsb_core::activation::RuleKind::rule) says which).
 fn rule(e: &Entry<'_>, band: Option<f64>) -> Result<Rule<f64>, ScenarioError> {
     let src = e.src;
-    let (name, span) = match &e.raw.activation {
-        None => ("geometric", None),
-        Some(a) => (a.get_ref().as_str(), Some(a.span())),
-    };
-    let needs_band = matches!(name, "hysteresis" | "smooth");
-    let band_span = e.raw.band.as_ref().map(|b| b.span());
-    match (needs_band, band) {
-        (true, None) => {
-            return Err(src.invalid(
-                span,
-                &e.field("band"),
-                format!("missing: activation \"{name}\" needs `band` (same unit as d), allowed range (0, ∞)"),
-            ));
-        }
-        (false, Some(_)) if matches!(name, "always" | "inside" | "geometric") => {
-            return Err(src.invalid(
-                band_span,
-                &e.field("band"),
-                format!(
-                    "`band` applies only to activation \"hysteresis\" or \"smooth\", not \"{name}\""
-                ),
-            ));
-        }
-        _ => {}
-    }
-    let band_err =
-        |err: nsb_core::Error| src.invalid(band_span.clone(), &e.field("band"), err.to_string());
-    rule_named(name, band.unwrap_or(1.0))
-        .ok_or_else(|| {
+    let kind = match &e.raw.activation {
+        None => Rule::<f64>::default().kind(),
+        Some(a) => a.get_ref().parse().map_err(|err: UnknownName| {
             src.invalid(
-                span.clone(),
+                Some(a.span()),
                 &e.field("activation"),
-                format!(
-                    "unknown activation rule `{name}`; expected one of always, inside, geometric, hysteresis, smooth"
-                ),
+                err.given(a.get_ref()).to_string(),
             )
-        })?
-        .map_err(band_err)
-}
-
-/// The activation rule scenario files name `name`, with its `band` (`None`
-/// for an unknown name, an error for a band the rule refuses).
-fn rule_named(name: &str, band: f64) -> Option<Result<Rule<f64>, nsb_core::Error>> {
-    Some(match name {
-        "always" => Ok(Rule::Always),
-        "inside" => Ok(Rule::Inside),
-        "geometric" => Ok(Rule::Geometric),
-        "hysteresis" => Rule::hysteresis(band),
-        "smooth" => Rule::smooth(band),
-        _ => return None,
+        })?,
+    };
+    kind.rule(band).map_err(|err| {
+        // A missing band is the activation's fault, a band too many the band's.
+        let span = match err {
+            Error::BandRequired(_) => e.span_of("activation"),
+            _ => e.span_of("band"),
+        };
+        src.invalid(span, &e.field("band"), err.to_string())
     })
 }
 
 /// The reference velocity of eq. (17), `lower_priority` if not given.
 fn reference(e: &Entry<'_>) -> Result<ReferenceVelocity, ScenarioError> {
     let Some(r) = &e.raw.reference else {
-        return Ok(ReferenceVelocity::LowerPriority);
+        return Ok(ReferenceVelocity::default());
     };
-    reference_named(r.get_ref()).ok_or_else(|| {
+    r.get_ref().parse().map_err(|err: UnknownName| {
         e.src.invalid(
             Some(r.span()),
             &e.field("reference"),
-            format!(
-                "unknown reference velocity `{}`; expected `lower_priority` or `previous`",
-                r.get_ref()
-            ),
+            err.given(r.get_ref()).to_string(),
         )
     })
-}
-
-/// The reference velocity scenario files name `name`.
-fn reference_named(name: &str) -> Option<ReferenceVelocity> {
-    match name {
-        "lower_priority" => Some(ReferenceVelocity::LowerPriority),
-        "previous" => Some(ReferenceVelocity::Previous),
-        _ => None,
-    }
 }
 
 /// `escape = { tangential = speed }`.
@@ -306,7 +213,7 @@ fn escape(e: &Entry<'_>, esc: &Spanned<RawEscape>) -> Result<Escape<f64>, Scenar
     match &esc.get_ref().tangential {
         Some(speed) => {
             let field = e.field("escape.tangential");
-            let speed = src.number(&field, speed, Bound::Positive)?;
+            let speed = src.number(&field, speed, Param::EscapeSpeed)?;
             Escape::tangential(speed)
                 .map_err(|err| src.invalid(Some(esc.span()), &field, err.to_string()))
         }
@@ -317,3 +224,4 @@ fn escape(e: &Entry<'_>, esc: &Spanned<RawEscape>) -> Result<Escape<f64>, Scenar
         )),
     }
 }
+

@@ -4,7 +4,7 @@
 use super::super::ErrorKind;
 use super::super::raw::RawTask;
 use super::entry::EVERY_KIND;
-use super::obstacle::ShapeKind;
+use nsb_core::task::ShapeKind;
 use super::{goal, obstacle, wall_follow};
 use crate::scenario::Scenario;
 
@@ -44,7 +44,11 @@ fn kinds() -> Vec<Kind> {
                  vertices = [[18.0, -12.0], [22.0, -12.0], [22.0, -8.0], [18.0, -8.0]]\nd = 2.0\nthr = 3.0",
             ),
         };
-        let allowed = obstacle::KEYS.iter().chain(shape.keys()).copied().collect();
+        let allowed = obstacle::KEYS
+            .iter()
+            .chain(obstacle::shape_keys(shape))
+            .copied()
+            .collect();
         kinds.push(Kind {
             label,
             allowed,

@@ -1,14 +1,11 @@
 //! `kind = "wall_follow"`: follow the surface of an obstacle listed above.
 
-use nsb_core::task::{Builtin, WallFollow};
+use nsb_core::task::{Builtin, TaskKind, WallFollow};
+use nsb_core::{Param, defaults};
 
 use super::super::TaskSpec;
 use super::super::error::ScenarioError;
-use super::super::source::Bound;
 use super::entry::Entry;
-
-/// Default half-angle of the wall-following cone, rad.
-const DEFAULT_CONE: f64 = 0.5;
 
 /// The keys a wall-following task reads besides [`super::entry::EVERY_KIND`].
 pub(crate) const KEYS: &[&str] = &["obstacle", "engage", "speed", "cone"];
@@ -21,7 +18,7 @@ pub(super) fn wall_follow(
     earlier: &[TaskSpec],
 ) -> Result<Builtin<f64, 2>, ScenarioError> {
     let (src, t) = (e.src, e.raw);
-    e.only("a task of kind \"wall_follow\"", KEYS)?;
+    e.only(&format!("a task of kind \"{}\"", TaskKind::WallFollow), KEYS)?;
     let found = followed(e, earlier)?;
     let r_span = t.obstacle.as_ref().map(|r| r.span());
     let Some(o) = earlier[found].obstacle() else {
@@ -35,23 +32,26 @@ pub(super) fn wall_follow(
             ),
         ));
     };
-    let engage = src.or(
-        &e.field("engage"),
-        &t.engage,
-        Bound::Positive,
-        o.detection(),
-    )?;
+    // Engages by default where the obstacle's detection zone begins.
+    let engage = src.or(&e.field("engage"), &t.engage, Param::Engage, o.detection())?;
     let speed_raw = src.required(
         &e.field("speed"),
         &t.speed,
         e.span.clone(),
         "the wall-following speed (cm/s, > 0)",
     )?;
-    let speed = src.number(&e.field("speed"), speed_raw, Bound::Positive)?;
-    let cone = cone(e)?;
+    let speed = src.number(&e.field("speed"), speed_raw, Param::WallSpeed)?;
+    let cone = src.or(&e.field("cone"), &t.cone, Param::Cone, defaults::CONE)?;
+    let keys = [
+        (Param::Engage, "engage"),
+        (Param::WallSpeed, "speed"),
+        (Param::Cone, "cone"),
+    ];
     let w = WallFollow::new(*o.shape(), engage, speed, cone)
-        .and_then(|w| w.with_velocity(o.velocity()))
-        .map_err(|err| e.core("engage", err))?;
+        .map_err(|err| e.core_of(&keys, "engage", err))?
+        // The obstacle's velocity, checked when the obstacle was read.
+        .with_velocity(o.velocity())
+        .map_err(|err| e.core("obstacle", err))?;
     Ok(w.into())
 }
 
@@ -91,17 +91,3 @@ fn followed(e: &Entry<'_>, earlier: &[TaskSpec]) -> Result<usize, ScenarioError>
     }
 }
 
-/// The half-angle of the cone, in (0, π/2].
-fn cone(e: &Entry<'_>) -> Result<f64, ScenarioError> {
-    let cone = e
-        .src
-        .or(&e.field("cone"), &e.raw.cone, Bound::Positive, DEFAULT_CONE)?;
-    if cone > std::f64::consts::FRAC_PI_2 {
-        return Err(e.src.invalid(
-            e.raw.cone.as_ref().map(|c| c.span()),
-            &e.field("cone"),
-            format!("{cone} is out of range; allowed range: (0, π/2] rad"),
-        ));
-    }
-    Ok(cone)
-}
