@@ -76,7 +76,7 @@ fn negative_time_step() {
     let text = format!("[simulation]\ndt = -0.05\n\n{BASE}");
     refuses(
         &text,
-        &["bad.toml:2:6: simulation.dt: -0.05 is out of range; allowed range: (0, ∞)"],
+        &["bad.toml:2:6: simulation.dt: `dt` = -0.05 is out of range; allowed range: [1e-9, 1e9]"],
     );
 }
 
@@ -85,7 +85,7 @@ fn zero_time_step() {
     let text = format!("[simulation]\ndt = 0.0\n\n{BASE}");
     refuses(
         &text,
-        &["bad.toml:2:6: simulation.dt: 0 is out of range; allowed range: (0, ∞)"],
+        &["bad.toml:2:6: simulation.dt: `dt` = 0 is out of range; allowed range: [1e-9, 1e9]"],
     );
 }
 
@@ -94,8 +94,8 @@ fn d_not_below_thr() {
     refuses(
         &replace("d = 8.0", "d = 10.0"),
         &[
-            "bad.toml:8:7: tasks[0].thr: thr = 10 must be greater than d = 10",
-            "allowed range: (10, ∞)",
+            "bad.toml:8:7: tasks[0].thr: `thr` (10) must be greater than `d` (10): the detection \
+             zone must contain the forbidden zone",
         ],
     );
 }
@@ -104,7 +104,7 @@ fn d_not_below_thr() {
 fn nan_literal() {
     refuses(
         &replace("d = 8.0", "d = nan"),
-        &["bad.toml:7:5: tasks[0].d: must be a finite number, got NaN; allowed range: (0, ∞)"],
+        &["bad.toml:7:5: tasks[0].d: `d` must be a finite number; allowed range: [1e-9, 1e9]"],
     );
 }
 
@@ -112,7 +112,9 @@ fn nan_literal() {
 fn infinite_literal() {
     refuses(
         &replace("centre = [20.0, -5.0]", "centre = [inf, -5.0]"),
-        &["bad.toml:6:11: tasks[0].centre[0]: must be a finite number, got inf"],
+        &[
+            "bad.toml:6:11: tasks[0].centre[0]: `position` must be a finite number; allowed range: [-1e9, 1e9]",
+        ],
     );
 }
 
@@ -226,7 +228,7 @@ fn unknown_robot_model() {
             "start = [0.0, 0.0]\nmodel = \"tracked\"",
         ),
         &[
-            "bad.toml:3:9: robot.model: unknown robot model `tracked`; expected `holonomic` or `unicycle`",
+            "bad.toml:3:9: robot.model: unknown robot model `tracked`; expected one of holonomic, unicycle",
         ],
     );
 }
@@ -245,7 +247,10 @@ fn unknown_activation_rule() {
 fn hysteresis_without_band() {
     refuses(
         &replace("d = 8.0", "d = 8.0\nactivation = \"hysteresis\""),
-        &["bad.toml:8:14: tasks[0].band: missing: activation \"hysteresis\" needs `band`"],
+        &[
+            "bad.toml:8:14: tasks[0].band: activation rule \"hysteresis\" needs `band` (how far \
+             beyond `d` it reaches); allowed range: [1e-9, 1e9]",
+        ],
     );
 }
 
@@ -269,7 +274,7 @@ fn too_many_tasks() {
 fn negative_gain() {
     refuses(
         &replace("thr = 10.0", "thr = 10.0\ngain = -10.0"),
-        &["bad.toml:9:8: tasks[0].gain: -10 is out of range; allowed range: (0, ∞)"],
+        &["bad.toml:9:8: tasks[0].gain: `gain` = -10 is out of range; allowed range: [1e-9, 1e9]"],
     );
 }
 
@@ -418,17 +423,26 @@ fn record_limit_flag_takes_a_count() {
         ));
 }
 
-/// dt = 1e300: the goal's first step overshoots by 1e300 times its distance.
-const HUGE_STEP: &str = "[simulation]\ndt = 1e300\nduration = 1e301\n\n";
+/// The largest time step and duration allowed: one step of 1e9 s, which
+/// overshoots an uncapped goal by 1e9 times its distance.
+const HUGE_STEP: &str = "[simulation]\ndt = 1e9\nduration = 1e9\n\n";
 
 #[test]
 fn huge_time_step_with_an_uncapped_goal() {
     refuses(
         &format!("{HUGE_STEP}{BASE}"),
         &[
-            "bad.toml:2:6: simulation.dt: dt × gain × max(1, weight) = 1e300 for the goal \
+            "bad.toml:2:6: simulation.dt: dt × gain × max(1, weight) = 1000000000 for the goal \
              task `goal` (tasks[1]) must be less than 2 when nothing caps the speed",
         ],
+    );
+}
+
+#[test]
+fn time_step_beyond_its_bound() {
+    refuses(
+        &format!("[simulation]\ndt = 1e300\nduration = 1e301\n\n{BASE}"),
+        &["bad.toml:2:6: simulation.dt: `dt` = 1e300 is out of range; allowed range: [1e-9, 1e9]"],
     );
 }
 
@@ -470,7 +484,9 @@ fn unicycle_with_zero_look_ahead() {
             "start = [0.0, 0.0]",
             "start = [0.0, 0.0]\nmodel = \"unicycle\"\nlook_ahead = 0.0",
         ),
-        &["bad.toml:4:14: robot.look_ahead: 0 is out of range; allowed range: (0, ∞)"],
+        &[
+            "bad.toml:4:14: robot.look_ahead: `look_ahead` = 0 is out of range; allowed range: [1e-9, 1e9]",
+        ],
     );
 }
 
@@ -481,7 +497,7 @@ fn unicycle_with_negative_look_ahead() {
             "start = [0.0, 0.0]",
             "start = [0.0, 0.0]\nmodel = \"unicycle\"\nlook_ahead = -1.0",
         ),
-        &["bad.toml:4:14: robot.look_ahead: -1 is out of range"],
+        &["bad.toml:4:14: robot.look_ahead: `look_ahead` = -1 is out of range"],
     );
 }
 
@@ -503,7 +519,9 @@ fn unicycle_with_zero_wheel_limit() {
             "start = [0.0, 0.0]",
             "start = [0.0, 0.0]\nmodel = \"unicycle\"\nlook_ahead = 1.0\nmax_wheel_speed = 0.0",
         ),
-        &["bad.toml:5:19: robot.max_wheel_speed: 0 is out of range; allowed range: (0, ∞)"],
+        &[
+            "bad.toml:5:19: robot.max_wheel_speed: `max_wheel_speed` = 0 is out of range; allowed range: [1e-9, 1e9]",
+        ],
     );
 }
 
@@ -549,7 +567,7 @@ fn segment_with_coinciding_ends() {
             "centre = [20.0, -5.0]",
             "shape = \"segment\"\na = [20.0, -5.0]\nb = [20.0, -5.0]",
         ),
-        &["bad.toml:8:5: tasks[0].b: the segment's ends coincide"],
+        &["bad.toml:8:5: tasks[0].b: the segment's ends `a` and `b` coincide"],
     );
 }
 
@@ -578,7 +596,9 @@ fn unknown_obstacle_shape() {
 fn escape_with_negative_speed() {
     refuses(
         &replace("d = 8.0", "d = 8.0\nescape = { tangential = -2.0 }"),
-        &["bad.toml:8:25: tasks[0].escape.tangential: -2 is out of range; allowed range: (0, ∞)"],
+        &[
+            "bad.toml:8:25: tasks[0].escape.tangential: `tangential` = -2 is out of range; allowed range: [1e-9, 1e9]",
+        ],
     );
 }
 
@@ -649,7 +669,7 @@ fn wall_follow_cone_beyond_a_right_angle() {
             "[[tasks]]\nkind = \"goal\"",
             "[[tasks]]\nkind = \"wall_follow\"\nobstacle = 0\nspeed = 5.0\ncone = 2.0\n\n[[tasks]]\nkind = \"goal\"",
         ),
-        &["bad.toml:14:8: tasks[1].cone: 2 is out of range; allowed range: (0, π/2] rad"],
+        &["bad.toml:14:8: tasks[1].cone: `cone` = 2 is out of range; allowed range: (0, π/2] rad"],
     );
 }
 
@@ -657,7 +677,9 @@ fn wall_follow_cone_beyond_a_right_angle() {
 fn negative_stall_window() {
     refuses(
         &format!("[simulation]\nstall_window = -1.0\n\n{BASE}"),
-        &["bad.toml:2:16: simulation.stall_window: -1 is out of range; allowed range: (0, ∞)"],
+        &[
+            "bad.toml:2:16: simulation.stall_window: `stall_window` = -1 is out of range; allowed range: [1e-9, 1e9] s",
+        ],
     );
 }
 
@@ -673,6 +695,8 @@ fn stall_settings_with_the_detector_off() {
 fn moving_obstacle_with_infinite_velocity() {
     refuses(
         &replace("d = 8.0", "d = 8.0\nvelocity = [inf, 0.0]"),
-        &["bad.toml:8:13: tasks[0].velocity[0]: must be a finite number, got inf"],
+        &[
+            "bad.toml:8:13: tasks[0].velocity[0]: `velocity` must be a finite number; allowed range: [-1e9, 1e9]",
+        ],
     );
 }

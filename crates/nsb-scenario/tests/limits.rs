@@ -151,3 +151,18 @@ fn a_huge_time_step_with_a_capped_goal_runs_to_a_finite_path_length() {
         }
     }
 }
+
+#[test]
+fn a_stall_window_of_more_steps_than_the_core_counts_is_refused() {
+    let text = "[simulation]\ndt = 1e-9\nduration = 1e-6\nstall_window = 10.0\n\n\
+        [robot]\nstart = [0.0, 0.0]\n[[tasks]]\nkind = \"goal\"\nposition = [40.0, 0.0]\n";
+    let err = Scenario::from_toml_str(text, "s.toml").unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "s.toml:4:16: simulation.stall_window: `stall_window` = 10000000000 is out of range; \
+         allowed range: [1, 1e9] steps (the window in steps: stall_window / dt, rounded)"
+    );
+    let fits = text.replace("stall_window = 10.0", "stall_window = 1.0");
+    let s = Scenario::from_toml_str(&fits, "s.toml").unwrap();
+    assert_eq!(s.stall_steps(), Some(1_000_000_000));
+}

@@ -4,7 +4,7 @@
 use nsb_scenario::scenario::{ErrorKind, Scenario};
 
 /// A valid scenario with every point field: the start, a circle's centre and
-/// velocity, a segment's ends, a polygon's vertices and the goal.
+/// velocity, a segment's ends, a polygon's vertices, the goal and its velocity.
 const BASE: &str = r#"[robot]
 start = [0.0, 0.0]
 
@@ -33,6 +33,7 @@ thr = 3.0
 [[tasks]]
 kind = "goal"
 position = [40.0, -3.0]
+velocity = [0.0, 0.5]
 "#;
 
 /// Each point as written in [`BASE`] and its field path.
@@ -45,6 +46,7 @@ const POINTS: &[(&str, &str)] = &[
     ("[10.0, 20.0]", "tasks[2].vertices[0]"),
     ("[14.0, 24.0]", "tasks[2].vertices[2]"),
     ("position = [40.0, -3.0]", "tasks[3].position"),
+    ("velocity = [0.0, 0.5]", "tasks[3].velocity"),
 ];
 
 /// The 1-based line and column of byte `offset` of `text`, counted here

@@ -99,7 +99,10 @@ fn parse_schemes(
         return Err(src.invalid(
             Some(list.span()),
             "scenario.schemes",
-            format!("the list is empty; give one or more of {}", names.join(", ")),
+            format!(
+                "the list is empty; give one or more of {}",
+                names.join(", ")
+            ),
         ));
     }
     let mut out = Vec::new();

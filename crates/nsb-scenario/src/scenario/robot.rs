@@ -53,7 +53,11 @@ pub(super) fn robot(
             ),
             _ => ("start", Some(start_raw.span())),
         };
-        src.invalid(span.or(robot_span.clone()), &format!("robot.{key}"), e.to_string())
+        src.invalid(
+            span.or(robot_span.clone()),
+            &format!("robot.{key}"),
+            e.to_string(),
+        )
     })?;
     Ok(RobotPart {
         model,
@@ -83,13 +87,16 @@ fn build(model: Model, start: [f64; 2]) -> Result<PlanarRobot, nsb_core::Error> 
 fn model(src: &Source<'_>, robot: &RawRobot) -> Result<Model, ScenarioError> {
     let kind = match &robot.model {
         None => ModelKind::Holonomic,
-        Some(m) => m.get_ref().parse().map_err(|e: nsb_core::error::UnknownName| {
-            src.invalid(
-                Some(m.span()),
-                "robot.model",
-                e.given(m.get_ref()).to_string(),
-            )
-        })?,
+        Some(m) => m
+            .get_ref()
+            .parse()
+            .map_err(|e: nsb_core::error::UnknownName| {
+                src.invalid(
+                    Some(m.span()),
+                    "robot.model",
+                    e.given(m.get_ref()).to_string(),
+                )
+            })?,
     };
     match kind {
         ModelKind::Holonomic => holonomic(src, robot),

@@ -107,7 +107,9 @@ fn with_stall(
     let steps = stall_steps(spec.window, settings.dt());
     let stall = Stall::new(steps, spec.min_displacement).map_err(|e| {
         let (key, v, note) = match e.param() {
-            Some(Param::MinDisplacement) => ("stall_min_displacement", &s.stall_min_displacement, ""),
+            Some(Param::MinDisplacement) => {
+                ("stall_min_displacement", &s.stall_min_displacement, "")
+            }
             _ => (
                 "stall_window",
                 &s.stall_window,
@@ -133,7 +135,10 @@ fn window(src: &Source<'_>, v: &Option<Spanned<f64>>) -> Result<f64, ScenarioErr
     let problem = if !x.is_finite() {
         format!("`{name}` must be a finite number; allowed range: {bound} s")
     } else if !bound.holds(x) {
-        format!("`{name}` = {} is out of range; allowed range: {bound} s", Number(x))
+        format!(
+            "`{name}` = {} is out of range; allowed range: {bound} s",
+            Number(x)
+        )
     } else {
         return Ok(x);
     };

@@ -32,8 +32,8 @@ pub(super) fn goal(e: &Entry<'_>) -> Result<Builtin<f64, 2>, ScenarioError> {
     let gain = src.or(&e.field("gain"), &t.gain, Param::Gain, defaults::GAIN)?;
     let max_speed = src.optional(&e.field("max_speed"), &t.max_speed, Param::MaxSpeed)?;
     let keys = [(Param::Position, "position"), (Param::Gain, "gain")];
-    let mut goal =
-        Goal::new(Vector2::from(position), gain).map_err(|err| e.core_of(&keys, "position", err))?;
+    let mut goal = Goal::new(Vector2::from(position), gain)
+        .map_err(|err| e.core_of(&keys, "position", err))?;
     if let Some(v) = velocity {
         goal = goal
             .with_target_velocity(Vector2::from(v))

@@ -73,7 +73,12 @@ fn entry<'a>(src: &'a Source<'a>, list: &'a RawList, i: usize) -> Entry<'a> {
 
 fn task(e: &Entry<'_>, earlier: &[TaskSpec]) -> Result<TaskSpec, ScenarioError> {
     let (src, t) = (e.src, e.raw);
-    let weight = src.or(&e.field("weight"), &t.weight, Param::Weight, defaults::WEIGHT)?;
+    let weight = src.or(
+        &e.field("weight"),
+        &t.weight,
+        Param::Weight,
+        defaults::WEIGHT,
+    )?;
     let dead_band = src.or(
         &e.field("dead_band"),
         &t.dead_band,

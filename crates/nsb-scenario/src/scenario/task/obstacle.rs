@@ -56,7 +56,13 @@ pub(super) fn obstacle(e: &Entry<'_>) -> Result<Builtin<f64, 2>, ScenarioError> 
         ShapeKind::Polygon => polygon(e)?,
     };
     let d = number(e, "d", &t.d, Param::Desired, "the desired clearance `d`")?;
-    let thr = number(e, "thr", &t.thr, Param::Detection, "the detection distance `thr`")?;
+    let thr = number(
+        e,
+        "thr",
+        &t.thr,
+        Param::Detection,
+        "the detection distance `thr`",
+    )?;
     let gain = src.or(&e.field("gain"), &t.gain, Param::Gain, defaults::GAIN)?;
     let band = src.optional(&e.field("band"), &t.band, Param::Band)?;
     let rule = rule(e, band)?;
@@ -224,4 +230,3 @@ fn escape(e: &Entry<'_>, esc: &Spanned<RawEscape>) -> Result<Escape<f64>, Scenar
         )),
     }
 }
-

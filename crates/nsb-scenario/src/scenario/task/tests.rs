@@ -4,9 +4,9 @@
 use super::super::ErrorKind;
 use super::super::raw::RawTask;
 use super::entry::EVERY_KIND;
-use nsb_core::task::ShapeKind;
 use super::{goal, obstacle, wall_follow};
 use crate::scenario::Scenario;
+use nsb_core::task::ShapeKind;
 
 /// A kind (an obstacle: of one shape), its allowed keys and a valid entry.
 struct Kind {
@@ -184,5 +184,25 @@ fn every_other_key_is_refused() {
                 kind.label
             );
         }
+    }
+}
+
+#[test]
+fn every_numeric_key_has_its_range_documented() {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/scenario-format.md");
+    let doc = std::fs::read_to_string(path).unwrap();
+    for key in RawTask::KEYS {
+        let field = match bad_value(key) {
+            "nan" | "[nan, 0.0]" => format!("`tasks[].{key}`"),
+            "{ tangential = nan }" => format!("`tasks[].{key}.tangential`"),
+            "[[nan, 0.0], [1.0, 0.0], [0.0, 1.0]]" => format!("`tasks[].{key}`"),
+            _ => continue,
+        };
+        assert!(
+            doc.lines()
+                .any(|l| l.starts_with("| ") && l.contains(&field)),
+            "{field} is not in the ranges table of docs/scenario-format.md"
+        );
     }
 }

@@ -18,7 +18,10 @@ pub(super) fn wall_follow(
     earlier: &[TaskSpec],
 ) -> Result<Builtin<f64, 2>, ScenarioError> {
     let (src, t) = (e.src, e.raw);
-    e.only(&format!("a task of kind \"{}\"", TaskKind::WallFollow), KEYS)?;
+    e.only(
+        &format!("a task of kind \"{}\"", TaskKind::WallFollow),
+        KEYS,
+    )?;
     let found = followed(e, earlier)?;
     let r_span = t.obstacle.as_ref().map(|r| r.span());
     let Some(o) = earlier[found].obstacle() else {
@@ -90,4 +93,3 @@ fn followed(e: &Entry<'_>, earlier: &[TaskSpec]) -> Result<usize, ScenarioError>
         )),
     }
 }
-
