@@ -90,7 +90,7 @@ fn default_stall() -> StallSpec {
 }
 
 /// The stall window in steps: `max(1, round(window / dt))`.
-pub(super) fn stall_steps(window: f64, dt: f64) -> usize {
+fn stall_steps(window: f64, dt: f64) -> usize {
     // Both within their bounds, the ratio is at most 1e18: no saturation.
     ((window / dt).round() as usize).max(1)
 }

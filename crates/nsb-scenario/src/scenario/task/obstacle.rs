@@ -26,10 +26,11 @@ pub(crate) const KEYS: &[&str] = &[
     "gain",
 ];
 
-/// The shape of an obstacle that gives no `shape`.
+/// The shape of an obstacle that gives no `shape` (nsb-core has no default shape).
 const DEFAULT_SHAPE: ShapeKind = ShapeKind::Circle;
 
-/// The radius of a circle that gives no `radius`: the paper's point obstacle.
+/// The radius of a circle that gives no `radius`: the paper's point obstacle
+/// (`Obstacle::point`; not in `nsb_core::defaults`).
 const DEFAULT_RADIUS: f64 = 0.0;
 
 /// The keys of a shape's geometry.
@@ -175,8 +176,9 @@ fn polygon(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
     Ok(Shape::Polygon(polygon))
 }
 
-/// The activation rule, `geometric` if not given; `band` is required by
-/// exactly the rules that take one (the core's [`RuleKind::rule`](nsb_core::activation::RuleKind::rule) says which).
+/// The activation rule, `geometric` (the core's default) if not given;
+/// `band` is required by exactly the rules that take one, as the core's
+/// [`RuleKind::rule`](nsb_core::activation::RuleKind::rule) decides.
 fn rule(e: &Entry<'_>, band: Option<f64>) -> Result<Rule<f64>, ScenarioError> {
     let src = e.src;
     let kind = match &e.raw.activation {
