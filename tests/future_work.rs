@@ -311,10 +311,10 @@ fn moving_obstacle_feed_forward_keeps_the_clearance() {
         for _ in 0..200 {
             let cmd = c.step(&p);
             let out = c.slots()[0].output();
-            if let Some(a) = out.approach() {
-                if a.clearance < 8.0 {
-                    worst = worst.max(8.0 - a.clearance);
-                }
+            if let Some(a) = out.approach()
+                && a.clearance < 8.0
+            {
+                worst = worst.max(8.0 - a.clearance);
             }
             let cmd = if feed_forward {
                 cmd

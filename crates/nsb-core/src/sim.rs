@@ -338,14 +338,15 @@ where
             self.summary.outcome = Outcome::Reached;
             return None;
         }
-        if let Some(stall) = self.settings.stall {
-            if k > 0 && k % stall.window == 0 {
-                if norm(&(p - self.checkpoint)) < stall.min_displacement {
-                    self.summary.outcome = Outcome::Stuck;
-                    return None;
-                }
-                self.checkpoint = p;
+        if let Some(stall) = self.settings.stall
+            && k > 0
+            && k.is_multiple_of(stall.window)
+        {
+            if norm(&(p - self.checkpoint)) < stall.min_displacement {
+                self.summary.outcome = Outcome::Stuck;
+                return None;
             }
+            self.checkpoint = p;
         }
         if k >= self.max_steps {
             self.summary.outcome = Outcome::TimedOut;
