@@ -1,12 +1,14 @@
 # One entry point for everything: `make check` is what the README and CI run.
 # Each target can also be run alone (e.g. `make test`).
 
-.PHONY: check setup lint test doc embedded paper firmware firmware-count
+.PHONY: check setup lint deps test doc crates msrv embedded paper firmware firmware-count
 
 CARGO ?= cargo
+# The declared minimum Rust: `rust-version` of the root Cargo.toml.
+MSRV := $(shell sed -n 's/^rust-version = "\(.*\)"$$/\1/p' Cargo.toml)
 
 ## Everything CI checks, in order (installs what it needs first).
-check: setup lint test doc embedded firmware bench-test python bench-python-test
+check: setup lint deps test doc crates msrv embedded firmware bench-test python sdist bench-python-test
 
 ## Installs the Rust target and system packages the other targets need (idempotent).
 setup:
@@ -16,6 +18,11 @@ setup:
 lint:
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --workspace --all-targets -- -D warnings
+
+## The crate graph of ARCHITECTURE.md is cargo's, and the Python module links
+## no command-line code (nsb-cli, clap, tempfile, plotters).
+deps:
+	python3 scripts/check-crate-graph.py
 
 ## Unit, integration, property and doc tests of the whole workspace.
 test:
@@ -28,6 +35,31 @@ doc:
 ## The paper's scenario (the README's first command).
 paper:
 	$(CARGO) run --release -- run scenarios/paper.toml
+
+## Each crate alone, with its own features, so that the features other members
+## of the workspace turn on cannot hide a broken configuration. clippy, not
+## build: linking adds nothing here (`make python` links nsb-cli and nsb-py
+## alone), and clippy is `cargo check` plus the lints. nsb-core's default is
+## no features; nsb-cli's `cli` implies `plot`, so `cli` alone is the default.
+CLIPPY_ALONE = $(CARGO) clippy --all-targets -q
+crates:
+	$(CLIPPY_ALONE) -p nsb-core -- -D warnings
+	$(CLIPPY_ALONE) -p nsb-core --features serde -- -D warnings
+	$(CLIPPY_ALONE) -p nsb-core --features hw-sqrt -- -D warnings
+	$(CLIPPY_ALONE) -p nsb-core --features libm-force -- -D warnings
+	$(CLIPPY_ALONE) -p nsb-scenario -- -D warnings
+	$(CLIPPY_ALONE) -p nsb-cli -- -D warnings
+	$(CLIPPY_ALONE) -p nsb-cli --no-default-features -- -D warnings
+	$(CLIPPY_ALONE) -p nsb-cli --no-default-features --features plot -- -D warnings
+	$(CLIPPY_ALONE) -p nsb-py -- -D warnings
+	$(CLIPPY_ALONE) -p nsb -- -D warnings
+	$(CLIPPY_ALONE) -p nsb-firmware-report -- -D warnings
+
+## The declared `rust-version` ($(MSRV)) compiles everything: the workspace
+## (pyo3 included) and the firmware, its own workspace (installed by `setup`).
+msrv:
+	$(CARGO) +$(MSRV) check --workspace --all-targets -q
+	cd $(FIRMWARE) && $(CARGO) +$(MSRV) check --release -q
 
 ## nsb-core builds for a Cortex-M4F with no std and no allocator (also with `serde`).
 embedded:
@@ -56,16 +88,22 @@ firmware-count:
 	cd $(FIRMWARE) && ./count-instructions.sh target/nsb-firmware.elf
 	cd $(FIRMWARE) && ./count-instructions.sh target/nsb-firmware-libm.elf
 
-.PHONY: python
+.PHONY: python sdist
 
-## The Python module: `.venv` with `pip install ./crates/nsb-py` (a PEP 517
-## build, maturin backend), then pytest (against the CLI's CSV too) and the
-## stub check.
+## The Python module: one wheel built by maturin (target/dist/wheel/) and
+## installed into `.venv`; then the same wheel in a fresh venv whose PATH has
+## no cargo or rustc, with pytest there (against the CLI's CSV too); then the
+## stub check in `.venv`.
 python:
 	bash scripts/setup-python.sh
 	$(CARGO) build --release -q -p nsb-cli
-	NSB_CLI=$(CURDIR)/target/release/nsb .venv/bin/python -m pytest crates/nsb-py/tests -q
+	NSB_CLI=$(CURDIR)/target/release/nsb bash scripts/check-wheel.sh
 	.venv/bin/python -m mypy.stubtest nsb
+
+## The sdist has the Rust sources it needs and `pip wheel` builds it (with
+## cargo, from scratch: about a minute). Needs the venv of `make python`.
+sdist:
+	bash scripts/check-sdist.sh
 
 .PHONY: bench bench-test bench-python-test
 

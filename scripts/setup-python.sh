@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Creates the project venv `.venv` with what the Python checks need and
-# installs the `nsb` module into it by a PEP 517 build (maturin backend),
-# exactly as a user would: `pip install ./crates/nsb-py`. Safe to run again.
+# Creates the project venv `.venv` with what the Python checks need, builds
+# the `nsb` wheel once with maturin (into target/dist/wheel/, with the `wheel`
+# profile of crates/nsb-py/pyproject.toml) and installs that wheel into
+# `.venv`. `scripts/check-wheel.sh` installs the same file into a venv
+# without Rust. Safe to run again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -10,8 +12,11 @@ if [ ! -x .venv/bin/python ]; then
   "$PYTHON" -m venv .venv
 fi
 .venv/bin/python -m pip install --quiet --upgrade pip
-# maturin is the build backend (pip fetches it again for the isolated build);
-# having it in the venv too lets developers run `maturin develop`.
+# maturin builds the wheel here; `maturin develop` works from this venv too.
 .venv/bin/python -m pip install --quiet "maturin>=1.9,<2" "numpy>=1.21" pytest mypy matplotlib
-# Reinstall every time: the Rust sources may have changed since the last build.
-.venv/bin/python -m pip install --quiet --force-reinstall --no-deps ./crates/nsb-py
+# Rebuilt every time (cargo makes it cheap when nothing changed): the Rust
+# sources may have changed since the last build. No `--release`: it would
+# override the `wheel` profile (LTO) with plain `release`.
+rm -rf target/dist/wheel
+.venv/bin/maturin build --quiet -m crates/nsb-py/Cargo.toml -i .venv/bin/python --out target/dist/wheel
+.venv/bin/python -m pip install --quiet --force-reinstall --no-deps target/dist/wheel/nsb-*.whl

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# The Python module's source distribution: `maturin sdist`, then its file list
+# (every tracked source of nsb-core, nsb-scenario and nsb-py, the Python
+# package, Cargo.lock; nothing of nsb-cli), then `pip wheel` of it: a PEP 517
+# build from the sdist alone, with cargo, in a scratch target directory (the
+# wheel profile from scratch, about a minute on 2 cores). Needs the `.venv`
+# of scripts/setup-python.sh (for maturin).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+out=target/dist/sdist
+rm -rf "$out"
+.venv/bin/maturin sdist -m crates/nsb-py/Cargo.toml --out "$out"
+sdists=("$out"/nsb-*.tar.gz)
+sdist="${sdists[0]}"
+prefix="$(basename "$sdist" .tar.gz)/"
+
+listed="$(tar -tzf "$sdist" | sed "s|^$prefix||")"
+missing=0
+for f in $(git ls-files crates/nsb-core crates/nsb-scenario crates/nsb-py \
+  | grep -E '^crates/[^/]+/(src/|python/|Cargo\.toml$|README\.md$|pyproject\.toml$)') \
+  Cargo.toml Cargo.lock; do
+  # maturin puts pyproject.toml and the Python package at the sdist's root.
+  case "$f" in
+    crates/nsb-py/pyproject.toml) f=pyproject.toml ;;
+    crates/nsb-py/python/*) f="${f#crates/nsb-py/}" ;;
+  esac
+  if ! grep -qxF "$f" <<<"$listed"; then
+    echo "check-sdist: $sdist lacks $f" >&2
+    missing=1
+  fi
+done
+if grep -q '^crates/nsb-cli/' <<<"$listed"; then
+  echo "check-sdist: $sdist contains nsb-cli, which the module does not build from" >&2
+  missing=1
+fi
+[ "$missing" -eq 0 ]
+echo "check-sdist: $sdist has the sources ($(wc -l <<<"$listed") files)"
+
+scratch=target/dist/sdist-build
+rm -rf "$scratch"
+CARGO_TARGET_DIR="$PWD/$scratch" .venv/bin/python -m pip wheel --quiet --no-deps \
+  --no-cache-dir --disable-pip-version-check -w "$out" "$sdist"
+rm -rf "$scratch"
+ls "$out"/nsb-*.whl >/dev/null
+echo "check-sdist: pip wheel of the sdist built $(basename "$out"/nsb-*.whl)"
