@@ -352,20 +352,21 @@ where
             return None;
         }
         // Where the goal is now: a moving goal moves the end of the run.
-        if let Some(goal) = self.controller.goal() {
-            if norm(&(p - goal)) < self.settings.tolerance {
-                self.summary.outcome = Outcome::Reached;
+        if let Some(goal) = self.controller.goal()
+            && norm(&(p - goal)) < self.settings.tolerance
+        {
+            self.summary.outcome = Outcome::Reached;
+            return None;
+        }
+        if let Some(stall) = self.settings.stall
+            && k > 0
+            && k.is_multiple_of(stall.window)
+        {
+            if norm(&(p - self.checkpoint)) < stall.min_displacement {
+                self.summary.outcome = Outcome::Stuck;
                 return None;
             }
-        }
-        if let Some(stall) = self.settings.stall {
-            if k > 0 && k % stall.window == 0 {
-                if norm(&(p - self.checkpoint)) < stall.min_displacement {
-                    self.summary.outcome = Outcome::Stuck;
-                    return None;
-                }
-                self.checkpoint = p;
-            }
+            self.checkpoint = p;
         }
         if k >= self.max_steps {
             self.summary.outcome = Outcome::TimedOut;
