@@ -97,7 +97,7 @@ impl<T: Real, const N: usize> Jacobian<T, N> {
     /// assert_eq!(j.apply(&v), Vector4::new(2.0, 3.0, 0.0, 0.0));
     /// ```
     pub fn barycenter() -> Option<Self> {
-        (N >= 2 && N % 2 == 0).then_some(Self {
+        (N >= 2 && N.is_multiple_of(2)).then_some(Self {
             form: Form::Barycenter,
         })
     }
@@ -106,7 +106,7 @@ impl<T: Real, const N: usize> Jacobian<T, N> {
     /// relative to the barycenter) of `n = N/2` planar robots, or `None` when
     /// `N` is odd.
     pub fn formation() -> Option<Self> {
-        (N >= 2 && N % 2 == 0).then_some(Self {
+        (N >= 2 && N.is_multiple_of(2)).then_some(Self {
             form: Form::Formation,
         })
     }

@@ -60,7 +60,7 @@ use crate::real::Real;
 /// The number of robots of a team configuration, or [`Error::NotATeam`]
 /// when `N` is not `2n` with `n ≥ 1`.
 pub fn robots<const N: usize>() -> Result<usize, Error> {
-    if N >= 2 && N % 2 == 0 {
+    if N >= 2 && N.is_multiple_of(2) {
         Ok(N / 2)
     } else {
         Err(Error::NotATeam { dim: N })
