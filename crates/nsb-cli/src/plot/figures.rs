@@ -2,20 +2,28 @@
 //! velocities (fig. 7b), distance to the obstacles (fig. 8), θ and rng
 //! (fig. 9) and activation (fig. 10).
 
+use super::axis;
 use super::error::PlotError;
 use super::panels::{HLine, Panel, Series, render};
 use super::style::{COMMAND, DETECTION, FORBIDDEN, scheme_colour, task_colour};
 use nsb_scenario::scenario::Scenario;
-use nsb_scenario::trace::{Row, Trace};
+use nsb_scenario::trace::{Row, TaskRow, Trace};
 
 /// The time axis description.
 const TIME: &str = "time t [s]";
 
+/// The last sample time that the time axis can show.
 fn t_end(traces: &[Trace]) -> f64 {
     traces
         .iter()
-        .filter_map(|t| t.samples.last().map(|r| r.t))
+        .flat_map(|t| t.samples.iter().map(|r| r.t))
+        .filter(|&t| axis::in_limit(t))
         .fold(0.0, f64::max)
+}
+
+/// Task `i`'s row of a sample, if there is one.
+fn task_row(r: &Row, i: usize) -> Option<&TaskRow> {
+    r.tasks.get(i)
 }
 
 fn curve(trace: &Trace, f: impl Fn(&Row) -> Option<f64>) -> Vec<Option<(f64, f64)>> {
@@ -46,7 +54,7 @@ pub(crate) fn velocities(scenario: &Scenario, traces: &[Trace]) -> Result<String
                         format!("‖v {}‖ (task {}), while active", task.name, i + 1),
                         task_colour(i),
                         curve(t, |r| {
-                            Some(r.tasks[i].activation * norm(r.tasks[i].velocity))
+                            task_row(r, i).map(|k| k.activation * norm(k.velocity))
                         }),
                     )
                 })
@@ -81,39 +89,52 @@ pub(crate) fn distances(scenario: &Scenario, traces: &[Trace]) -> Result<String,
     let panels: Vec<Panel> = scenario
         .obstacles()
         .iter()
-        .map(|o| Panel {
-            caption: format!(
-                "distance σ to {} (from its surface; drawn up to 2.5·thr)",
-                o.name
-            ),
-            y_label: "σ [cm]".into(),
-            series: traces
+        .map(|o| {
+            let series: Vec<Series> = traces
                 .iter()
                 .map(|t| {
                     Series::new(
                         t.summary.scheme.clone(),
                         scheme_colour(t.scheme),
                         curve(t, |r| {
-                            Some(r.tasks[o.task].sigma).filter(|&s| s <= 2.5 * o.thr)
+                            task_row(r, o.task)
+                                .map(|k| k.sigma)
+                                .filter(|&s| s <= 2.5 * o.thr)
                         }),
                     )
                 })
-                .collect(),
-            hlines: vec![
-                HLine {
-                    label: format!("d = {} cm", o.d),
-                    colour: FORBIDDEN,
-                    y: o.d,
-                },
-                HLine {
-                    label: format!("thr = {} cm", o.thr),
-                    colour: DETECTION,
-                    y: o.thr,
-                },
-            ],
+                .collect();
             // Near d and thr is where the schemes differ (fig. 8): curves stop
-            // at 2.5·thr, and the legend sits in the headroom above.
-            y_range: Some((0.0, 3.6 * o.thr)),
+            // at 2.5·thr, and the legend sits in the headroom above. Fitted
+            // to the curves instead where 3.6·thr would squash them (a thr
+            // ten times beyond every σ and d) or cannot be drawn.
+            let top = series
+                .iter()
+                .flat_map(|s| s.points.iter().flatten().map(|p| p.1))
+                .filter(|&y| axis::in_limit(y))
+                .fold(o.d, f64::max);
+            let fixed = 3.6 * o.thr;
+            Panel {
+                caption: format!(
+                    "distance σ to {} (from its surface; drawn up to 2.5·thr)",
+                    o.name
+                ),
+                y_label: "σ [cm]".into(),
+                series,
+                hlines: vec![
+                    HLine {
+                        label: format!("d = {} cm", axis::short(o.d)),
+                        colour: FORBIDDEN,
+                        y: o.d,
+                    },
+                    HLine {
+                        label: format!("thr = {} cm", axis::short(o.thr)),
+                        colour: DETECTION,
+                        y: o.thr,
+                    },
+                ],
+                y_range: (fixed <= 10.0 * top).then_some((0.0, fixed)),
+            }
         })
         .collect();
     render(
@@ -136,13 +157,13 @@ pub(crate) fn angles(scenario: &Scenario, traces: &[Trace]) -> Result<String, Pl
                 series.push(Series::new(
                     format!("θ {}", o.name),
                     c,
-                    curve(t, |r| r.tasks[o.task].theta),
+                    curve(t, |r| task_row(r, o.task).and_then(|k| k.theta)),
                 ));
                 series.push(
                     Series::new(
                         format!("rng {}", o.name),
                         c,
-                        curve(t, |r| r.tasks[o.task].rng),
+                        curve(t, |r| task_row(r, o.task).and_then(|k| k.rng)),
                     )
                     .dashed(),
                 );
@@ -180,12 +201,12 @@ pub(crate) fn activation(scenario: &Scenario, traces: &[Trace]) -> Result<String
                     // Hold each level for its sample period: a staircase.
                     let mut pts = Vec::with_capacity(2 * t.samples.len());
                     for w in t.samples.windows(2) {
-                        let a = w[0].tasks[o.task].activation;
-                        pts.push(Some((w[0].t, a)));
-                        pts.push(Some((w[1].t, a)));
+                        let a = task_row(&w[0], o.task).map(|k| k.activation);
+                        pts.push(a.map(|a| (w[0].t, a)));
+                        pts.push(a.map(|a| (w[1].t, a)));
                     }
                     if let Some(last) = t.samples.last() {
-                        pts.push(Some((last.t, last.tasks[o.task].activation)));
+                        pts.push(task_row(last, o.task).map(|k| (last.t, k.activation)));
                     }
                     let switches = t.activation_switches(o.task);
                     Series::new(
@@ -224,7 +245,7 @@ pub(crate) fn wheels(traces: &[Trace], max_wheel_speed: Option<f64>) -> Result<S
                     [m, -m]
                         .into_iter()
                         .map(|y| HLine {
-                            label: format!("limit {y} cm/s"),
+                            label: format!("limit {} cm/s", axis::short(y)),
                             colour: FORBIDDEN,
                             y,
                         })

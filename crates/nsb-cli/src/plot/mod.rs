@@ -5,12 +5,21 @@
 //!
 //! No font file is needed: text is written as SVG `<text>` in the generic
 //! `sans-serif` family and laid out with plotters' built-in size estimate.
+//!
+//! Any run draws: the trajectory figures show the part of the plane the
+//! runs went through (see `framing`), each time-series panel a finite range
+//! fitted to its values, and whatever cannot be drawn at all (values beyond
+//! ±10¹⁵ or not finite) is left out with a note saying so in the figure.
+//! Every coordinate in the SVG is a finite number.
 
+mod axis;
 mod error;
 mod figures;
+mod framing;
 mod panels;
 mod style;
 mod trajectory;
+mod window;
 
 pub use error::PlotError;
 
@@ -48,11 +57,11 @@ pub fn render_all(scenario: &Scenario, traces: &[Trace]) -> Result<Vec<Figure>, 
             scenario,
             traces,
             "Trajectories of the schemes (cf. figs. 5a, 6a, 7a)",
-            trajectory::overall_window(scenario, traces),
+            framing::overall(scenario, traces),
             620,
         )?,
     }];
-    if let Some(w) = trajectory::zoom_window(scenario, traces, 0) {
+    if let Some(w) = framing::zoom(scenario, traces, 0) {
         out.push(Figure {
             kind: "zoom",
             svg: trajectory::render(

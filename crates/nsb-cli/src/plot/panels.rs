@@ -3,6 +3,7 @@
 
 use plotters::prelude::*;
 
+use super::axis;
 use super::error::PlotError;
 use super::style::{CAPTION, FONT, LABEL, TITLE, WIDTH};
 
@@ -83,26 +84,55 @@ pub(crate) fn render(
     Ok(svg)
 }
 
-fn y_bounds(panel: &Panel) -> (f64, f64) {
-    if let Some(r) = panel.y_range {
-        return r;
-    }
-    let ys = panel
+/// The values of a panel's curves that an axis can show.
+fn values(panel: &Panel) -> impl Iterator<Item = f64> + '_ {
+    panel
         .series
         .iter()
-        .flat_map(|s| s.points.iter().flatten().map(|p| p.1))
-        .chain(panel.hlines.iter().map(|h| h.y))
-        .filter(|y| y.is_finite());
-    let (lo, hi) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| {
-        (lo.min(y), hi.max(y))
-    });
-    if !lo.is_finite() {
-        return (0.0, 1.0);
+        .flat_map(|s| s.points.iter().flatten())
+        .filter(|p| axis::in_limit(p.0) && axis::in_limit(p.1))
+        .map(|p| p.1)
+}
+
+/// The panel's y range: its fixed range if that can be drawn, else fitted
+/// to its curves and to those reference lines within ten times the curves'
+/// scale of them (a `thr` of 10³⁰⁸ is marked off the scale instead; only to
+/// the lines if no value of the curves can be drawn), with headroom for the
+/// legend; `None` if there is nothing to fit.
+fn y_range(panel: &Panel) -> Option<(f64, f64)> {
+    if let Some((lo, hi)) = panel.y_range.filter(|r| axis::drawable(r.0, r.1)) {
+        return Some((lo, hi));
     }
-    let pad = ((hi - lo) * 0.05).max(1e-3);
+    let bounds = |ys: &mut dyn Iterator<Item = f64>| {
+        ys.fold(None, |r, y| match r {
+            None => Some((y, y)),
+            Some((lo, hi)) => Some((y.min(lo), y.max(hi))),
+        })
+    };
+    let lines = || {
+        panel
+            .hlines
+            .iter()
+            .map(|h| h.y)
+            .filter(|&y| axis::in_limit(y))
+    };
+    let (lo, hi) = bounds(&mut values(panel)).or_else(|| bounds(&mut lines()))?;
+    let scale = (hi - lo).max(lo.abs()).max(hi.abs()).max(1e-3);
+    let (lo, hi) = lines()
+        .filter(|&y| y >= lo - 10.0 * scale && y <= hi + 10.0 * scale)
+        .fold((lo, hi), |(lo, hi), y| (lo.min(y), hi.max(y)));
+    // Never narrower than a millionth of the values, so that a constant
+    // 10¹⁴ still gets an axis.
+    let pad = ((hi - lo) * 0.05)
+        .max(1e-3)
+        .max(1e-6 * lo.abs().max(hi.abs()));
     // Headroom at the top for the legend, about 16 px per entry.
     let entries = (panel.series.len() + panel.hlines.len()) as f64;
-    (lo - pad, hi + pad * (1.0 + 1.8 * entries))
+    let (lo, hi) = (
+        (lo - pad).max(-axis::LIMIT),
+        (hi + pad * (1.0 + 1.8 * entries)).min(axis::LIMIT),
+    );
+    axis::drawable(lo, hi).then_some((lo, hi))
 }
 
 /// The unbroken runs of a series within `y` (plotters does not clip lines to
@@ -111,7 +141,7 @@ fn runs(points: &[Option<(f64, f64)>], y: (f64, f64)) -> Vec<Vec<(f64, f64)>> {
     let mut out = vec![Vec::new()];
     for p in points {
         match p {
-            Some(p) if p.0.is_finite() && (y.0..=y.1).contains(&p.1) => {
+            Some(p) if axis::in_limit(p.0) && (y.0..=y.1).contains(&p.1) => {
                 if let Some(last) = out.last_mut() {
                     last.push(*p);
                 }
@@ -136,31 +166,49 @@ fn draw_panel<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    let (y0, y1) = y_bounds(panel);
+    let (y0, y1) = y_range(panel).unwrap_or((0.0, 1.0));
+    let t_end = t_end.max(1e-9);
     let mut chart = ChartBuilder::on(area)
         .caption(&panel.caption, (FONT, CAPTION))
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(65)
-        .build_cartesian_2d(0.0..t_end.max(1e-9), y0..y1)?;
+        .build_cartesian_2d(0.0..t_end, y0..y1)?;
+    let (fx, fy) = (axis::labeller(0.0, t_end), axis::labeller(y0, y1));
     chart
         .configure_mesh()
         .x_desc(x_label)
         .y_desc(&panel.y_label)
+        .x_label_formatter(&fx)
+        .y_label_formatter(&fy)
         .axis_desc_style((FONT, LABEL))
         .label_style((FONT, 13))
         .light_line_style(RGBColor(235, 235, 235))
         .draw()?;
+    // Values there are, but none of them can be drawn: say so.
+    let some = panel
+        .series
+        .iter()
+        .any(|s| s.points.iter().any(Option::is_some));
+    if some && values(panel).next().is_none() {
+        let note = format!(
+            "nothing to plot: no value finite and within ±{}",
+            axis::short(axis::LIMIT)
+        );
+        chart.draw_series([EmptyElement::at((t_end / 2.0, y0 / 2.0 + y1 / 2.0))
+            + Text::new(note, (-150, 0), (FONT, LABEL).into_font())])?;
+    }
     for h in &panel.hlines {
         let style = h.colour.stroke_width(1);
+        // Off the scale: in the legend only, saying so.
+        let (line, label) = if (y0..=y1).contains(&h.y) {
+            (vec![(0.0, h.y), (t_end, h.y)], h.label.clone())
+        } else {
+            (Vec::new(), format!("{} (off the scale)", h.label))
+        };
         chart
-            .draw_series(DashedLineSeries::new(
-                [(0.0, h.y), (t_end, h.y)],
-                8,
-                5,
-                style,
-            ))?
-            .label(&h.label)
+            .draw_series(DashedLineSeries::new(line, 8, 5, style))?
+            .label(label)
             .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], style));
     }
     for s in &panel.series {
@@ -197,7 +245,75 @@ where
 
 #[cfg(test)]
 mod tests {
-    use super::runs;
+    use super::*;
+
+    fn panel(ys: &[f64], lines: &[f64], fixed: Option<(f64, f64)>) -> Panel {
+        let points = ys.iter().enumerate().map(|(i, &y)| Some((i as f64, y)));
+        Panel {
+            caption: String::new(),
+            y_label: String::new(),
+            series: vec![Series::new("s", RED, points.collect())],
+            hlines: lines
+                .iter()
+                .map(|&y| HLine {
+                    label: String::new(),
+                    colour: RED,
+                    y,
+                })
+                .collect(),
+            y_range: fixed,
+        }
+    }
+
+    fn range(ys: &[f64], lines: &[f64], fixed: Option<(f64, f64)>) -> Option<(f64, f64)> {
+        let r = y_range(&panel(ys, lines, fixed));
+        if let Some((lo, hi)) = r {
+            assert!(axis::drawable(lo, hi), "{ys:?} {lines:?}: {lo}..{hi}");
+        }
+        r
+    }
+
+    #[test]
+    fn constant_values_get_a_range_around_them() {
+        for c in [0.0, 5.0, -3.0, 1e-300, 1e14, -1e14] {
+            let (lo, hi) = range(&[c, c, c], &[], None).unwrap();
+            assert!(lo < c && c < hi, "{c}: {lo}..{hi}");
+        }
+    }
+
+    #[test]
+    fn values_that_cannot_be_drawn_are_left_out_of_the_fit() {
+        let (lo, hi) = range(&[1.0, f64::NAN, 2.0, f64::INFINITY, 1e300], &[], None).unwrap();
+        assert!(lo < 1.0 && hi > 2.0 && hi < 3.0, "{lo}..{hi}");
+        assert_eq!(range(&[f64::NAN, 1e308], &[], None), None);
+        // Only the reference lines left: the range shows them.
+        let (lo, hi) = range(&[f64::NAN, 1e308], &[8.0, 10.0], None).unwrap();
+        assert!(lo < 8.0 && hi > 10.0, "{lo}..{hi}");
+    }
+
+    #[test]
+    fn a_far_reference_line_does_not_squash_the_curves() {
+        let (lo, hi) = range(&[0.0, 20.0], &[8.0, 1e308], None).unwrap();
+        assert!(lo < 0.0 && hi > 20.0 && hi < 100.0, "{lo}..{hi}");
+        let (_, hi) = range(&[0.0, 20.0], &[8.0, 1e9], None).unwrap();
+        assert!(hi < 1e3, "{hi}");
+        let (_, hi) = range(&[0.0, 20.0], &[-8.0, 8.0, 100.0], None).unwrap();
+        assert!(hi > 100.0, "{hi}");
+    }
+
+    #[test]
+    fn a_fixed_range_that_cannot_be_drawn_is_fitted_instead() {
+        assert_eq!(range(&[1.0], &[], Some((0.0, 4.2))), Some((0.0, 4.2)));
+        for fixed in [
+            (0.0, f64::INFINITY),
+            (0.0, 3.6e15),
+            (f64::NAN, 1.0),
+            (1.0, 1.0),
+        ] {
+            let (lo, hi) = range(&[1.0, 2.0], &[], Some(fixed)).unwrap();
+            assert!(lo < 1.0 && hi > 2.0 && hi < 10.0, "{fixed:?}: {lo}..{hi}");
+        }
+    }
 
     #[test]
     fn gaps_split_a_series() {
