@@ -4,14 +4,15 @@
 //! could not be written, a plot could not be drawn); 2 bad input (a usage
 //! error, an unreadable or invalid scenario file).
 
-use std::io::Write;
+use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use nsb_core::Scheme;
 
-use crate::output::{csv, table, write_atomic};
+use crate::console;
+use crate::output::{csv, table, write_all};
 use nsb_scenario::scenario::Scenario;
 use nsb_scenario::summary::RunSummary;
 use nsb_scenario::trace::{Trace, simulate};
@@ -34,7 +35,8 @@ Examples:
 
 Writes to DIR (default out/): <scenario>-<scheme>.csv (one row per step),
 <scenario>-summary.json (the table), <scenario>-<figure>.svg (trajectory, zoom,
-velocity, distance, angles, activation). Every file is written whole or not at all.
+velocity, distance, angles, activation). The files appear all together or not
+at all: if any cannot be written, none is and the old ones stay as they were.
 
 Exit codes: 0 ok, 1 run-time error (cannot write output), 2 bad input.";
 
@@ -130,9 +132,14 @@ fn read(path: &Path) -> Result<Scenario, Failure> {
     })
 }
 
-/// Runs the command line and returns the process exit code.
+/// Runs the command line and returns the process exit code. Nothing in it
+/// panics on a failed write: stdout that cannot be written is exit 1 (with a
+/// message on stderr), stderr that cannot be written is ignored.
 pub fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return parse_failure(&e),
+    };
     let result = match cli.command {
         Command::Check { file } => check(&file),
         Command::Run(args) => run(&args),
@@ -140,24 +147,44 @@ pub fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(f) => {
-            eprintln!("error: {}", f.message);
+            console::err(&format!("error: {}\n", f.message));
             ExitCode::from(f.code)
         }
     }
 }
 
+/// `--help` and `--version` (printed on stdout, exit 0) and usage errors
+/// (on stderr, exit 2), printed here rather than by clap, which exits
+/// whether or not the text could be written.
+fn parse_failure(e: &clap::Error) -> ExitCode {
+    let printed = e.print().and_then(|()| io::stdout().flush());
+    if e.use_stderr() {
+        return ExitCode::from(2);
+    }
+    match printed {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            console::err(&format!("error: cannot write to stdout: {err}\n"));
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn stdout(text: &str) -> Result<(), Failure> {
+    console::out(text).map_err(|e| runtime(format!("cannot write to stdout: {e}")))
+}
+
 fn check(file: &Path) -> Result<(), Failure> {
     let s = read(file)?;
     let schemes: Vec<&str> = s.schemes().iter().map(|k| k.name()).collect();
-    println!(
-        "{}: ok (scenario `{}`: {} tasks, {} obstacles; schemes {})",
+    stdout(&format!(
+        "{}: ok (scenario `{}`: {} tasks, {} obstacles; schemes {})\n",
         file.display(),
         s.name,
         s.tasks().len(),
         s.obstacles().len(),
         schemes.join(", ")
-    );
-    Ok(())
+    ))
 }
 
 fn schemes(s: &Scenario, choice: SchemeChoice) -> Vec<Scheme> {
@@ -203,17 +230,11 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
         );
     }
 
-    std::fs::create_dir_all(&args.out).map_err(|e| {
-        runtime(format!(
-            "{}: cannot create the output directory: {e}",
-            args.out.display()
-        ))
-    })?;
-    for (file, contents) in &files {
-        let path = args.out.join(file);
-        write_atomic(&path, contents.as_bytes())
-            .map_err(|e| runtime(format!("{}: cannot write: {e}", path.display())))?;
-    }
+    let contents: Vec<(&str, &[u8])> = files
+        .iter()
+        .map(|(name, text)| (name.as_str(), text.as_bytes()))
+        .collect();
+    write_all(&args.out, &contents).map_err(|e| runtime(e.to_string()))?;
 
     let text = match args.format {
         Format::Table => {
@@ -224,12 +245,12 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
         Format::Json => table::render_json(&summaries),
         Format::Csv => table::render_csv(&scenario, &summaries),
     };
-    let mut stdout = std::io::stdout().lock();
-    stdout
-        .write_all(text.as_bytes())
-        .and_then(|()| stdout.flush())
-        .map_err(|e| runtime(format!("cannot write to stdout: {e}")))?;
+    stdout(&text)?;
     // The file list goes to stderr so that stdout stays machine-readable.
-    eprintln!("wrote {} files to {}", files.len(), args.out.display());
+    console::err(&format!(
+        "wrote {} files to {}\n",
+        files.len(),
+        args.out.display()
+    ));
     Ok(())
 }

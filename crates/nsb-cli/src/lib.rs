@@ -3,6 +3,8 @@
 
 #[cfg(feature = "cli")]
 pub mod cli;
+#[cfg(feature = "cli")]
+mod console;
 pub mod output;
 #[cfg(feature = "plot")]
 pub mod plot;

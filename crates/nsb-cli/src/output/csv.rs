@@ -105,8 +105,9 @@ pub fn render(scenario: &Scenario, trace: &Trace) -> String {
                     let _ = write!(out, "{r}");
                 }
                 if moves {
-                    cell(&mut out, row.obstacles[j][0]);
-                    cell(&mut out, row.obstacles[j][1]);
+                    let [cx, cy] = row.obstacles.get(j).copied().unwrap_or([f64::NAN; 2]);
+                    cell(&mut out, cx);
+                    cell(&mut out, cy);
                 }
             }
         }

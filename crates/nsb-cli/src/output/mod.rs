@@ -1,8 +1,8 @@
 //! What `nsb run` writes: the per-step CSV, the results table (text, CSV,
-//! JSON), all through atomic writes.
+//! JSON), all written together or not at all ([`write_all`]).
 
 mod atomic;
 pub mod csv;
 pub mod table;
 
-pub use atomic::write_atomic;
+pub use atomic::{WriteError, write_all};

@@ -33,8 +33,14 @@ fn time_decimals(dt: f64) -> usize {
 pub fn render(scenario: &Scenario, traces: &[Trace]) -> String {
     let dt = scenario.dt();
     let dec = time_decimals(dt);
-    let time = |t: Option<f64>| match t {
+    let time = |t: Option<f64>| match t.filter(|t| t.is_finite()) {
         Some(t) => format!("{t:.dec$} ({:.dec$})", RunSummary::paper_time(t, dt)),
+        None => "-".to_owned(),
+    };
+    // A metric that overflowed (which a valid scenario should not produce) is
+    // shown as missing, not as `NaN`.
+    let fixed = |x: Option<f64>, dec: usize| match x.filter(|x| x.is_finite()) {
+        Some(x) => format!("{x:.dec$}"),
         None => "-".to_owned(),
     };
     let obstacles = scenario.obstacles();
@@ -52,14 +58,16 @@ pub fn render(scenario: &Scenario, traces: &[Trace]) -> String {
     row("outcome", &|t| t.summary.outcome.replace('_', " "));
     row("time to goal [s]", &|t| time(t.summary.time_to_goal));
     row("path length [cm]", &|t| {
-        format!("{:.3}", t.summary.path_length)
+        fixed(Some(t.summary.path_length), 3)
     });
     for (i, o) in obstacles.iter().enumerate() {
         let label = format!("min clearance {} [cm]", o.name);
-        row(&label, &|t| format!("{:.3}", t.summary.min_clearance[i]));
+        row(&label, &|t| {
+            fixed(t.summary.min_clearance.get(i).copied(), 3)
+        });
     }
     row("time in forbidden zone [s]", &|t| {
-        format!("{:.dec$}", t.summary.time_in_forbidden)
+        fixed(Some(t.summary.time_in_forbidden), dec)
     });
     row("forbidden-zone entries", &|t| {
         t.summary.forbidden_entries.to_string()
@@ -72,10 +80,7 @@ pub fn render(scenario: &Scenario, traces: &[Trace]) -> String {
     });
     for o in &obstacles {
         let label = format!("first avoidance speed {} [cm/s]", o.name);
-        row(&label, &|t| match t.first_avoidance_speed(o.task) {
-            Some(v) => format!("{v:.3}"),
-            None => "-".to_owned(),
-        });
+        row(&label, &|t| fixed(t.first_avoidance_speed(o.task), 3));
     }
     for o in &obstacles {
         let label = format!("activation switches {}", o.name);
@@ -88,11 +93,13 @@ pub fn render(scenario: &Scenario, traces: &[Trace]) -> String {
         .map(|(l, _)| l.chars().count())
         .max()
         .unwrap_or(0);
-    let col_w: Vec<usize> = (0..traces.len())
-        .map(|j| {
+    let col_w: Vec<usize> = traces
+        .iter()
+        .enumerate()
+        .map(|(j, t)| {
             rows.iter()
-                .map(|(_, v)| v[j].chars().count())
-                .chain([traces[j].summary.scheme.len()])
+                .filter_map(|(_, v)| v.get(j).map(|c| c.chars().count()))
+                .chain([t.summary.scheme.len()])
                 .max()
                 .unwrap_or(0)
         })
@@ -119,9 +126,15 @@ pub fn render(scenario: &Scenario, traces: &[Trace]) -> String {
 }
 
 /// The table as CSV: one row per scheme, columns named like the JSON fields,
-/// `min_clearance` split into `min_clearance_<obstacle>`; empty cells for `null`.
+/// `min_clearance` split into `min_clearance_<obstacle>`; empty cells for
+/// `null` (and for a value that is not finite).
 pub fn render_csv(scenario: &Scenario, summaries: &[RunSummary]) -> String {
-    let opt = |x: Option<f64>| x.map(|x| x.to_string()).unwrap_or_default();
+    // Empty cells for `null` and for anything not finite.
+    let opt = |x: Option<f64>| {
+        x.filter(|x| x.is_finite())
+            .map(|x| x.to_string())
+            .unwrap_or_default()
+    };
     let mut out = String::from("scheme,reached_goal,time_to_goal,path_length");
     for o in scenario.obstacles() {
         let _ = write!(out, ",min_clearance_{}", o.name);
@@ -136,15 +149,15 @@ pub fn render_csv(scenario: &Scenario, summaries: &[RunSummary]) -> String {
             s.scheme,
             s.reached_goal,
             opt(s.time_to_goal),
-            s.path_length
+            opt(Some(s.path_length))
         );
-        for c in &s.min_clearance {
-            let _ = write!(out, ",{c}");
+        for &c in &s.min_clearance {
+            let _ = write!(out, ",{}", opt(Some(c)));
         }
         let _ = writeln!(
             out,
             ",{},{},{},{},{},{}",
-            s.time_in_forbidden,
+            opt(Some(s.time_in_forbidden)),
             s.forbidden_entries,
             opt(s.first_detection_time),
             opt(s.first_forbidden_time),
