@@ -31,7 +31,7 @@ pub(crate) enum Framing {
 }
 
 impl Framing {
-    fn from(window: Option<Window>, reason: impl FnOnce() -> String) -> Self {
+    fn or_nothing(window: Option<Window>, reason: impl FnOnce() -> String) -> Self {
         match window {
             Some(w) => Framing::Window(w),
             None => Framing::Nothing(reason()),
@@ -105,7 +105,7 @@ pub(crate) fn overall(scenario: &Scenario, traces: &[Trace]) -> Framing {
         pts.extend(zone_near(o, path.as_deref(), &reach));
     }
     let window = Window::around(pts).and_then(|w| w.padded(0.04, 0.5));
-    Framing::from(window, beyond_limit)
+    Framing::or_nothing(window, beyond_limit)
 }
 
 /// The zoom on obstacle `index`: the part of the runs inside its detection
@@ -129,10 +129,10 @@ pub(crate) fn zoom(scenario: &Scenario, traces: &[Trace], index: usize) -> Optio
             .then(|| Window::around(zone))
             .flatten()
             .and_then(|w| w.padded(0.12, 0.5));
-        return Some(Framing::from(window, || {
+        return Some(Framing::or_nothing(window, || {
             format!(
-                "no run enters the detection zone of {}, and the zone is not finite \
-                 and within ±{} cm",
+                "no run enters the detection zone of {}, and the zone does not lie \
+                 within ±{} cm",
                 o.name,
                 axis::short(axis::LIMIT)
             )
@@ -148,5 +148,5 @@ pub(crate) fn zoom(scenario: &Scenario, traces: &[Trace], index: usize) -> Optio
         x: (w.x.0.min(cx - half), w.x.1.max(cx + half)),
         y: (w.y.0.min(cy - half), w.y.1.max(cy + half)),
     };
-    Some(Framing::from(w.padded(0.12, 0.5), beyond_limit))
+    Some(Framing::or_nothing(w.padded(0.12, 0.5), beyond_limit))
 }
