@@ -133,12 +133,18 @@ fn runtime(message: String) -> Failure {
     Failure { code: 1, message }
 }
 
+/// Reads and validates the scenario, and prints its warnings (e.g. a goal
+/// ranked above other tasks, which NSB then ignores) on stderr.
 fn read(path: &Path, max_records: u64) -> Result<Scenario, Failure> {
     let limits = Limits::default().with_max_records(max_records);
-    Scenario::from_path_with(path, &limits).map_err(|e| Failure {
+    let scenario = Scenario::from_path_with(path, &limits).map_err(|e| Failure {
         code: 2,
         message: e.to_string(),
-    })
+    })?;
+    for w in scenario.warnings() {
+        console::err(&format!("warning: {w}\n"));
+    }
+    Ok(scenario)
 }
 
 /// Runs the command line and returns the process exit code. Nothing in it

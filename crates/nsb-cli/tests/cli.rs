@@ -439,3 +439,42 @@ fn readme_beyond_the_paper_quotes_real_runs() {
         assert_eq!(time("collinear.toml", scheme).outcome, "reached", "{s}");
     }
 }
+
+/// A goal ranked above an obstacle is valid but hides it under NSB: `check`
+/// and `run` say so on stderr (and still succeed); shipped scenarios never warn.
+#[test]
+fn a_goal_above_other_tasks_is_warned_about() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("upside-down.toml");
+    fs::write(
+        &file,
+        "[robot]\nstart = [0.0, 0.0]\n\n[[tasks]]\nkind = \"goal\"\nposition = [40.0, -3.0]\n\n\
+         [[tasks]]\nkind = \"obstacle\"\ncentre = [20.0, -5.0]\nd = 8.0\nthr = 10.0\n",
+    )
+    .unwrap();
+    let warning = format!(
+        "warning: {}:5:8: tasks[0]: task `goal` has full rank",
+        file.display()
+    );
+    nsb()
+        .arg("check")
+        .arg(&file)
+        .assert()
+        .success()
+        .stderr(predicate::str::starts_with(warning.clone()));
+    nsb()
+        .args(["run", "--no-plots", "--scheme", "nsb", "--out"])
+        .arg(dir.path().join("out"))
+        .arg(&file)
+        .assert()
+        .success()
+        .stderr(predicate::str::contains(warning));
+    for s in shipped() {
+        nsb()
+            .arg("check")
+            .arg(&s)
+            .assert()
+            .success()
+            .stderr(predicate::str::is_empty());
+    }
+}
