@@ -1,26 +1,22 @@
 //! `nsb.Controller`: the core's stepping controller over built-in tasks, and
 //! what one step reports about each task (`nsb.Step`, `nsb.TaskStep`).
 
+use nsb_core::Slot;
 use nsb_core::nalgebra::Vector2;
 use nsb_core::task::Builtin;
-use nsb_core::{Scheme, Slot};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-use crate::convert::{point, points_array, vector};
-use crate::error::{core, invalid, unknown_scheme, wrong_type};
+use crate::convert::{check_finite, optional_real, point, points_array, real, vector};
+use crate::error::{core, invalid, out_of_memory, wrong_type};
 use crate::scenario::PyScenario;
+use crate::scheme::scheme_from;
 use crate::task::{extract_task, task_object};
 
 use nsb_scenario::TaskRow;
 pub use nsb_scenario::{MAX_TASKS, PlanarController as Planar};
-
-/// Parses a scheme name: "lcs", "msc", "nsb" or "nsb-strict".
-pub fn scheme_from(name: &str) -> PyResult<Scheme> {
-    name.parse().map_err(|_| unknown_scheme(name))
-}
 
 /// What one task contributed at one step: its kind and the scenario
 /// library's [`TaskRow`], the very numbers `nsb.simulate` and the CLI's CSV hold.
@@ -158,7 +154,7 @@ impl PyStep {
 #[pyclass(name = "Controller", module = "nsb")]
 #[derive(Clone)]
 pub struct PyController {
-    pub(crate) inner: Planar,
+    inner: Planar,
 }
 
 impl PyController {
@@ -175,7 +171,11 @@ impl PyController {
 impl PyController {
     #[new]
     #[pyo3(signature = (tasks, scheme = "nsb", speed_limit = None))]
-    fn new(tasks: &Bound<'_, PyAny>, scheme: &str, speed_limit: Option<f64>) -> PyResult<Self> {
+    fn new(
+        tasks: &Bound<'_, PyAny>,
+        scheme: &str,
+        #[pyo3(from_py_with = optional_real)] speed_limit: Option<f64>,
+    ) -> PyResult<Self> {
         let scheme = scheme_from(scheme)?;
         let mut inner = Planar::new(scheme);
         if let Some(limit) = speed_limit {
@@ -261,40 +261,51 @@ impl PyController {
     /// from the controller's current state: every row sees the same previous
     /// command (the "previous" reference velocity) and the same hysteresis
     /// memory, and the controller itself is left unchanged. So
-    /// `c.step_many(P)[i]` equals `copy.copy(c).step(P[i])`; for controllers
-    /// without state (the default "geometric" rule and "lower_priority"
-    /// reference) it equals a loop of `c.step(P[i])`. Use it for velocity
-    /// fields, not to simulate a trajectory.
+    /// `c.step_many(points)[i]` equals `copy.copy(c).step(points[i])`; for
+    /// controllers without state (the default "geometric" rule and
+    /// "lower_priority" reference) it equals a loop of `c.step(points[i])`.
+    /// Use it for velocity fields, not to simulate a trajectory.
     ///
     /// Args:
-    ///     P: Robot positions, an array-like of shape (N, 2), finite.
+    ///     points: Robot positions, an array-like of shape (N, 2), finite.
     ///
     /// Returns:
     ///     The commanded velocities, a float64 array of shape (N, 2).
-    #[pyo3(signature = (P))]
-    #[allow(non_snake_case)]
+    ///
+    /// Raises:
+    ///     MemoryError: The result cannot be allocated.
+    #[pyo3(signature = (points))]
     fn step_many<'py>(
         slf: &Bound<'py, Self>,
-        P: &Bound<'py, PyAny>,
+        points: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let py = slf.py();
-        let array = points_array(P, "P")?;
-        // Read NumPy's own buffer when it is contiguous (row-major), else one copy.
+        let array = points_array(points, "points")?;
         let view = array.as_array();
-        let copied: Vec<f64>;
+        let n = view.shape()[0];
+        // Reserve the result before reading the input: a broadcast view costs
+        // no memory however many rows it has, its result may not fit.
+        let mut out = Vec::new();
+        n.checked_mul(2)
+            .and_then(|len| out.try_reserve_exact(len).ok())
+            .ok_or_else(|| out_of_memory("points", n))?;
+        check_finite(&view, "points")?;
+        // Read NumPy's own buffer when it is contiguous (row-major), else one copy.
+        let mut copied = Vec::new();
         let ps: &[f64] = match view.as_slice() {
             Some(flat) => flat,
             None => {
-                copied = view.iter().copied().collect();
+                copied
+                    .try_reserve_exact(2 * n)
+                    .map_err(|_| out_of_memory("points", n))?;
+                copied.extend(view.iter().copied());
                 &copied
             }
         };
         // Work on a copy and drop the borrow before releasing the GIL, so that
         // other threads may step this controller meanwhile.
         let base = slf.try_borrow()?.inner.clone();
-        let n = ps.len() / 2;
         let flat = py.detach(move || {
-            let mut out = Vec::with_capacity(2 * n);
             // One scratch controller. A memoryless one gives every row its own
             // command as it is; otherwise it is reset to `base` before each row
             // (`clone_from` copies only the tasks in use, where `clone` would
@@ -311,7 +322,7 @@ impl PyController {
             }
             out
         });
-        let array = Array2::from_shape_vec((n, 2), flat).map_err(|e| invalid("P", e))?;
+        let array = Array2::from_shape_vec((n, 2), flat).map_err(|e| invalid("points", e))?;
         Ok(array.into_pyarray(py))
     }
 
@@ -322,7 +333,7 @@ impl PyController {
     ///
     /// Args:
     ///     dt: The time step, s (finite, > 0).
-    fn advance(&mut self, dt: f64) -> PyResult<()> {
+    fn advance(&mut self, #[pyo3(from_py_with = real)] dt: f64) -> PyResult<()> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(invalid("dt", format!("must be finite and > 0, got {dt}")));
         }

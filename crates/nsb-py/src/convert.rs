@@ -1,20 +1,171 @@
 //! NumPy in, NumPy out: positions and velocities cross the boundary as
-//! float64 arrays, never as per-element Python objects.
+//! float64 arrays, never as per-element Python objects; numbers as floats.
+//!
+//! A single position is read directly from the forms users hold (a list or
+//! tuple of two numbers, a 1-D ndarray of two reals): going through a new
+//! NumPy array first would double the cost of `Controller.step`. Every other
+//! form goes through NumPy, which decides what it accepts, so both ways
+//! accept and refuse the same inputs.
 
 use nsb_core::nalgebra::Vector2;
+use numpy::ndarray::ArrayViewD;
 use numpy::{
-    AllowTypeChange, PyArray1, PyArrayDescrMethods, PyArrayLikeDyn, PyUntypedArray,
-    PyUntypedArrayMethods,
+    AllowTypeChange, Element, PyArray1, PyArrayDescrMethods, PyArrayLikeDyn, PyArrayMethods,
+    PyUntypedArray, PyUntypedArrayMethods,
 };
 use pyo3::prelude::*;
-use pyo3::types::{PyBytes, PyString};
+use pyo3::sync::PyOnceLock;
+use pyo3::types::{PyBytes, PyFloat, PyInt, PyList, PyString, PyTuple, PyType};
 
-use crate::error::{invalid, wrong_type};
+use crate::error::{invalid, is_overflow, wrong_dtype, wrong_type};
+
+/// A Python real number as a float: the `from_py_with` of every float parameter.
+///
+/// A number too large for a float (an int ≥ 2**1024), which Python refuses
+/// with `OverflowError`, becomes ±inf, the float IEEE 754 rounding gives
+/// it, so that the parameter's own check refuses it with the documented
+/// `NsbError` that names the parameter ("`gain` must be a finite number").
+/// Anything that is not a number stays a `TypeError`.
+pub fn real(obj: &Bound<'_, PyAny>) -> PyResult<f64> {
+    match obj.extract::<f64>() {
+        Err(e) if is_overflow(obj.py(), &e) => {
+            if obj.lt(0).unwrap_or(false) {
+                Ok(f64::NEG_INFINITY)
+            } else {
+                Ok(f64::INFINITY)
+            }
+        }
+        read => read,
+    }
+}
+
+/// [`real`] for an optional parameter: None stays None.
+pub fn optional_real(obj: &Bound<'_, PyAny>) -> PyResult<Option<f64>> {
+    if obj.is_none() {
+        Ok(None)
+    } else {
+        real(obj).map(Some)
+    }
+}
+
+/// One item of a list or tuple read directly: a float, an int (`True` is 1,
+/// as NumPy reads it) or a NumPy floating or integer scalar; None for
+/// anything else, which is left to NumPy.
+fn number(item: &Bound<'_, PyAny>) -> Option<f64> {
+    if let Ok(f) = item.cast::<PyFloat>() {
+        return Some(f.value());
+    }
+    if item.is_instance_of::<PyInt>() {
+        // Most ints fit in i64, whose conversion rounds to nearest as `float()`
+        // does, without making a Python float first.
+        return match item.extract::<i64>() {
+            Ok(i) => Some(i as f64),
+            Err(_) => real(item).ok(),
+        };
+    }
+    if is_numpy_real(item) {
+        return real(item).ok();
+    }
+    None
+}
+
+/// Whether `item` is a NumPy floating or integer scalar, whose `float()` is
+/// the value NumPy's own cast to float64 gives.
+fn is_numpy_real(item: &Bound<'_, PyAny>) -> bool {
+    // Subclass tests of the type, not `isinstance`: that looks `__class__` up
+    // on the item at every miss, which doubled the cost of these items.
+    static FLOATING: PyOnceLock<Py<PyType>> = PyOnceLock::new();
+    static INTEGER: PyOnceLock<Py<PyType>> = PyOnceLock::new();
+    let py = item.py();
+    let ty = item.get_type();
+    [(&FLOATING, "floating"), (&INTEGER, "integer")]
+        .into_iter()
+        .any(|(cell, name)| {
+            cell.import(py, "numpy", name)
+                .and_then(|t| ty.is_subclass(t))
+                .unwrap_or(false)
+        })
+}
+
+/// A real NumPy element type, widened to float64 as NumPy casts it.
+trait Widen: Element + Copy {
+    fn widen(self) -> f64;
+}
+
+macro_rules! widen {
+    ($($t:ty),*) => {$(
+        impl Widen for $t {
+            fn widen(self) -> f64 {
+                // Round to nearest for 64-bit integers, as NumPy's C cast does.
+                self as f64
+            }
+        }
+    )*};
+}
+widen!(f64, f32, i64, i32, i16, i8, u64, u32, u16, u8);
+
+/// The two elements of a 1-D array of type `T`.
+fn elements<T: Widen>(array: &Bound<'_, PyUntypedArray>) -> Option<[f64; 2]> {
+    let a = array.cast::<PyArray1<T>>().ok()?;
+    Some([a.get_owned(0)?.widen(), a.get_owned(1)?.widen()])
+}
+
+/// The two elements of a 1-D array of shape (2,) and a native real dtype.
+fn array_pair(array: &Bound<'_, PyUntypedArray>) -> Option<[f64; 2]> {
+    if array.shape() != [2] {
+        return None;
+    }
+    let dtype = array.dtype();
+    if dtype.is_native_byteorder() == Some(false) {
+        return None;
+    }
+    match (dtype.kind(), dtype.itemsize()) {
+        (b'f', 8) => elements::<f64>(array),
+        (b'f', 4) => elements::<f32>(array),
+        (b'i', 8) => elements::<i64>(array),
+        (b'i', 4) => elements::<i32>(array),
+        (b'i', 2) => elements::<i16>(array),
+        (b'i', 1) => elements::<i8>(array),
+        (b'u', 8) => elements::<u64>(array),
+        (b'u', 4) => elements::<u32>(array),
+        (b'u', 2) => elements::<u16>(array),
+        (b'u', 1) => elements::<u8>(array),
+        _ => None,
+    }
+}
+
+/// A position read without NumPy: a list or tuple of two numbers, or a
+/// 1-D ndarray of two reals; None for every other form.
+fn pair(obj: &Bound<'_, PyAny>) -> Option<[f64; 2]> {
+    if let Ok(list) = obj.cast::<PyList>() {
+        if list.len() != 2 {
+            return None;
+        }
+        return Some([
+            number(&list.get_item(0).ok()?)?,
+            number(&list.get_item(1).ok()?)?,
+        ]);
+    }
+    if let Ok(tuple) = obj.cast::<PyTuple>() {
+        if tuple.len() != 2 {
+            return None;
+        }
+        return Some([
+            number(&tuple.get_item(0).ok()?)?,
+            number(&tuple.get_item(1).ok()?)?,
+        ]);
+    }
+    if let Ok(array) = obj.cast::<PyUntypedArray>() {
+        return array_pair(array);
+    }
+    None
+}
 
 /// Reads any array-like of real numbers as a float64 array.
 ///
 /// Strings, `None`, complex or object arrays are a `TypeError`: NumPy would
-/// cast some of them silently (`None` to NaN, complex to its real part).
+/// cast some of them silently (`None` to NaN, complex to its real part). A
+/// number too large for a float is an `NsbError`, as for a float parameter.
 fn float_array<'py>(
     obj: &Bound<'py, PyAny>,
     what: &str,
@@ -24,16 +175,17 @@ fn float_array<'py>(
         return Err(wrong_type(what, expected, obj));
     }
     if let Ok(array) = obj.cast::<PyUntypedArray>() {
-        let kind = array.dtype().kind();
-        if !matches!(kind, b'i' | b'u' | b'f') {
-            return Err(pyo3::exceptions::PyTypeError::new_err(format!(
-                "{what}: expected {expected}, got an array of dtype {}",
-                array.dtype()
-            )));
+        let dtype = array.dtype();
+        if !matches!(dtype.kind(), b'i' | b'u' | b'f') {
+            return Err(wrong_dtype(what, expected, dtype));
         }
     }
     match obj.extract::<PyArrayLikeDyn<'py, f64, AllowTypeChange>>() {
         Ok(a) => Ok(a),
+        Err(e) if is_overflow(obj.py(), &e) => Err(invalid(
+            what,
+            "must be finite, got a number too large for a float",
+        )),
         Err(_) => Err(wrong_type(what, expected, obj)),
     }
 }
@@ -52,8 +204,8 @@ fn shape_text(shape: &[usize]) -> String {
     }
 }
 
-/// A finite planar point from an array-like of shape (2,).
-pub fn point(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vector2<f64>> {
+/// A position through NumPy: every form [`pair`] does not read.
+fn array_point(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<[f64; 2]> {
     let a = float_array(obj, what, "an array-like of 2 numbers")?;
     let view = a.as_array();
     if view.shape() != [2] {
@@ -65,14 +217,19 @@ pub fn point(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vector2<f64>> {
             ),
         ));
     }
-    let p = Vector2::new(view[[0]], view[[1]]);
-    if !p.iter().all(|x| x.is_finite()) {
-        return Err(invalid(
-            what,
-            format!("must be finite, got [{}, {}]", p.x, p.y),
-        ));
+    Ok([view[[0]], view[[1]]])
+}
+
+/// A finite planar point from an array-like of shape (2,).
+pub fn point(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vector2<f64>> {
+    let [x, y] = match pair(obj) {
+        Some(p) => p,
+        None => array_point(obj, what)?,
+    };
+    if !(x.is_finite() && y.is_finite()) {
+        return Err(invalid(what, format!("must be finite, got [{x}, {y}]")));
     }
-    Ok(p)
+    Ok(Vector2::new(x, y))
 }
 
 /// An optional point: `None` stays `None`.
@@ -86,40 +243,46 @@ pub fn optional_point(
     }
 }
 
-/// A validated (N, 2) array of finite points, still NumPy's memory (no copy
-/// for a float64 array), for batch calls that read it with the GIL released.
+/// An (N, 2) array of points, still NumPy's memory (no copy for a float64
+/// array), for batch calls that read it with the GIL released. Not yet
+/// checked to be finite: see [`check_finite`].
 pub fn points_array<'py>(
     obj: &Bound<'py, PyAny>,
     what: &str,
 ) -> PyResult<PyArrayLikeDyn<'py, f64, AllowTypeChange>> {
     let a = float_array(obj, what, "an array-like of shape (N, 2)")?;
-    let view = a.as_array();
-    let shape = view.shape();
+    let shape = a.shape();
     if shape.len() != 2 || shape[1] != 2 {
         return Err(invalid(
             what,
             format!("expected shape (N, 2), got shape {}", shape_text(shape)),
         ));
     }
+    Ok(a)
+}
+
+/// Refuses an (N, 2) array with a non-finite value, naming its row.
+pub fn check_finite(view: &ArrayViewD<'_, f64>, what: &str) -> PyResult<()> {
     // One flat pass (a slice walk for a contiguous array); rows only to name the bad one.
-    if !view.iter().all(|x| x.is_finite()) {
-        for (i, row) in view.outer_iter().enumerate() {
-            if !row.iter().all(|x| x.is_finite()) {
-                return Err(invalid(
-                    &format!("{what}[{i}]"),
-                    format!("must be finite, got [{}, {}]", row[0], row[1]),
-                ));
-            }
+    if view.iter().all(|x| x.is_finite()) {
+        return Ok(());
+    }
+    for (i, row) in view.outer_iter().enumerate() {
+        if !row.iter().all(|x| x.is_finite()) {
+            return Err(invalid(
+                &format!("{what}[{i}]"),
+                format!("must be finite, got [{}, {}]", row[0], row[1]),
+            ));
         }
     }
-    drop(view);
-    Ok(a)
+    Ok(())
 }
 
 /// Finite planar points from an array-like of shape (N, 2), row by row.
 pub fn points(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<Vector2<f64>>> {
     let a = points_array(obj, what)?;
     let view = a.as_array();
+    check_finite(&view, what)?;
     Ok(view
         .outer_iter()
         .map(|row| Vector2::new(row[0], row[1]))

@@ -1,8 +1,13 @@
-//! Every mapping from a Rust error to a Python exception lives here, so that
-//! the module raises one consistent family: [`NsbError`] (a `ValueError`) for
-//! wrong values, `TypeError` for wrong types, and never `PanicException`.
+//! Every Python exception the module raises is made here, so that it raises
+//! one consistent family: [`NsbError`] (a `ValueError`) for wrong values,
+//! `TypeError` for wrong types, `OSError` for files that cannot be read,
+//! `MemoryError` for results that cannot be allocated, and never
+//! `PanicException`.
 
-use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyTypeError, PyValueError};
+use nsb_core::Scheme;
+use pyo3::exceptions::{
+    PyFileNotFoundError, PyMemoryError, PyOSError, PyOverflowError, PyTypeError, PyValueError,
+};
 use pyo3::prelude::*;
 
 pyo3::create_exception!(
@@ -34,17 +39,29 @@ pub fn wrong_type(what: &str, expected: &str, got: &Bound<'_, PyAny>) -> PyErr {
     PyTypeError::new_err(format!("{what}: expected {expected}, got {got}"))
 }
 
+/// An array of a dtype that is not a real number (bool, complex, str, object...).
+pub fn wrong_dtype(what: &str, expected: &str, dtype: impl std::fmt::Display) -> PyErr {
+    PyTypeError::new_err(format!(
+        "{what}: expected {expected}, got an array of dtype {dtype}"
+    ))
+}
+
 /// A parameter the core refused; `context` is the Python constructor that got it.
 pub fn core(context: &str, err: nsb_core::Error) -> PyErr {
     invalid(context, err)
 }
 
-/// An unknown scheme name.
+/// An unknown scheme name; the known ones are the core's.
 pub fn unknown_scheme(name: &str) -> PyErr {
+    let known: Vec<String> = Scheme::ALL
+        .iter()
+        .map(|s| format!("{:?}", s.name()))
+        .collect();
     invalid(
         "scheme",
         format!(
-            "unknown scheme {name:?}: expected one of \"lcs\", \"msc\", \"nsb\", \"nsb-strict\""
+            "unknown scheme {name:?}: expected one of {}",
+            known.join(", ")
         ),
     )
 }
@@ -71,4 +88,19 @@ pub fn scenario_file(err: &nsb_scenario::ScenarioError) -> PyErr {
         // OSError picks its subclass from the errno (PermissionError, ...).
         _ => PyOSError::new_err(args),
     }
+}
+
+/// A result of `rows` rows of two float64 that cannot be allocated.
+pub fn out_of_memory(what: &str, rows: usize) -> PyErr {
+    let bytes = rows as u128 * 16;
+    PyMemoryError::new_err(format!(
+        "{what}: cannot allocate the result, {rows} rows of 2 floats ({bytes} bytes)"
+    ))
+}
+
+/// Whether Python refused a number as a float because it is too large
+/// (`OverflowError`, e.g. `float(10**400)`): the callers turn it into the
+/// value error of the parameter that got it.
+pub fn is_overflow(py: Python<'_>, err: &PyErr) -> bool {
+    err.is_instance_of::<PyOverflowError>(py)
 }

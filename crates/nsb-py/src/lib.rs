@@ -3,14 +3,19 @@
 //!
 //! Every class here is a thin wrapper: it converts Python values to the
 //! core's types, calls `nsb-core` (or the scenario library `nsb_scenario`), and
-//! converts the result back to NumPy arrays. All error mapping is in
+//! converts the result back to NumPy arrays. Every exception is made in
 //! [`error`].
+//!
+//! The modules depend one way: [`error`] ← [`convert`] ← [`task`] ←
+//! [`scenario`] ← {[`controller`], [`simulate`]}, and [`scheme`] parses the
+//! scheme names of the last two.
 #![deny(missing_docs)]
 
 pub mod controller;
 pub mod convert;
 pub mod error;
 pub mod scenario;
+pub mod scheme;
 pub mod simulate;
 pub mod task;
 

@@ -10,7 +10,6 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-use crate::controller::{PyController, scheme_from};
 use crate::convert::vector;
 use crate::error::{scenario as scenario_error, scenario_file as scenario_file_error};
 use crate::task::task_object;
@@ -18,7 +17,9 @@ use crate::task::task_object;
 /// A parsed and validated scenario: robot, prioritised tasks, simulation
 /// settings and the schemes to compare (format: `docs/scenario-format.md`).
 ///
-/// Build one with `Scenario.from_toml(path)` or `Scenario.from_str(text)`.
+/// Build one with `Scenario.from_toml(path)` or `Scenario.from_str(text)`;
+/// `Controller.from_scenario(scenario, scheme)` builds its controller and
+/// `nsb.simulate(scenario, scheme)` runs it.
 #[pyclass(name = "Scenario", module = "nsb", frozen)]
 pub struct PyScenario {
     pub(crate) inner: Scenario,
@@ -67,20 +68,6 @@ impl PyScenario {
     fn from_str(text: &str, origin: &str) -> PyResult<Self> {
         let inner = Scenario::from_toml_str(text, origin).map_err(scenario_error)?;
         Ok(Self { inner })
-    }
-
-    /// The controller the scenario describes, for `scheme`.
-    ///
-    /// Args:
-    ///     scheme: "nsb", "nsb-strict", "lcs" or "msc".
-    ///
-    /// Returns:
-    ///     A new `nsb.Controller`, same as `Controller.from_scenario(self, scheme)`.
-    #[pyo3(signature = (scheme = "nsb"))]
-    fn controller(&self, scheme: &str) -> PyResult<PyController> {
-        Ok(PyController {
-            inner: self.inner.controller(scheme_from(scheme)?),
-        })
     }
 
     /// The scenario's name: `[scenario].name`, else the file stem.

@@ -1,15 +1,16 @@
 //! `nsb.simulate`: one closed-loop run recorded by the scenario library's
 //! `Trace` (the very data the command line writes to CSV), as NumPy arrays.
 
+use nsb_scenario::summary::RunSummary;
 use nsb_scenario::trace::{Trace, simulate as run};
 use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-use crate::controller::scheme_from;
 use crate::error::invalid;
 use crate::scenario::PyScenario;
+use crate::scheme::scheme_from;
 use crate::task::task_object;
 
 /// A read-only 1-D array, so that a `Result` cannot drift from its run.
@@ -99,9 +100,6 @@ pub struct PyRunResult {
     /// Where the robot ended, after the last step's motion; shape (2,).
     #[pyo3(get)]
     final_position: Py<PyArray1<f64>>,
-    /// How the run ended: "reached", "stuck" (the stall detector fired) or "timed_out".
-    #[pyo3(get)]
-    outcome: &'static str,
     /// A unicycle's heading φ at each sample, rad, shape (steps,); None for a holonomic robot.
     #[pyo3(get)]
     heading: Option<Py<PyArray1<f64>>>,
@@ -111,8 +109,8 @@ pub struct PyRunResult {
     wheels: Option<Py<PyArray2<f64>>>,
     /// Each task's record, in priority order.
     tasks: Vec<Py<PyTaskTrace>>,
-    /// The summary, with the JSON field names of `nsb run --format json`.
-    summary: Py<PyDict>,
+    /// The summary, as the scenario library made it.
+    summary: RunSummary,
     steps: usize,
 }
 
@@ -130,13 +128,19 @@ impl PyRunResult {
     /// first_forbidden_time, steps, outcome. A new dict on every access.
     #[getter]
     fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        self.summary.bind(py).copy()
+        summary_dict(py, &self.summary)
+    }
+
+    /// How the run ended: "reached", "stuck" (the stall detector fired) or "timed_out".
+    #[getter]
+    fn outcome(&self) -> &'static str {
+        self.summary.outcome
     }
 
     /// Whether the stall detector ended the run (`outcome == "stuck"`).
     #[getter]
     fn stuck(&self) -> bool {
-        self.outcome == "stuck"
+        self.summary.outcome == "stuck"
     }
 
     /// The number of steps recorded.
@@ -152,6 +156,43 @@ impl PyRunResult {
             self.steps
         )
     }
+}
+
+/// The summary as a new dict, equal to what `json.loads` makes of the
+/// command line's JSON: the same keys in the same order, and None where the
+/// JSON has null (a time that did not occur, or a float JSON cannot hold:
+/// serde_json writes a non-finite one as null).
+fn summary_dict<'py>(py: Python<'py>, s: &RunSummary) -> PyResult<Bound<'py, PyDict>> {
+    // Destructured so that a new field of `RunSummary` fails to compile here
+    // rather than go missing from the dict.
+    let RunSummary {
+        scheme,
+        reached_goal,
+        time_to_goal,
+        path_length,
+        min_clearance,
+        time_in_forbidden,
+        forbidden_entries,
+        first_detection_time,
+        first_forbidden_time,
+        steps,
+        outcome,
+    } = s;
+    let json = |x: f64| x.is_finite().then_some(x);
+    let d = PyDict::new(py);
+    d.set_item("scheme", scheme)?;
+    d.set_item("reached_goal", reached_goal)?;
+    d.set_item("time_to_goal", time_to_goal.and_then(json))?;
+    d.set_item("path_length", json(*path_length))?;
+    let clearances: Vec<Option<f64>> = min_clearance.iter().map(|&x| json(x)).collect();
+    d.set_item("min_clearance", clearances)?;
+    d.set_item("time_in_forbidden", json(*time_in_forbidden))?;
+    d.set_item("forbidden_entries", forbidden_entries)?;
+    d.set_item("first_detection_time", first_detection_time.and_then(json))?;
+    d.set_item("first_forbidden_time", first_forbidden_time.and_then(json))?;
+    d.set_item("steps", steps)?;
+    d.set_item("outcome", outcome)?;
+    Ok(d)
 }
 
 /// Converts a finished run to Python, task by task.
@@ -196,12 +237,6 @@ fn result(py: Python<'_>, scenario: Py<PyScenario>, trace: Trace) -> PyResult<Py
             },
         )?);
     }
-    let json = serde_json::to_string(&trace.summary).map_err(|e| invalid("summary", e))?;
-    let summary = py
-        .import("json")?
-        .call_method1("loads", (json,))?
-        .cast_into::<PyDict>()?
-        .unbind();
     Ok(PyRunResult {
         steps: samples.len(),
         scheme: trace.scheme.name(),
@@ -209,7 +244,6 @@ fn result(py: Python<'_>, scenario: Py<PyScenario>, trace: Trace) -> PyResult<Py
         p: pairs(py, samples.iter().map(|r| r.position))?,
         v: pairs(py, samples.iter().map(|r| r.command))?,
         final_position: column(py, trace.final_position.to_vec())?,
-        outcome: trace.summary.outcome,
         heading: if samples.iter().all(|r| r.heading.is_some()) && !samples.is_empty() {
             Some(column(
                 py,
@@ -224,7 +258,7 @@ fn result(py: Python<'_>, scenario: Py<PyScenario>, trace: Trace) -> PyResult<Py
             None
         },
         tasks,
-        summary,
+        summary: trace.summary,
         scenario,
     })
 }

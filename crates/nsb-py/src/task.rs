@@ -13,7 +13,7 @@ use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyDictMethods};
 
-use crate::convert::{optional_point, point, points, vector};
+use crate::convert::{optional_point, optional_real, point, points, real, vector};
 use crate::error::{core, invalid, wrong_type};
 
 /// The activation rule named `name`, with `band` for the rules that take one.
@@ -54,11 +54,11 @@ impl PyGoal {
     #[pyo3(signature = (target, gain = 1.0, *, max_speed = None, velocity = None, weight = 1.0, dead_band = 0.0))]
     fn new(
         target: &Bound<'_, PyAny>,
-        gain: f64,
-        max_speed: Option<f64>,
+        #[pyo3(from_py_with = real)] gain: f64,
+        #[pyo3(from_py_with = optional_real)] max_speed: Option<f64>,
         velocity: Option<&Bound<'_, PyAny>>,
-        weight: f64,
-        dead_band: f64,
+        #[pyo3(from_py_with = real)] weight: f64,
+        #[pyo3(from_py_with = real)] dead_band: f64,
     ) -> PyResult<Self> {
         let target = point(target, "Goal: target")?;
         let velocity = optional_point(velocity, "Goal: velocity")?.unwrap_or_else(Vector2::zeros);
@@ -177,17 +177,17 @@ impl PyObstacle {
     #[allow(clippy::too_many_arguments)]
     fn new(
         centre: &Bound<'_, PyAny>,
-        d: f64,
-        thr: f64,
-        radius: f64,
-        gain: f64,
+        #[pyo3(from_py_with = real)] d: f64,
+        #[pyo3(from_py_with = real)] thr: f64,
+        #[pyo3(from_py_with = real)] radius: f64,
+        #[pyo3(from_py_with = real)] gain: f64,
         activation: &str,
-        band: Option<f64>,
+        #[pyo3(from_py_with = optional_real)] band: Option<f64>,
         reference: &str,
         velocity: Option<&Bound<'_, PyAny>>,
         escape: Option<&Bound<'_, PyAny>>,
-        weight: f64,
-        dead_band: f64,
+        #[pyo3(from_py_with = real)] weight: f64,
+        #[pyo3(from_py_with = real)] dead_band: f64,
     ) -> PyResult<Self> {
         let centre = point(centre, "Obstacle: centre")?;
         let shape = Shape::circle(centre, radius).map_err(|e| core("Obstacle", e))?;
@@ -212,16 +212,16 @@ impl PyObstacle {
     fn segment(
         a: &Bound<'_, PyAny>,
         b: &Bound<'_, PyAny>,
-        d: f64,
-        thr: f64,
-        gain: f64,
+        #[pyo3(from_py_with = real)] d: f64,
+        #[pyo3(from_py_with = real)] thr: f64,
+        #[pyo3(from_py_with = real)] gain: f64,
         activation: &str,
-        band: Option<f64>,
+        #[pyo3(from_py_with = optional_real)] band: Option<f64>,
         reference: &str,
         velocity: Option<&Bound<'_, PyAny>>,
         escape: Option<&Bound<'_, PyAny>>,
-        weight: f64,
-        dead_band: f64,
+        #[pyo3(from_py_with = real)] weight: f64,
+        #[pyo3(from_py_with = real)] dead_band: f64,
     ) -> PyResult<Self> {
         let a = point(a, "Obstacle.segment: a")?;
         let b = point(b, "Obstacle.segment: b")?;
@@ -246,16 +246,16 @@ impl PyObstacle {
     #[allow(clippy::too_many_arguments)]
     fn polygon(
         vertices: &Bound<'_, PyAny>,
-        d: f64,
-        thr: f64,
-        gain: f64,
+        #[pyo3(from_py_with = real)] d: f64,
+        #[pyo3(from_py_with = real)] thr: f64,
+        #[pyo3(from_py_with = real)] gain: f64,
         activation: &str,
-        band: Option<f64>,
+        #[pyo3(from_py_with = optional_real)] band: Option<f64>,
         reference: &str,
         velocity: Option<&Bound<'_, PyAny>>,
         escape: Option<&Bound<'_, PyAny>>,
-        weight: f64,
-        dead_band: f64,
+        #[pyo3(from_py_with = real)] weight: f64,
+        #[pyo3(from_py_with = real)] dead_band: f64,
     ) -> PyResult<Self> {
         let vertices = points(vertices, "Obstacle.polygon: vertices")?;
         let polygon = Polygon::new(&vertices).map_err(|e| {
@@ -294,7 +294,11 @@ impl PyObstacle {
     /// closed polyline of shape (n, 2): `outline(d)` bounds the forbidden
     /// zone, `outline(thr)` the detection zone, `outline()` the shape itself.
     #[pyo3(signature = (offset = 0.0))]
-    fn outline<'py>(&self, py: Python<'py>, offset: f64) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    fn outline<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = real)] offset: f64,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         if !(offset.is_finite() && offset >= 0.0) {
             return Err(invalid(
                 "Obstacle.outline: offset",
@@ -475,7 +479,7 @@ fn escape_from(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Escape<f64>> {
             .map_err(|_| wrong_type("Obstacle: escape", "a dict with str keys", &key))?;
         match key.as_str() {
             "tangential" => {
-                let speed: f64 = value.extract().map_err(|_| {
+                let speed = real(&value).map_err(|_| {
                     wrong_type("Obstacle: escape[\"tangential\"]", "a number", &value)
                 })?;
                 escape = Escape::tangential(speed)
@@ -546,11 +550,11 @@ impl PyWallFollow {
     #[pyo3(signature = (obstacle, speed, *, engage = None, cone = 0.5, weight = 1.0, dead_band = 0.0))]
     fn new(
         obstacle: &Bound<'_, PyAny>,
-        speed: f64,
-        engage: Option<f64>,
-        cone: f64,
-        weight: f64,
-        dead_band: f64,
+        #[pyo3(from_py_with = real)] speed: f64,
+        #[pyo3(from_py_with = optional_real)] engage: Option<f64>,
+        #[pyo3(from_py_with = real)] cone: f64,
+        #[pyo3(from_py_with = real)] weight: f64,
+        #[pyo3(from_py_with = real)] dead_band: f64,
     ) -> PyResult<Self> {
         let o = obstacle
             .cast::<PyObstacle>()

@@ -84,12 +84,13 @@ def test_tasks_compare_by_value():
 
 def test_from_scenario_builds_the_files_controller(paper):
     a = nsb.Controller.from_scenario(paper, "nsb")
-    b = paper.controller("nsb")
     c = paper_controller("nsb")
-    assert a.tasks == b.tasks == c.tasks == paper.tasks
+    assert a.tasks == c.tasks == paper.tasks
+    assert (a.scheme, a.speed_limit) == ("nsb", paper.speed_limit)
     for p in ([0, 0], NEAR, [25.0, -12.0], [39.5, -3.1]):
-        va, vb, vc = a.step(p), b.step(p), c.step(p)
-        assert np.array_equal(va, vc) and np.array_equal(vb, vc)
+        assert np.array_equal(a.step(p), c.step(p))
+    with pytest.raises(TypeError):
+        nsb.Controller.from_scenario(str(paper.origin))  # type: ignore[arg-type]
 
 
 def grid(n: int = 41) -> np.ndarray:
@@ -99,11 +100,11 @@ def grid(n: int = 41) -> np.ndarray:
 
 @pytest.mark.parametrize("scheme", ["lcs", "msc", "nsb", "nsb-strict"])
 def test_step_many_equals_a_loop_of_step(scheme):
-    P = grid()
+    points = grid()
     c = paper_controller(scheme)
-    V = c.step_many(P)
-    assert V.shape == P.shape and V.dtype == np.float64
-    loop = np.array([c.step(p) for p in P])
+    V = c.step_many(points)
+    assert V.shape == points.shape and V.dtype == np.float64
+    loop = np.array([c.step(p) for p in points])
     assert np.array_equal(V, loop)
 
 
@@ -121,33 +122,37 @@ def test_step_many_of_a_stateful_controller_steps_each_row_from_the_current_stat
     c = paper_controller(activation="hysteresis", band=0.5, reference="previous")
     for p in ([0, 0], [10, -1], NEAR):
         c.step(p)
-    P = grid(15)
-    V = c.step_many(P)
-    one_step_copies = np.array([copy.copy(c).step(p) for p in P])
+    points = grid(15)
+    V = c.step_many(points)
+    one_step_copies = np.array([copy.copy(c).step(p) for p in points])
     assert np.array_equal(V, one_step_copies)
     # ... which differs from a fresh controller: the state matters.
     fresh = paper_controller(activation="hysteresis", band=0.5, reference="previous")
-    assert not np.array_equal(V, fresh.step_many(P))
+    assert not np.array_equal(V, fresh.step_many(points))
 
 
 def test_step_many_accepts_an_empty_batch_and_non_contiguous_input():
     c = paper_controller()
     assert c.step_many(np.zeros((0, 2))).shape == (0, 2)
-    P = grid(9)
-    wide = np.zeros((len(P), 4))
-    wide[:, ::2] = P  # a strided view
-    assert np.array_equal(c.step_many(wide[:, ::2]), c.step_many(P))
-    assert np.array_equal(c.step_many(P.astype(np.float32)), c.step_many(P.astype(np.float32).astype(np.float64)))
+    points = grid(9)
+    wide = np.zeros((len(points), 4))
+    wide[:, ::2] = points  # a strided view
+    assert np.array_equal(c.step_many(wide[:, ::2]), c.step_many(points))
+    as_f32 = points.astype(np.float32)
+    assert np.array_equal(c.step_many(as_f32), c.step_many(as_f32.astype(np.float64)))
+    # A broadcast view (stride 0) reads its one row for each of its rows.
+    row = np.array([[13.0, -1.0]])
+    assert np.array_equal(c.step_many(np.broadcast_to(row, (5, 2))), c.step_many(np.repeat(row, 5, axis=0)))
 
 
 def test_step_many_from_several_threads_gives_the_same_answer():
     c = paper_controller()
-    P = grid(61)
-    expected = c.step_many(P)
+    points = grid(61)
+    expected = c.step_many(points)
     results: list[np.ndarray] = []
 
     def work() -> None:
-        results.append(c.step_many(P))
+        results.append(c.step_many(points))
 
     threads = [threading.Thread(target=work) for _ in range(4)]
     for t in threads:

@@ -94,6 +94,59 @@ def test_summary_has_the_cli_json_fields_and_values(runs, cli_out, scheme):
     }
 
 
+def same_json(a, b) -> bool:
+    """Equal values of equal types, as `json.loads` gives them (1 and 1.0 differ)."""
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(same_json(x, y) for x, y in zip(a, b))
+    if isinstance(a, dict) and isinstance(b, dict):
+        return list(a) == list(b) and all(same_json(a[k], b[k]) for k in a)
+    return type(a) is type(b) and a == b
+
+
+def cli_summary_rows(path: Path, out: Path) -> list[dict] | None:
+    """The rows of `nsb run`'s <name>-summary.json, or None if it refused the file."""
+    done = subprocess.run(
+        [*cli(), "run", str(path), "--out", str(out), "--no-plots"],
+        cwd=ROOT, capture_output=True, text=True, check=False,
+    )
+    if done.returncode == 2:
+        return None
+    assert done.returncode == 0, done.stderr
+    return json.loads((out / f"{path.stem}-summary.json").read_text())
+
+
+@pytest.mark.parametrize("name", sorted(p.stem for p in (ROOT / "scenarios").glob("*.toml")))
+def test_summary_is_the_cli_summary_json(name, tmp_path):
+    # Every shipped scenario, so that stuck and timed-out runs (None for
+    # their times) and several obstacles (min_clearance lists) are covered.
+    path = ROOT / "scenarios" / f"{name}.toml"
+    rows = cli_summary_rows(path, tmp_path)
+    assert rows is not None
+    scenario = nsb.Scenario.from_toml(path)
+    assert [row["scheme"] for row in rows] == scenario.schemes
+    for row in rows:
+        summary = nsb.simulate(scenario, row["scheme"]).summary
+        assert same_json(summary, row), (row["scheme"], summary, row)
+
+
+def test_summary_of_a_run_whose_metrics_overflow_is_the_cli_summary_json(tmp_path):
+    # A huge dt overflows the path length: the JSON holds null there (or the
+    # scenario is refused, by both alike).
+    path = tmp_path / "huge-dt.toml"
+    path.write_text(
+        "[scenario]\nschemes = [\"nsb\"]\n[robot]\nstart = [0.0, 0.0]\n"
+        "[simulation]\ndt = 1e300\nduration = 1e301\n"
+        "[[tasks]]\nkind = \"goal\"\nposition = [40.0, -3.0]\n"
+    )
+    rows = cli_summary_rows(path, tmp_path)
+    if rows is None:
+        with pytest.raises(nsb.ScenarioError):
+            nsb.Scenario.from_toml(path)
+        return
+    (row,) = rows
+    assert same_json(nsb.simulate(nsb.Scenario.from_toml(path), "nsb").summary, row)
+
+
 def test_scenario_properties(paper):
     assert paper.name == "paper" and paper.schemes == ["lcs", "msc", "nsb"]
     assert np.array_equal(paper.start, [0.0, 0.0]) and np.array_equal(paper.goal, [40.0, -3.0])
@@ -124,9 +177,10 @@ def test_result_arrays(runs):
     # Read-only: a Result cannot drift from its run.
     with pytest.raises(ValueError):
         r.p[0, 0] = 1.0
-    # summary is a fresh dict each time.
+    # summary is a fresh dict each time, down to its lists.
     r.summary["steps"] = -1
-    assert r.summary["steps"] == 201
+    r.summary["min_clearance"].append(-1.0)
+    assert r.summary["steps"] == 201 and len(r.summary["min_clearance"]) == 1
 
 
 def test_scenario_from_string_with_defaults_runs():
