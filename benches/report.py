@@ -3,7 +3,8 @@
 Reads what that run left behind:
 - criterion's estimates, ``target/criterion/<group>/<bench>/[<param>/]new/{benchmark,estimates}.json``
   (the median is ``estimates.json``'s ``median.point_estimate``, in ns);
-- ``target/bench/python.json`` from ``benches/python/compare.py --json``;
+- ``target/bench/python.json`` from ``benches/python/compare.py --json`` (with the
+  position forms of ``benches/python/input_forms.py``);
 - ``target/bench/cli.json`` from hyperfine's ``--export-json``;
 - ``target/bench/instructions.json`` from ``benches/count.py`` (callgrind);
 
@@ -44,6 +45,7 @@ TARGET_PY_VS_NUMPY = 20.0
 TARGET_MANY_RATE = 20e6
 TARGET_MANY_VS_NUMPY = 5.0
 TARGET_CLI_S = 0.050
+TARGET_FORM_RATIO = 1.2
 
 
 def criterion_medians() -> tuple[dict[str, float], dict[str, float]]:
@@ -189,6 +191,27 @@ def python_section(py: dict) -> tuple[list[str], list[str]]:
             f"`step_many` ≥ 5× vectorised NumPy at N = {many['count']} ({many['numpy_s'] / many['nsb_s']:.2f}×)",
         ),
     ]
+    forms = py.get("input_forms")
+    if forms:
+        timed = [f for f in forms if f["ratio"] is not None]
+        worst = max(timed, key=lambda f: f["ratio"])
+        lines += [
+            "",
+            "`Controller.step` with the position in each form (`benches/python/input_forms.py`,"
+            " outside the detection zone; the repeats take the forms in turn):",
+            "",
+            "| form of the position | median | / fastest |",
+            "| --- | ---: | ---: |",
+        ]
+        for f in forms:
+            ratio = "" if f["ratio"] is None else f"{f['ratio']:.2f}×"
+            lines.append(f"| {f['form']} | {seconds(f['seconds'])} | {ratio} |")
+        targets.append(
+            verdict(
+                worst["ratio"] <= TARGET_FORM_RATIO,
+                f"every form of the position within 20 % of the fastest (slowest: {worst['form']}, {worst['ratio']:.2f}×)",
+            )
+        )
     return lines, targets
 
 

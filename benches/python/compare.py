@@ -6,7 +6,9 @@ times, with timeit's repeat and the median of the repeats:
 
 - one step for one robot: ``nsb.Controller.step`` vs ``numpy_nsb.step``;
 - one step for N robots: ``nsb.Controller.step_many`` vs ``numpy_nsb.step_many``;
-- a whole run of the paper's scenario: ``nsb.simulate`` vs ``numpy_nsb.simulate``.
+- a whole run of the paper's scenario: ``nsb.simulate`` vs ``numpy_nsb.simulate``;
+- ``nsb.Controller.step`` with the position in each form a user may hold
+  (``input_forms.py``, which also runs alone).
 
 Prints a table and, with ``--json FILE``, writes the figures for the report.
 
@@ -29,6 +31,7 @@ import numpy as np
 import nsb
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+import input_forms  # noqa: E402
 import numpy_nsb as base  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -132,6 +135,7 @@ def main() -> None:
     ours = median_seconds(lambda: nsb.simulate(scenario, SCHEME), 200, repeat)
     theirs = median_seconds(lambda: base.simulate(SCHEME), 5, repeat)
     rows.append((f"simulate, paper scenario ({steps} steps)", ours, theirs, steps))
+    forms = input_forms.measure(controller, 20_000, repeat)
 
     print(f"python {platform.python_version()}, numpy {np.__version__}, nsb {nsb.__version__}")
     print(f"BLAS: {blas_info()}")
@@ -143,6 +147,7 @@ def main() -> None:
         print(f"{what:44} {fmt(ours):>12} {fmt(theirs):>12} {theirs / ours:>9.1f}x")
     many = rows[2]
     print(f"step_many: nsb {many[3] / many[1] / 1e6:.1f} M robot-steps/s, numpy {many[3] / many[2] / 1e6:.1f} M robot-steps/s")
+    input_forms.print_table(forms)
 
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
@@ -158,6 +163,7 @@ def main() -> None:
                     "rows": [
                         {"what": w, "nsb_s": o, "numpy_s": t, "count": c} for w, o, t, c in rows
                     ],
+                    "input_forms": forms,
                 },
                 indent=2,
             )
