@@ -135,7 +135,7 @@ def main() -> None:
     ours = median_seconds(lambda: nsb.simulate(scenario, SCHEME), 200, repeat)
     theirs = median_seconds(lambda: base.simulate(SCHEME), 5, repeat)
     rows.append((f"simulate, paper scenario ({steps} steps)", ours, theirs, steps))
-    forms = input_forms.measure(controller, 20_000, repeat)
+    forms = input_forms.measure(controller, 2_000, 201 if repeat > 3 else 3)
 
     print(f"python {platform.python_version()}, numpy {np.__version__}, nsb {nsb.__version__}")
     print(f"BLAS: {blas_info()}")

@@ -11,8 +11,10 @@ beside them for scale.
 
 timeit runs ``step(p)`` ``--number`` times per repeat; the repeats take the
 forms in turn (so that a slow moment of a shared machine touches all forms
-alike) and each form's figure is the median of its repeats. The ratio is to
-the fastest form; the issue's target is every form within 1.2x.
+alike) and are short (well within a scheduler time slice), and each form's
+figure is the median of its repeats, beside its fastest repeat (the least
+disturbed by other processes). The ratio is of the medians, to the fastest
+form; the issue's target is every form within 1.2x.
 
 Usage: python benches/python/input_forms.py [--quick] [--json FILE]
 """
@@ -69,16 +71,21 @@ def measure(controller: nsb.Controller, number: int, repeat: int) -> list[dict[s
     medians = {name: statistics.median(r) for name, r in runs.items()}
     fastest = min(t for name, t in medians.items() if name in inputs)
     return [
-        {"form": name, "seconds": t, "ratio": t / fastest if name in inputs else None}
+        {
+            "form": name,
+            "seconds": t,
+            "fastest_repeat": min(runs[name]),
+            "ratio": t / fastest if name in inputs else None,
+        }
         for name, t in medians.items()
     ]
 
 
 def print_table(rows: list[dict[str, object]]) -> None:
-    print(f"{'Controller.step(p), form of p':36} {'median':>10} {'/ fastest':>10}")
+    print(f"{'Controller.step(p), form of p':36} {'median':>10} {'/ fastest':>10} {'fastest repeat':>15}")
     for r in rows:
         ratio = "" if r["ratio"] is None else f"{r['ratio']:.2f}x"
-        print(f"{r['form']:36} {r['seconds'] * 1e6:>7.3f} µs {ratio:>10}")
+        print(f"{r['form']:36} {r['seconds'] * 1e6:>7.3f} µs {ratio:>10} {r['fastest_repeat'] * 1e6:>12.3f} µs")
     worst = max((r for r in rows if r["ratio"] is not None), key=lambda r: r["ratio"])
     print(f"slowest form / fastest: {worst['ratio']:.2f}x ({worst['form']}; target ≤ {TARGET_RATIO}x)")
 
@@ -87,9 +94,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer repeats (a smoke run)")
     parser.add_argument("--json", type=Path, help="write the figures to this file")
-    parser.add_argument("--number", type=int, default=20_000, help="calls per repeat (default 20000)")
+    parser.add_argument("--number", type=int, default=2_000, help="calls per repeat (default 2000)")
     args = parser.parse_args()
-    repeat = 3 if args.quick else 41
+    repeat = 3 if args.quick else 201
     controller = nsb.Controller.from_scenario(nsb.Scenario.from_toml(SCENARIO), "nsb")
     rows = measure(controller, args.number, repeat)
     print(f"python {platform.python_version()}, numpy {np.__version__}, nsb {nsb.__version__}")
