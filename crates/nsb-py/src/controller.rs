@@ -9,7 +9,7 @@ use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-use crate::convert::{check_finite, optional_real, point, points_array, real, vector};
+use crate::convert::{check_points, optional_real, point, points_array, real, vector};
 use crate::error::{core, invalid, out_of_memory, wrong_type};
 use crate::scenario::PyScenario;
 use crate::scheme::scheme_from;
@@ -289,7 +289,7 @@ impl PyController {
         n.checked_mul(2)
             .and_then(|len| out.try_reserve_exact(len).ok())
             .ok_or_else(|| out_of_memory("points", n))?;
-        check_finite(&view, "points")?;
+        check_points(&view, "points")?;
         // Read NumPy's own buffer when it is contiguous (row-major), else one copy.
         let mut copied = Vec::new();
         let ps: &[f64] = match view.as_slice() {

@@ -7,6 +7,7 @@
 //! form goes through NumPy, which decides what it accepts, so both ways
 //! accept and refuse the same inputs.
 
+use nsb_core::limits::{MAX_MAGNITUDE, in_range};
 use nsb_core::nalgebra::Vector2;
 use numpy::ndarray::ArrayViewD;
 use numpy::{
@@ -17,7 +18,7 @@ use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyBytes, PyFloat, PyInt, PyList, PyString, PyTuple, PyType};
 
-use crate::error::{invalid, is_overflow, wrong_dtype, wrong_type};
+use crate::error::{bad_point, invalid, is_overflow, point_overflow, wrong_dtype, wrong_type};
 
 /// A Python real number as a float: the `from_py_with` of every float parameter.
 ///
@@ -165,7 +166,7 @@ fn pair(obj: &Bound<'_, PyAny>) -> Option<[f64; 2]> {
 ///
 /// Strings, `None`, complex or object arrays are a `TypeError`: NumPy would
 /// cast some of them silently (`None` to NaN, complex to its real part). A
-/// number too large for a float is an `NsbError`, as for a float parameter.
+/// number too large for a float is an `NsbError`, as infinity is.
 fn float_array<'py>(
     obj: &Bound<'py, PyAny>,
     what: &str,
@@ -182,10 +183,7 @@ fn float_array<'py>(
     }
     match obj.extract::<PyArrayLikeDyn<'py, f64, AllowTypeChange>>() {
         Ok(a) => Ok(a),
-        Err(e) if is_overflow(obj.py(), &e) => Err(invalid(
-            what,
-            "must be finite, got a number too large for a float",
-        )),
+        Err(e) if is_overflow(obj.py(), &e) => Err(point_overflow(what)),
         Err(_) => Err(wrong_type(what, expected, obj)),
     }
 }
@@ -220,16 +218,20 @@ fn array_point(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<[f64; 2]> {
     Ok([view[[0]], view[[1]]])
 }
 
-/// A finite planar point from an array-like of shape (2,).
+/// A planar point from an array-like of shape (2,), within the core's range
+/// (finite, each coordinate within ±`MAX_MAGNITUDE`), which the core's
+/// constructors and `step` would refuse anyway, though without the Python
+/// argument's name (and `step` silently, with a zero command).
 pub fn point(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vector2<f64>> {
     let [x, y] = match pair(obj) {
         Some(p) => p,
         None => array_point(obj, what)?,
     };
-    if !(x.is_finite() && y.is_finite()) {
-        return Err(invalid(what, format!("must be finite, got [{x}, {y}]")));
+    let p = Vector2::new(x, y);
+    if !in_range(&p) {
+        return Err(bad_point(what, x, y));
     }
-    Ok(Vector2::new(x, y))
+    Ok(p)
 }
 
 /// An optional point: `None` stays `None`.
@@ -245,7 +247,7 @@ pub fn optional_point(
 
 /// An (N, 2) array of points, still NumPy's memory (no copy for a float64
 /// array), for batch calls that read it with the GIL released. Not yet
-/// checked to be finite: see [`check_finite`].
+/// checked to be within range: see [`check_points`].
 pub fn points_array<'py>(
     obj: &Bound<'py, PyAny>,
     what: &str,
@@ -261,28 +263,26 @@ pub fn points_array<'py>(
     Ok(a)
 }
 
-/// Refuses an (N, 2) array with a non-finite value, naming its row.
-pub fn check_finite(view: &ArrayViewD<'_, f64>, what: &str) -> PyResult<()> {
-    // One flat pass (a slice walk for a contiguous array); rows only to name the bad one.
-    if view.iter().all(|x| x.is_finite()) {
+/// Refuses an (N, 2) array with a point [`point`] would refuse, naming its row.
+pub fn check_points(view: &ArrayViewD<'_, f64>, what: &str) -> PyResult<()> {
+    // One flat pass (a slice walk for a contiguous array); rows only to name
+    // the bad one. `x.abs() <= MAX_MAGNITUDE` is false for NaN too.
+    if view.iter().all(|x| x.abs() <= MAX_MAGNITUDE) {
         return Ok(());
     }
     for (i, row) in view.outer_iter().enumerate() {
-        if !row.iter().all(|x| x.is_finite()) {
-            return Err(invalid(
-                &format!("{what}[{i}]"),
-                format!("must be finite, got [{}, {}]", row[0], row[1]),
-            ));
+        if !row.iter().all(|x| x.abs() <= MAX_MAGNITUDE) {
+            return Err(bad_point(&format!("{what}[{i}]"), row[0], row[1]));
         }
     }
     Ok(())
 }
 
-/// Finite planar points from an array-like of shape (N, 2), row by row.
+/// Planar points within the core's range from an array-like of shape (N, 2), row by row.
 pub fn points(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<Vector2<f64>>> {
     let a = points_array(obj, what)?;
     let view = a.as_array();
-    check_finite(&view, what)?;
+    check_points(&view, what)?;
     Ok(view
         .outer_iter()
         .map(|row| Vector2::new(row[0], row[1]))

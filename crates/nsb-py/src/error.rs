@@ -5,6 +5,8 @@
 //! `PanicException`.
 
 use nsb_core::Scheme;
+use nsb_core::error::Number;
+use nsb_core::limits::Bound as Range;
 use pyo3::exceptions::{
     PyFileNotFoundError, PyMemoryError, PyOSError, PyOverflowError, PyTypeError, PyValueError,
 };
@@ -44,6 +46,35 @@ pub fn wrong_dtype(what: &str, expected: &str, dtype: impl std::fmt::Display) ->
     PyTypeError::new_err(format!(
         "{what}: expected {expected}, got an array of dtype {dtype}"
     ))
+}
+
+/// A point (a position, a velocity, a vertex) the core would refuse: a
+/// coordinate that is not finite or lies beyond the core's range.
+pub fn bad_point(what: &str, x: f64, y: f64) -> PyErr {
+    let (x, y, range) = (Number(x), Number(y), Range::Magnitude);
+    if x.0.is_finite() && y.0.is_finite() {
+        invalid(
+            what,
+            format!("[{x}, {y}] is out of range; allowed range: {range}"),
+        )
+    } else {
+        invalid(
+            what,
+            format!("must be finite, got [{x}, {y}]; allowed range: {range}"),
+        )
+    }
+}
+
+/// A point with a coordinate too large even for a float (an int ≥ 2**1024
+/// in a list NumPy converts), refused as [`bad_point`] refuses infinity.
+pub fn point_overflow(what: &str) -> PyErr {
+    invalid(
+        what,
+        format!(
+            "must be finite, got a number too large for a float; allowed range: {}",
+            Range::Magnitude
+        ),
+    )
 }
 
 /// A parameter the core refused; `context` is the Python constructor that got it.

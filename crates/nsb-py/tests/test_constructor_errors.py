@@ -70,7 +70,7 @@ CASES: list[tuple[str, str, str, str, Callable[[float], object]]] = [
     ("WallFollow weight", "WallFollow", "weight", NON_NEGATIVE, lambda x: nsb.WallFollow(_obstacle(), 3, weight=x)),
     (
         "Controller speed_limit",
-        "speed_limit",
+        "Controller",
         "speed_limit",
         POSITIVE,
         lambda x: nsb.Controller([], speed_limit=x),

@@ -18,8 +18,10 @@ from conftest import PAPER_TOML, paper_controller
         ([1.0, 2.0, 3.0], r"^p: expected shape \(2,\), got shape \(3,\)$"),
         ([[1.0, 2.0]], r"^p: expected shape \(2,\), got shape \(1, 2\)$"),
         (np.float64(1.0), r"^p: expected shape \(2,\), got shape \(\)$"),
-        ([np.nan, 0.0], r"^p: must be finite, got \[NaN, 0\]$"),
-        ([0.0, np.inf], r"^p: must be finite, got \[0, inf\]$"),
+        ([np.nan, 0.0], r"^p: must be finite, got \[NaN, 0\]; allowed range: \[-1e9, 1e9\]$"),
+        ([0.0, np.inf], r"^p: must be finite, got \[0, inf\]; allowed range: \[-1e9, 1e9\]$"),
+        ((2e9, 0.0), r"^p: \[2000000000, 0\] is out of range; allowed range: \[-1e9, 1e9\]$"),
+        (np.array([0.0, -1e300]), r"^p: \[0, -1e300\] is out of range; allowed range: \[-1e9, 1e9\]$"),
     ],
 )
 def test_step_refuses_bad_positions(p, message):
@@ -50,7 +52,8 @@ def test_step_refuses_wrong_types(p):
         (np.zeros(4), nsb.NsbError, r"^points: expected shape \(N, 2\), got shape \(4,\)$"),
         (np.zeros((3, 3)), nsb.NsbError, r"^points: expected shape \(N, 2\), got shape \(3, 3\)$"),
         (np.zeros((2, 2, 2)), nsb.NsbError, r"^points: expected shape \(N, 2\), got shape \(2, 2, 2\)$"),
-        ([[0, 0], [1, np.nan]], nsb.NsbError, r"^points\[1\]: must be finite, got \[1, NaN\]$"),
+        ([[0, 0], [1, np.nan]], nsb.NsbError, r"^points\[1\]: must be finite, got \[1, NaN\]; allowed range: \[-1e9, 1e9\]$"),
+        (np.array([[0, 0], [0, 0], [-2e9, 1]]), nsb.NsbError, r"^points\[2\]: \[-2000000000, 1\] is out of range; allowed range: \[-1e9, 1e9\]$"),
         ("xy", TypeError, r"^points: expected an array-like of shape \(N, 2\), got str$"),
         ([[0, 0], [1]], TypeError, r"^points: expected an array-like of shape \(N, 2\), got list$"),
         (np.zeros((2, 2), dtype=complex), TypeError, r"^points: expected an array-like of shape \(N, 2\), got an array of dtype complex128$"),
@@ -98,25 +101,12 @@ def test_unknown_scheme_everywhere(paper):
         nsb.Controller([], scheme=3)  # type: ignore[arg-type]
 
 
+# The core's own messages for every parameter are in test_constructor_errors.py.
 @pytest.mark.parametrize(
     ("make", "message"),
     [
-        (lambda: nsb.Obstacle((0, 0), 8, 5), r"^Obstacle: `thr` \(5\) must be greater than `d` \(8\)"),
-        (lambda: nsb.Obstacle((0, 0), -1, 5), r"^Obstacle: `d` must be greater than zero$"),
-        (lambda: nsb.Obstacle((0, 0), 1, 2, radius=-1), r"^Obstacle: `radius` must not be negative$"),
-        (lambda: nsb.Obstacle((0, 0), 1, 2, gain=np.nan), r"^Obstacle: `gain` must be a finite number$"),
-        (lambda: nsb.Obstacle((0, 0), 1, 2, activation="hysteresis"), r'^Obstacle: activation "hysteresis" needs a `band`'),
-        (lambda: nsb.Obstacle((0, 0), 1, 2, band=0.5), r'^Obstacle: activation "geometric" takes no `band`'),
-        (lambda: nsb.Obstacle((0, 0), 1, 2, activation="smooth", band=0), r"^Obstacle: `band` must be greater than zero$"),
-        (lambda: nsb.Obstacle((0, 0), 1, 2, activation="sometimes"), r'^Obstacle: unknown activation rule "sometimes": expected one of "always"'),
-        (lambda: nsb.Obstacle((0, 0), 1, 2, reference="next"), r'^Obstacle: unknown reference "next"'),
-        (lambda: nsb.Obstacle((0, np.inf), 1, 2), r"^Obstacle: centre: must be finite, got \[0, inf\]$"),
-        (lambda: nsb.Goal((0, 0), 0), r"^Goal: `gain` must be greater than zero$"),
-        (lambda: nsb.Goal((0, 0), max_speed=-5), r"^Goal: `speed_limit` must be greater than zero$"),
-        (lambda: nsb.Goal((0, 0), weight=-1), r"^Goal: `weight` must not be negative$"),
-        (lambda: nsb.Goal((0, 0), dead_band=-1), r"^Goal: `dead_band` must not be negative$"),
+        (lambda: nsb.Obstacle((0, np.inf), 1, 2), r"^Obstacle: centre: must be finite, got \[0, inf\]; allowed range: \[-1e9, 1e9\]$"),
         (lambda: nsb.Goal([1, 2, 3]), r"^Goal: target: expected shape \(2,\), got shape \(3,\)$"),
-        (lambda: nsb.Controller([], speed_limit=0), r"^Controller: `speed_limit` must be greater than zero$"),
         (lambda: nsb.Controller([nsb.Goal((0, 0))] * 65), r"^tasks: a controller holds at most 64 tasks$"),
     ],
 )
@@ -224,7 +214,7 @@ FLOAT_PARAMETERS = [
     (lambda v: obstacle(activation="smooth", band=v), "Obstacle: `band`"),
     (lambda v: obstacle(weight=v), "Obstacle: `weight`"),
     (lambda v: obstacle(dead_band=v), "Obstacle: `dead_band`"),
-    (lambda v: obstacle(escape={"tangential": v}), 'Obstacle: escape["tangential"]'),
+    (lambda v: obstacle(escape={"tangential": v}), 'Obstacle: escape["tangential"]: `tangential`'),
     (lambda v: nsb.Obstacle.segment((0, 0), (1, 0), v, 2), "Obstacle: `d`"),
     (lambda v: nsb.Obstacle.segment((0, 0), (1, 0), 1, v), "Obstacle: `thr`"),
     (lambda v: nsb.Obstacle.segment((0, 0), (1, 0), 1, 2, gain=v), "Obstacle: `gain`"),
@@ -235,18 +225,13 @@ FLOAT_PARAMETERS = [
     (lambda v: nsb.Obstacle.polygon(TRIANGLE, 1, 2, dead_band=v), "Obstacle: `dead_band`"),
     (lambda v: nsb.WallFollow(obstacle(), v), "WallFollow: `speed`"),
     (lambda v: nsb.WallFollow(obstacle(), 1, engage=v), "WallFollow: `engage`"),
-    (lambda v: nsb.WallFollow(obstacle(), 1, cone=v), "WallFollow: cone"),
+    (lambda v: nsb.WallFollow(obstacle(), 1, cone=v), "WallFollow: `cone`"),
     (lambda v: nsb.WallFollow(obstacle(), 1, weight=v), "WallFollow: `weight`"),
     (lambda v: nsb.WallFollow(obstacle(), 1, dead_band=v), "WallFollow: `dead_band`"),
     (lambda v: nsb.Controller([], speed_limit=v), "Controller: `speed_limit`"),
     (lambda v: obstacle().outline(v), "Obstacle.outline: offset"),
     (lambda v: nsb.Controller([]).advance(v), "dt"),
 ]
-
-# The core still names these after its own fields (issue 10, "The core owns
-# names, ranges and messages"); remove the mark once it names them right.
-MISNAMED = {"Goal: `max_speed`", "WallFollow: `speed`", "WallFollow: `engage`"}
-
 
 def message(make, value) -> str:
     with pytest.raises(nsb.NsbError) as e:
@@ -262,16 +247,7 @@ def test_a_number_too_large_for_a_float_is_refused_as_infinity_is(make, name):
     assert "finite" in message(make, math.inf) or "must be in" in message(make, math.inf)
 
 
-@pytest.mark.parametrize(
-    ("make", "name"),
-    [
-        pytest.param(*case, marks=pytest.mark.xfail(strict=True, reason="the core names another parameter"))
-        if case[1] in MISNAMED
-        else case
-        for case in FLOAT_PARAMETERS
-    ],
-    ids=[n for _, n in FLOAT_PARAMETERS],
-)
+@pytest.mark.parametrize(("make", "name"), FLOAT_PARAMETERS, ids=[n for _, n in FLOAT_PARAMETERS])
 def test_a_non_finite_number_names_its_parameter(make, name):
     for value in (math.inf, -math.inf, math.nan, 10**400):
         assert message(make, value).startswith(name), value
@@ -280,17 +256,17 @@ def test_a_non_finite_number_names_its_parameter(make, name):
 @pytest.mark.parametrize(
     ("make", "text"),
     [
-        (lambda: paper_controller().step([10**400, 0]), r"^p: must be finite, got \[inf, 0\]$"),
-        (lambda: paper_controller().step((0.0, -(10**400))), r"^p: must be finite, got \[0, -inf\]$"),
-        (lambda: paper_controller().step_detailed([10**400, 0]), r"^p: must be finite, got \[inf, 0\]$"),
-        (lambda: paper_controller().step([10**400, 0, 0]), r"^p: must be finite, got a number too large for a float$"),
-        (lambda: paper_controller().step_many([[0, 0], [10**400, 0]]), r"^points: must be finite, got a number too large for a float$"),
-        (lambda: nsb.Goal((10**400, 0)), r"^Goal: target: must be finite, got \[inf, 0\]$"),
-        (lambda: nsb.Goal((0, 0), velocity=(0, 10**400)), r"^Goal: velocity: must be finite, got \[0, inf\]$"),
-        (lambda: nsb.Obstacle((0, 10**400), 1, 2), r"^Obstacle: centre: must be finite, got \[0, inf\]$"),
-        (lambda: obstacle(velocity=[10**400, 1]), r"^Obstacle: velocity: must be finite, got \[inf, 1\]$"),
-        (lambda: nsb.Obstacle.segment((0, 0), (10**400, 0), 1, 2), r"^Obstacle.segment: b: must be finite, got \[inf, 0\]$"),
-        (lambda: nsb.Obstacle.polygon([(0, 0), (10**400, 0), (0, 1)], 1, 2), r"^Obstacle.polygon: vertices: must be finite, got a number too large for a float$"),
+        (lambda: paper_controller().step([10**400, 0]), r"^p: must be finite, got \[inf, 0\]; allowed range: \[-1e9, 1e9\]$"),
+        (lambda: paper_controller().step((0.0, -(10**400))), r"^p: must be finite, got \[0, -inf\]; allowed range: \[-1e9, 1e9\]$"),
+        (lambda: paper_controller().step_detailed([10**400, 0]), r"^p: must be finite, got \[inf, 0\]; allowed range: \[-1e9, 1e9\]$"),
+        (lambda: paper_controller().step([10**400, 0, 0]), r"^p: must be finite, got a number too large for a float; allowed range: \[-1e9, 1e9\]$"),
+        (lambda: paper_controller().step_many([[0, 0], [10**400, 0]]), r"^points: must be finite, got a number too large for a float; allowed range: \[-1e9, 1e9\]$"),
+        (lambda: nsb.Goal((10**400, 0)), r"^Goal: target: must be finite, got \[inf, 0\]; allowed range: \[-1e9, 1e9\]$"),
+        (lambda: nsb.Goal((0, 0), velocity=(0, 10**400)), r"^Goal: velocity: must be finite, got \[0, inf\]; allowed range: \[-1e9, 1e9\]$"),
+        (lambda: nsb.Obstacle((0, 10**400), 1, 2), r"^Obstacle: centre: must be finite, got \[0, inf\]; allowed range: \[-1e9, 1e9\]$"),
+        (lambda: obstacle(velocity=[10**400, 1]), r"^Obstacle: velocity: must be finite, got \[inf, 1\]; allowed range: \[-1e9, 1e9\]$"),
+        (lambda: nsb.Obstacle.segment((0, 0), (10**400, 0), 1, 2), r"^Obstacle.segment: b: must be finite, got \[inf, 0\]; allowed range: \[-1e9, 1e9\]$"),
+        (lambda: nsb.Obstacle.polygon([(0, 0), (10**400, 0), (0, 1)], 1, 2), r"^Obstacle.polygon: vertices: must be finite, got a number too large for a float; allowed range: \[-1e9, 1e9\]$"),
     ],
 )
 def test_positions_too_large_for_a_float_are_refused(make, text):

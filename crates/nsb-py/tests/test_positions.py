@@ -14,6 +14,7 @@ import fractions
 import numpy as np
 import pytest
 
+import nsb
 from conftest import paper_controller
 
 # Inside the detection zone, where the command depends on every bit of the position.
@@ -35,8 +36,6 @@ FORMS = [
     [np.int64(13), np.int8(-1)],
     [np.uint64(13), 2],
     [True, 2],
-    [2**53 + 1, -1],  # rounds to 2**53, as float() does
-    [-(2**70) - 1, 3],  # beyond int64
     Point(X, Y),
     Sequence([X, Y]),
     np.array([X, Y]),
@@ -73,10 +72,26 @@ def test_integer_arrays_of_every_width(dtype):
     assert np.array_equal(paper_controller().step(p), expected(p))
 
 
-def test_large_integers_round_as_numpy_casts_them():
-    for p in (np.array([2**63 - 1, 3], dtype=np.int64), np.array([2**64 - 1, 3], dtype=np.uint64)):
-        assert np.array_equal(paper_controller().step(p), expected(p))
-    assert float(2**53 + 1) == 2.0**53  # the list case above really rounds
+def refusal(p) -> str:
+    with pytest.raises(nsb.NsbError) as e:
+        paper_controller().step(p)
+    return str(e.value)
+
+
+@pytest.mark.parametrize(
+    "p",
+    [
+        [2**53 + 1, -1],  # rounds to 2**53, as float() does
+        (-(2**70) - 1, 3),  # beyond int64
+        np.array([2**63 - 1, 3], dtype=np.int64),
+        np.array([2**64 - 1, 3], dtype=np.uint64),
+    ],
+    ids=["2**53+1", "-(2**70)-1", "int64 max", "uint64 max"],
+)
+def test_large_integers_round_as_numpy_casts_them(p):
+    # Beyond the core's range, so refused; the message shows the values read.
+    assert refusal(p) == refusal(np.asarray(p, dtype=np.float64))
+    assert refusal([2**53 + 1, -1]).startswith("p: [9.007199254740992e15, -1] is out of range")
 
 
 def test_a_list_reads_its_items_when_stepped():
