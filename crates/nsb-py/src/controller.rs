@@ -10,7 +10,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 use crate::convert::{check_points, optional_real, point, points_array, real, vector};
-use crate::error::{core, invalid, out_of_memory, wrong_type};
+use crate::error::{core, invalid, out_of_memory, warn_shadowed, wrong_type};
 use crate::scenario::PyScenario;
 use crate::scheme::scheme_from;
 use crate::task::{extract_task, task_object};
@@ -172,6 +172,7 @@ impl PyController {
     #[new]
     #[pyo3(signature = (tasks, scheme = "nsb", speed_limit = None))]
     fn new(
+        py: Python<'_>,
         tasks: &Bound<'_, PyAny>,
         scheme: &str,
         #[pyo3(from_py_with = optional_real)] speed_limit: Option<f64>,
@@ -198,6 +199,9 @@ impl PyController {
                     format!("a controller holds at most {MAX_TASKS} tasks"),
                 ));
             }
+        }
+        if let Some((index, below)) = inner.shadowed() {
+            warn_shadowed(py, index, below)?;
         }
         Ok(Self { inner })
     }

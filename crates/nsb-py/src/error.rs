@@ -135,3 +135,25 @@ pub fn out_of_memory(what: &str, rows: usize) -> PyErr {
 pub fn is_overflow(py: Python<'_>, err: &PyErr) -> bool {
     err.is_instance_of::<PyOverflowError>(py)
 }
+
+/// Warns (Python's `UserWarning`, pointing at the caller's line) that a task
+/// of full rank stands above `below` other tasks, which NSB then ignores.
+pub fn warn_shadowed(py: Python<'_>, index: usize, below: usize) -> PyResult<()> {
+    let (tasks, are) = if below == 1 {
+        ("task", "is")
+    } else {
+        ("tasks", "are")
+    };
+    let message = format!(
+        "tasks[{index}] has full rank (a goal, J = I; its null space is {{0}}): \
+         under NSB the {below} {tasks} below it {are} ignored; list it last"
+    );
+    warn(py, &message)
+}
+
+/// Warns with `message` as a `UserWarning` at the caller's line.
+pub fn warn(py: Python<'_>, message: &str) -> PyResult<()> {
+    let category = py.get_type::<pyo3::exceptions::PyUserWarning>();
+    let message = std::ffi::CString::new(message).unwrap_or_default();
+    PyErr::warn(py, &category, &message, 1)
+}

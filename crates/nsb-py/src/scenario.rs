@@ -11,7 +11,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 use crate::convert::vector;
-use crate::error::{scenario as scenario_error, scenario_file as scenario_file_error};
+use crate::error::{scenario as scenario_error, scenario_file as scenario_file_error, warn};
 use crate::task::task_object;
 
 /// A parsed and validated scenario: robot, prioritised tasks, simulation
@@ -23,6 +23,17 @@ use crate::task::task_object;
 #[pyclass(name = "Scenario", module = "nsb", frozen)]
 pub struct PyScenario {
     pub(crate) inner: Scenario,
+}
+
+impl PyScenario {
+    /// The scenario, once its warnings (e.g. a goal ranked above other
+    /// tasks) are issued as Python `UserWarning`s.
+    fn warned(py: Python<'_>, inner: Scenario) -> PyResult<Self> {
+        for w in inner.warnings() {
+            warn(py, &w.to_string())?;
+        }
+        Ok(Self { inner })
+    }
 }
 
 #[pymethods]
@@ -49,7 +60,7 @@ impl PyScenario {
         let inner = py
             .detach(|| Scenario::from_toml_str(&text, &origin))
             .map_err(scenario_error)?;
-        Ok(Self { inner })
+        Self::warned(py, inner)
     }
 
     /// Parses and validates a scenario from TOML text.
@@ -65,9 +76,9 @@ impl PyScenario {
     ///     ScenarioError: The text is not valid TOML or a value is wrong.
     #[staticmethod]
     #[pyo3(signature = (text, origin = "<string>"))]
-    fn from_str(text: &str, origin: &str) -> PyResult<Self> {
+    fn from_str(py: Python<'_>, text: &str, origin: &str) -> PyResult<Self> {
         let inner = Scenario::from_toml_str(text, origin).map_err(scenario_error)?;
-        Ok(Self { inner })
+        Self::warned(py, inner)
     }
 
     /// The scenario's name: `[scenario].name`, else the file stem.

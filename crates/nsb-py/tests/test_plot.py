@@ -128,8 +128,8 @@ EXTREME = {
         "start = ": "start = [1e308, -1e308]", "position = ": "position = [-1e308, 1e308]",
     }),
     "far away 1e9": ("collinear", {
-        "start = ": "start = [1e9, -1e9]", "centre = ": "centre = [1000000020.0, -1e9]",
-        "position = ": "position = [1000000040.0, -1e9]",
+        "start = ": "start = [-1e9, -1e9]", "centre = ": "centre = [-999999980.0, -1e9]",
+        "position = ": "position = [-999999960.0, -1e9]",
     }),
     "centre 1e308": ("collinear", {"centre = ": "centre = [1e308, 0.0]"}),
     "centre 1e305": ("collinear", {"centre = ": "centre = [20.0, -1e305]"}),
@@ -199,7 +199,8 @@ def test_extreme_runs_draw_with_finite_axes(case, tmp_path, hang_guard):
 def test_a_huge_detection_zone_leaves_the_runs_in_view():
     import matplotlib.pyplot as plt
 
-    name, changes = EXTREME["thr 1e308"]
+    # The largest detection distance the core accepts (1e9 cm).
+    name, changes = EXTREME["thr 1e9"]
     scenario = nsb.Scenario.from_str(_variant(name, changes))
     runs = [nsb.simulate(scenario, k) for k in scenario.schemes]
     fig = nsb.plot(runs)
@@ -209,7 +210,7 @@ def test_a_huge_detection_zone_leaves_the_runs_in_view():
     # Start at x = 0 and goal at x = 40 in view, and not much more.
     assert -10 < x0 < 0 and 40 < x1 < 60 and y1 - y0 < 100, (x0, x1, y0, y1)
     labels = distance.get_legend_handles_labels()[1]
-    assert "thr = 1e+308 (off the scale)" in labels and "d = 8" in labels
+    assert "thr = 1e+09 (off the scale)" in labels and "d = 8" in labels
     assert distance.get_ylim()[1] < 100
     plt.close("all")
 
