@@ -101,7 +101,8 @@ python:
 	.venv/bin/python -m mypy.stubtest nsb
 
 ## The sdist has the Rust sources it needs and `pip wheel` builds it (with
-## cargo, from scratch: about a minute). Needs the venv of `make python`.
+## cargo; the registry crates cached, ours compiled from the sdist every
+## time). Needs the venv of `make python`.
 sdist:
 	bash scripts/check-sdist.sh
 

@@ -2,8 +2,11 @@
 # The Python module's source distribution: `maturin sdist`, then its file list
 # (every tracked source of nsb-core, nsb-scenario and nsb-py, the Python
 # package, Cargo.lock; nothing of nsb-cli), then `pip wheel` of it: a PEP 517
-# build from the sdist alone, with cargo, in a scratch target directory (the
-# wheel profile from scratch, about a minute on 2 cores). Needs the `.venv`
+# build from the unpacked sdist alone, with cargo. Its target directory is its
+# own and kept between runs for the registry crates (compiled once, about a
+# minute on 2 cores); the sdist's own crates are cleaned first and compiled
+# every time from its sources (maturin gives every file the same old mtime,
+# so cargo would otherwise take a stale build for fresh). Needs the `.venv`
 # of scripts/setup-python.sh (for maturin).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -37,10 +40,10 @@ fi
 [ "$missing" -eq 0 ]
 echo "check-sdist: $sdist has the sources ($(wc -l <<<"$listed") files)"
 
-scratch=target/dist/sdist-build
-rm -rf "$scratch"
-CARGO_TARGET_DIR="$PWD/$scratch" .venv/bin/python -m pip wheel --quiet --no-deps \
-  --no-cache-dir --disable-pip-version-check -w "$out" "$sdist"
-rm -rf "$scratch"
+# Not under $out, which is emptied above.
+cache="$PWD/target/dist/sdist-target"
+cargo clean --quiet --target-dir "$cache" --profile wheel -p nsb-core -p nsb-scenario -p nsb-py
+CARGO_TARGET_DIR="$cache" .venv/bin/python -m pip wheel --quiet \
+  --no-deps --no-cache-dir --disable-pip-version-check -w "$out" "$sdist"
 ls "$out"/nsb-*.whl >/dev/null
 echo "check-sdist: pip wheel of the sdist built $(basename "$out"/nsb-*.whl)"
