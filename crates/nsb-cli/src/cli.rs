@@ -4,15 +4,16 @@
 //! could not be written, a plot could not be drawn); 2 bad input (a usage
 //! error, an unreadable or invalid scenario file).
 
-use std::io::Write;
+use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use nsb_core::Scheme;
 
-use crate::output::{csv, table, write_atomic};
-use nsb_scenario::scenario::Scenario;
+use crate::console;
+use crate::output::{csv, table, write_all};
+use nsb_scenario::scenario::{DEFAULT_MAX_RECORDS, Limits, Scenario};
 use nsb_scenario::summary::RunSummary;
 use nsb_scenario::trace::{Trace, simulate};
 
@@ -34,7 +35,8 @@ Examples:
 
 Writes to DIR (default out/): <scenario>-<scheme>.csv (one row per step),
 <scenario>-summary.json (the table), <scenario>-<figure>.svg (trajectory, zoom,
-velocity, distance, angles, activation). Every file is written whole or not at all.
+velocity, distance, angles, activation). The files appear all together or not
+at all: if any cannot be written, none is and the old ones stay as they were.
 
 Exit codes: 0 ok, 1 run-time error (cannot write output), 2 bad input.";
 
@@ -65,6 +67,10 @@ pub enum Command {
     Check {
         /// The scenario file (TOML).
         file: PathBuf,
+        /// Refuse a scenario whose runs would record more task values than
+        /// this (steps × (tasks + 1) × schemes; a run keeps them in memory).
+        #[arg(long, value_name = "N", default_value_t = DEFAULT_MAX_RECORDS)]
+        max_records: u64,
     },
 }
 
@@ -85,6 +91,10 @@ pub struct RunArgs {
     /// Do not draw the SVG plots.
     #[arg(long)]
     pub no_plots: bool,
+    /// Refuse a scenario whose runs would record more task values than this
+    /// (steps × (tasks + 1) × schemes; a run keeps them in memory).
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_MAX_RECORDS)]
+    pub max_records: u64,
 }
 
 /// `--scheme`.
@@ -123,41 +133,73 @@ fn runtime(message: String) -> Failure {
     Failure { code: 1, message }
 }
 
-fn read(path: &Path) -> Result<Scenario, Failure> {
-    Scenario::from_path(path).map_err(|e| Failure {
+/// Reads and validates the scenario, and prints its warnings (e.g. a goal
+/// ranked above other tasks, which NSB then ignores) on stderr.
+fn read(path: &Path, max_records: u64) -> Result<Scenario, Failure> {
+    let limits = Limits::default().with_max_records(max_records);
+    let scenario = Scenario::from_path_with(path, &limits).map_err(|e| Failure {
         code: 2,
         message: e.to_string(),
-    })
+    })?;
+    for w in scenario.warnings() {
+        console::err(&format!("warning: {w}\n"));
+    }
+    Ok(scenario)
 }
 
-/// Runs the command line and returns the process exit code.
+/// Runs the command line and returns the process exit code. Nothing in it
+/// panics on a failed write: stdout that cannot be written is exit 1 (with a
+/// message on stderr), stderr that cannot be written is ignored.
 pub fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return parse_failure(&e),
+    };
     let result = match cli.command {
-        Command::Check { file } => check(&file),
+        Command::Check { file, max_records } => check(&file, max_records),
         Command::Run(args) => run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(f) => {
-            eprintln!("error: {}", f.message);
+            console::err(&format!("error: {}\n", f.message));
             ExitCode::from(f.code)
         }
     }
 }
 
-fn check(file: &Path) -> Result<(), Failure> {
-    let s = read(file)?;
+/// `--help` and `--version` (printed on stdout, exit 0) and usage errors
+/// (on stderr, exit 2), printed here rather than by clap, which exits
+/// whether or not the text could be written.
+fn parse_failure(e: &clap::Error) -> ExitCode {
+    let printed = e.print().and_then(|()| io::stdout().flush());
+    if e.use_stderr() {
+        return ExitCode::from(2);
+    }
+    match printed {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            console::err(&format!("error: cannot write to stdout: {err}\n"));
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn stdout(text: &str) -> Result<(), Failure> {
+    console::out(text).map_err(|e| runtime(format!("cannot write to stdout: {e}")))
+}
+
+fn check(file: &Path, max_records: u64) -> Result<(), Failure> {
+    let s = read(file, max_records)?;
     let schemes: Vec<&str> = s.schemes().iter().map(|k| k.name()).collect();
-    println!(
-        "{}: ok (scenario `{}`: {} tasks, {} obstacles; schemes {})",
+    stdout(&format!(
+        "{}: ok (scenario `{}`: {} tasks, {} obstacles; schemes {})\n",
         file.display(),
         s.name,
         s.tasks().len(),
         s.obstacles().len(),
         schemes.join(", ")
-    );
-    Ok(())
+    ))
 }
 
 fn schemes(s: &Scenario, choice: SchemeChoice) -> Vec<Scheme> {
@@ -171,7 +213,7 @@ fn schemes(s: &Scenario, choice: SchemeChoice) -> Vec<Scheme> {
 }
 
 fn run(args: &RunArgs) -> Result<(), Failure> {
-    let scenario = read(&args.file)?;
+    let scenario = read(&args.file, args.max_records)?;
     let traces: Vec<Trace> = schemes(&scenario, args.scheme)
         .into_iter()
         .map(|k| simulate(&scenario, k))
@@ -203,17 +245,11 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
         );
     }
 
-    std::fs::create_dir_all(&args.out).map_err(|e| {
-        runtime(format!(
-            "{}: cannot create the output directory: {e}",
-            args.out.display()
-        ))
-    })?;
-    for (file, contents) in &files {
-        let path = args.out.join(file);
-        write_atomic(&path, contents.as_bytes())
-            .map_err(|e| runtime(format!("{}: cannot write: {e}", path.display())))?;
-    }
+    let contents: Vec<(&str, &[u8])> = files
+        .iter()
+        .map(|(name, text)| (name.as_str(), text.as_bytes()))
+        .collect();
+    write_all(&args.out, &contents).map_err(|e| runtime(e.to_string()))?;
 
     let text = match args.format {
         Format::Table => {
@@ -224,12 +260,12 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
         Format::Json => table::render_json(&summaries),
         Format::Csv => table::render_csv(&scenario, &summaries),
     };
-    let mut stdout = std::io::stdout().lock();
-    stdout
-        .write_all(text.as_bytes())
-        .and_then(|()| stdout.flush())
-        .map_err(|e| runtime(format!("cannot write to stdout: {e}")))?;
+    stdout(&text)?;
     // The file list goes to stderr so that stdout stays machine-readable.
-    eprintln!("wrote {} files to {}", files.len(), args.out.display());
+    console::err(&format!(
+        "wrote {} files to {}\n",
+        files.len(),
+        args.out.display()
+    ));
     Ok(())
 }

@@ -4,8 +4,9 @@ use heapless::Vec;
 use nalgebra::SVector;
 
 use crate::coordination::{Scheme, Tuning, lcs, msc, nsb};
-use crate::error::{Error, Param, positive};
-use crate::linalg::saturate;
+use crate::error::{Error, Param};
+use crate::limits::{check, in_range};
+use crate::linalg::{saturate, saturate_robots};
 use crate::real::Real;
 use crate::task::{Context, Task, TaskOutput};
 
@@ -60,6 +61,7 @@ pub struct Controller<T: Real, K, const N: usize, const CAP: usize> {
     scheme: Scheme,
     slots: Vec<Slot<T, K, N>, CAP>,
     speed_limit: Option<T>,
+    robot_speed_limit: Option<T>,
     previous: SVector<T, N>,
 }
 
@@ -69,6 +71,7 @@ impl<T: Real, K: Clone, const N: usize, const CAP: usize> Clone for Controller<T
             scheme: self.scheme,
             slots: self.slots.clone(),
             speed_limit: self.speed_limit,
+            robot_speed_limit: self.robot_speed_limit,
             previous: self.previous,
         }
     }
@@ -94,6 +97,7 @@ impl<T: Real, K: Clone, const N: usize, const CAP: usize> Clone for Controller<T
     fn clone_from(&mut self, source: &Self) {
         self.scheme = source.scheme;
         self.speed_limit = source.speed_limit;
+        self.robot_speed_limit = source.robot_speed_limit;
         self.previous = source.previous;
         self.slots.truncate(source.slots.len());
         let kept = self.slots.len();
@@ -114,13 +118,14 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
             scheme,
             slots: Vec::new(),
             speed_limit: None,
+            robot_speed_limit: None,
             previous: SVector::zeros(),
         }
     }
 
-    /// Saturates the commanded velocity's norm at `limit` (finite, `> 0`).
+    /// Saturates the commanded velocity's norm at `limit`.
     pub fn with_speed_limit(mut self, limit: T) -> Result<Self, Error> {
-        self.speed_limit = Some(positive(limit, Param::SpeedLimit)?);
+        self.speed_limit = Some(check(limit, Param::SpeedLimit)?);
         Ok(self)
     }
 
@@ -155,6 +160,36 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
         self.speed_limit
     }
 
+    /// Limits every robot of a team (`N = 2n`, see [`crate::task::team`]) to
+    /// `limit` by scaling the *whole* command, `v ← v · min(1, limit / maxᵢ ‖vᵢ‖)`,
+    /// rather than clipping robots one by one: a common scale keeps the
+    /// command's direction, so every task keeps the share of it that the
+    /// priorities gave it (clipping one robot alone would, e.g., move the
+    /// barycenter or break a keep-apart). Applied after
+    /// [`with_speed_limit`](Controller::with_speed_limit) if both are set.
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::prelude::*;
+    /// use nsb_core::task::team::{Barycenter, Team};
+    /// use nsb_core::nalgebra::{Vector2, Vector4};
+    /// let mut c = Controller::<f64, Team<f64, 4>, 4, 1>::new(Scheme::Nsb)
+    ///     .with_robot_speed_limit(1.0).unwrap();
+    /// c.push(Barycenter::new(Vector2::new(10.0, 0.0), 1.0).unwrap().into()).unwrap();
+    /// let v = c.step(&Vector4::zeros());
+    /// assert!((v - Vector4::new(1.0, 0.0, 1.0, 0.0)).norm() < 1e-12);
+    /// ```
+    pub fn with_robot_speed_limit(mut self, limit: T) -> Result<Self, Error> {
+        crate::task::team::robots::<N>()?;
+        self.robot_speed_limit = Some(check(limit, Param::SpeedLimit)?);
+        Ok(self)
+    }
+
+    /// The per-robot speed limit of a team, if any.
+    pub fn robot_speed_limit(&self) -> Option<T> {
+        self.robot_speed_limit
+    }
+
     /// The tasks in priority order (highest first), with their latest outputs.
     pub fn slots(&self) -> &[Slot<T, K, N>] {
         &self.slots
@@ -168,6 +203,34 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
     /// The velocity commanded at the latest step.
     pub fn last_command(&self) -> SVector<T, N> {
         self.previous
+    }
+
+    /// The first task of full rank (see [`Task::is_full_rank`]) that has
+    /// tasks below it, with how many: under NSB those tasks are silently
+    /// ignored (the full-rank task's null space is `{0}`), which is almost
+    /// always a mistake in the priority order. Front ends warn about it.
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::prelude::*;
+    /// use nsb_core::nalgebra::Vector2;
+    /// let mut c = Controller::<f64, Builtin<f64, 2>, 2, 2>::new(Scheme::Nsb);
+    /// c.push(Goal::new(Vector2::new(40.0, -3.0), 1.0)?.into())?;
+    /// c.push(Obstacle::point(Vector2::new(20.0, -5.0), 8.0, 10.0)?.into())?;
+    /// assert_eq!(c.shadowed(), Some((0, 1))); // the goal hides the obstacle
+    /// # Ok::<(), nsb_core::Error>(())
+    /// ```
+    pub fn shadowed(&self) -> Option<(usize, usize)> {
+        let last = self.slots.len().checked_sub(1)?;
+        self.slots[..last]
+            .iter()
+            .position(|s| s.task.is_full_rank())
+            .map(|i| (i, last - i))
+    }
+
+    /// Where the highest-priority goal task is now (see [`Task::goal`]), if any.
+    pub fn goal(&self) -> Option<SVector<T, N>> {
+        self.slots.iter().find_map(|s| s.task.goal())
     }
 
     /// Whether a step's command depends only on `p` and the tasks'
@@ -206,12 +269,18 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
     /// One control step at configuration `p`: the commanded velocity.
     ///
     /// Each task's contribution is then in [`Controller::slots`]. A
-    /// configuration with a NaN or infinite entry is refused: the command is
-    /// zero and no task is evaluated. A combined command that is not finite
-    /// (a task returned NaN or overflowed) is replaced by zero as well; the
-    /// offending output stays visible in the slots.
+    /// configuration with an entry that is NaN, infinite or beyond
+    /// [`MAX_MAGNITUDE`](crate::limits::MAX_MAGNITUDE) is refused: the command
+    /// is zero and every task's output is reset to inactive (no task is
+    /// evaluated, so no stale or non-finite output remains). A combined
+    /// command that is not finite (a task of your own returned NaN or
+    /// overflowed) is replaced by zero as well; the offending output stays
+    /// visible in the slots.
     pub fn step(&mut self, p: &SVector<T, N>) -> SVector<T, N> {
-        if !p.iter().all(|x| x.is_finite()) {
+        if !in_range(p) {
+            for s in &mut self.slots {
+                s.output = TaskOutput::inactive();
+            }
             self.previous = SVector::zeros();
             return self.previous;
         }
@@ -235,6 +304,10 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
         };
         let v = match self.speed_limit {
             Some(limit) => saturate(v, limit),
+            None => v,
+        };
+        let v = match self.robot_speed_limit {
+            Some(limit) => saturate_robots(v, limit),
             None => v,
         };
         // A task whose output overflowed or was NaN (a user task's bug, an absurd

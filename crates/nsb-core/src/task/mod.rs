@@ -10,13 +10,14 @@ pub mod escape;
 mod goal;
 mod obstacle;
 pub mod shape;
+pub mod team;
 mod wall_follow;
 
-pub use builtin::Builtin;
+pub use builtin::{Builtin, TaskKind};
 pub use escape::Escape;
 pub use goal::Goal;
 pub use obstacle::Obstacle;
-pub use shape::{Polygon, Shape};
+pub use shape::{Polygon, Shape, ShapeKind};
 pub use wall_follow::WallFollow;
 
 use nalgebra::SVector;
@@ -64,6 +65,9 @@ pub enum Measure<T: Real, const N: usize> {
     Position(SVector<T, N>),
     /// A distance task (eq. 10) with the geometry of eq. (16)–(18).
     Distance(Approach<T>),
+    /// The norm of the task error `‖σ̃‖ = ‖σ_d − σ‖` (eq. 5) of a task that
+    /// tracks a target (a team's barycenter, formation or spread).
+    Error(T),
 }
 
 /// One task's result at one step.
@@ -154,5 +158,21 @@ pub trait Task<T: Real, const N: usize> {
     /// or goal); the default does nothing.
     fn advance(&mut self, dt: T) {
         let _ = dt;
+    }
+
+    /// Where the task drives the robot, if it is a goal: a
+    /// [`Simulation`](crate::sim::Simulation) ends when the robot is within
+    /// its tolerance of where this is *now* (a moving goal moves the end
+    /// with it). The default, `None`, is right for every other task.
+    fn goal(&self) -> Option<SVector<T, N>> {
+        None
+    }
+
+    /// Whether the task's Jacobian has full rank `N` at every configuration
+    /// (go-to-goal, `J = I`): its null space is `{0}`, so under NSB every task
+    /// ranked below it is ignored (see [`Controller::shadowed`](crate::Controller::shadowed)).
+    /// The default, `false`, claims nothing.
+    fn is_full_rank(&self) -> bool {
+        false
     }
 }

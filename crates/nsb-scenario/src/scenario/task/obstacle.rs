@@ -1,0 +1,234 @@
+//! `kind = "obstacle"` (eq. 10–18): its shape, clearances, activation rule,
+//! reference velocity, motion and local-minimum remedy.
+
+use nsb_core::activation::{ReferenceVelocity, Rule};
+use nsb_core::error::UnknownName;
+use nsb_core::nalgebra::Vector2;
+use nsb_core::task::{Builtin, Escape, Obstacle, Polygon, Shape, ShapeKind};
+use nsb_core::{Error, Param, defaults};
+use toml::Spanned;
+
+use super::super::error::ScenarioError;
+use super::super::raw::RawEscape;
+use super::entry::Entry;
+
+/// The keys every obstacle reads besides [`super::entry::EVERY_KIND`]; each
+/// shape adds its own ([`shape_keys`]).
+pub(crate) const KEYS: &[&str] = &[
+    "shape",
+    "d",
+    "thr",
+    "activation",
+    "band",
+    "reference",
+    "velocity",
+    "escape",
+    "gain",
+];
+
+/// The shape of an obstacle that gives no `shape` (nsb-core has no default shape).
+const DEFAULT_SHAPE: ShapeKind = ShapeKind::Circle;
+
+/// The radius of a circle that gives no `radius`: the paper's point obstacle
+/// (`Obstacle::point`; not in `nsb_core::defaults`).
+const DEFAULT_RADIUS: f64 = 0.0;
+
+/// The keys of a shape's geometry.
+pub(crate) fn shape_keys(kind: ShapeKind) -> &'static [&'static str] {
+    match kind {
+        ShapeKind::Circle => &["centre", "radius"],
+        ShapeKind::Segment => &["a", "b"],
+        ShapeKind::Polygon => &["vertices"],
+    }
+}
+
+/// An obstacle task.
+pub(super) fn obstacle(e: &Entry<'_>) -> Result<Builtin<f64, 2>, ScenarioError> {
+    let (src, t) = (e.src, e.raw);
+    let kind = shape_kind(e)?;
+    let allowed: Vec<&str> = KEYS.iter().chain(shape_keys(kind)).copied().collect();
+    e.only(
+        &format!("an obstacle of shape \"{}\"", kind.name()),
+        &allowed,
+    )?;
+    let shape = match kind {
+        ShapeKind::Circle => circle(e)?,
+        ShapeKind::Segment => segment(e)?,
+        ShapeKind::Polygon => polygon(e)?,
+    };
+    let d = number(e, "d", &t.d, Param::Desired, "the desired clearance `d`")?;
+    let thr = number(
+        e,
+        "thr",
+        &t.thr,
+        Param::Detection,
+        "the detection distance `thr`",
+    )?;
+    let gain = src.or(&e.field("gain"), &t.gain, Param::Gain, defaults::GAIN)?;
+    let band = src.optional(&e.field("band"), &t.band, Param::Band)?;
+    let rule = rule(e, band)?;
+    let reference = reference(e)?;
+    let velocity = match &t.velocity {
+        Some(v) => src.point(&e.field("velocity"), v, Param::Velocity)?,
+        None => [0.0, 0.0],
+    };
+    let escape = match &t.escape {
+        None => Escape::None,
+        Some(esc) => escape(e, esc)?,
+    };
+    // `thr > d` is the core's check (eq. 16): its error is placed at `thr`.
+    let keys = [(Param::Desired, "d"), (Param::Detection, "thr")];
+    let o = Obstacle::new(shape, d, thr)
+        .map_err(|err| e.core_of(&keys, "thr", err))?
+        .with_gain(gain)
+        .map_err(|err| e.core("gain", err))?
+        .with_velocity(Vector2::from(velocity))
+        .map_err(|err| e.core("velocity", err))?
+        .with_rule(rule)
+        .with_reference(reference)
+        .with_escape(escape);
+    Ok(o.into())
+}
+
+/// A required number of the obstacle, within the bound of `param`.
+fn number(
+    e: &Entry<'_>,
+    key: &str,
+    v: &Option<Spanned<f64>>,
+    param: Param,
+    what: &str,
+) -> Result<f64, ScenarioError> {
+    let raw = e.src.required(&e.field(key), v, e.span.clone(), what)?;
+    e.src.number(&e.field(key), raw, param)
+}
+
+/// `shape`, a circle if not given.
+fn shape_kind(e: &Entry<'_>) -> Result<ShapeKind, ScenarioError> {
+    let Some(s) = &e.raw.shape else {
+        return Ok(DEFAULT_SHAPE);
+    };
+    s.get_ref().parse().map_err(|err: UnknownName| {
+        e.src.invalid(
+            Some(s.span()),
+            &e.field("shape"),
+            err.given(s.get_ref()).to_string(),
+        )
+    })
+}
+
+fn circle(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
+    let (src, t) = (e.src, e.raw);
+    let centre = src.required(
+        &e.field("centre"),
+        &t.centre,
+        e.span.clone(),
+        "the obstacle centre [x, y]",
+    )?;
+    let centre = src.point(&e.field("centre"), centre, Param::Position)?;
+    let radius = src.or(&e.field("radius"), &t.radius, Param::Radius, DEFAULT_RADIUS)?;
+    let keys = [(Param::Position, "centre"), (Param::Radius, "radius")];
+    Shape::circle(Vector2::from(centre), radius).map_err(|err| e.core_of(&keys, "centre", err))
+}
+
+fn segment(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
+    let (src, t) = (e.src, e.raw);
+    let a_raw = src.required(
+        &e.field("a"),
+        &t.a,
+        e.span.clone(),
+        "the segment's end `a` [x, y]",
+    )?;
+    let b_raw = src.required(
+        &e.field("b"),
+        &t.b,
+        e.span.clone(),
+        "the segment's end `b` [x, y]",
+    )?;
+    let a = src.point(&e.field("a"), a_raw, Param::Position)?;
+    let b = src.point(&e.field("b"), b_raw, Param::Position)?;
+    // Coincident ends are the core's check: its error is placed at `b`.
+    Shape::segment(Vector2::from(a), Vector2::from(b)).map_err(|err| e.core("b", err))
+}
+
+fn polygon(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
+    let src = e.src;
+    let v_raw = src.required(
+        &e.field("vertices"),
+        &e.raw.vertices,
+        e.span.clone(),
+        "the polygon's vertices [[x, y], ...] in order",
+    )?;
+    let mut vertices = Vec::with_capacity(v_raw.get_ref().len());
+    for (j, v) in v_raw.get_ref().iter().enumerate() {
+        vertices.push(Vector2::from(src.point(
+            &e.field(&format!("vertices[{j}]")),
+            v,
+            Param::Position,
+        )?));
+    }
+    let polygon = Polygon::new(&vertices).map_err(|err| {
+        src.invalid(
+            Some(v_raw.span()),
+            &e.field("vertices"),
+            format!("{err} (got {} vertices)", vertices.len()),
+        )
+    })?;
+    Ok(Shape::Polygon(polygon))
+}
+
+/// The activation rule, `geometric` (the core's default) if not given;
+/// `band` is required by exactly the rules that take one, as the core's
+/// [`RuleKind::rule`](nsb_core::activation::RuleKind::rule) decides.
+fn rule(e: &Entry<'_>, band: Option<f64>) -> Result<Rule<f64>, ScenarioError> {
+    let src = e.src;
+    let kind = match &e.raw.activation {
+        None => Rule::<f64>::default().kind(),
+        Some(a) => a.get_ref().parse().map_err(|err: UnknownName| {
+            src.invalid(
+                Some(a.span()),
+                &e.field("activation"),
+                err.given(a.get_ref()).to_string(),
+            )
+        })?,
+    };
+    kind.rule(band).map_err(|err| {
+        // A missing band is the activation's fault, a band too many the band's.
+        let span = match err {
+            Error::BandRequired(_) => e.span_of("activation"),
+            _ => e.span_of("band"),
+        };
+        src.invalid(span, &e.field("band"), err.to_string())
+    })
+}
+
+/// The reference velocity of eq. (17), `lower_priority` if not given.
+fn reference(e: &Entry<'_>) -> Result<ReferenceVelocity, ScenarioError> {
+    let Some(r) = &e.raw.reference else {
+        return Ok(ReferenceVelocity::default());
+    };
+    r.get_ref().parse().map_err(|err: UnknownName| {
+        e.src.invalid(
+            Some(r.span()),
+            &e.field("reference"),
+            err.given(r.get_ref()).to_string(),
+        )
+    })
+}
+
+/// `escape = { tangential = speed }`.
+fn escape(e: &Entry<'_>, esc: &Spanned<RawEscape>) -> Result<Escape<f64>, ScenarioError> {
+    let src = e.src;
+    match &esc.get_ref().tangential {
+        Some(speed) => {
+            let field = e.field("escape.tangential");
+            let speed = src.number(&field, speed, Param::EscapeSpeed)?;
+            Escape::tangential(speed)
+                .map_err(|err| src.invalid(Some(esc.span()), &field, err.to_string()))
+        }
+        None => Err(src.invalid(
+            Some(esc.span()),
+            &e.field("escape"),
+            "give the remedy, e.g. escape = { tangential = 2.0 } (bias speed, cm/s, > 0)".into(),
+        )),
+    }
+}
