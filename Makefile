@@ -37,23 +37,26 @@ paper:
 	$(CARGO) run --release -- run scenarios/paper.toml
 
 ## Each crate alone, with its own features, so that the features other members
-## of the workspace turn on cannot hide a broken configuration. clippy, not
-## build: linking adds nothing here (`make python` links nsb-cli and nsb-py
-## alone), and clippy is `cargo check` plus the lints. nsb-core's default is
-## no features; nsb-cli's `cli` implies `plot`, so `cli` alone is the default.
-CLIPPY_ALONE = $(CARGO) clippy --all-targets -q
+## of the workspace turn on cannot hide a broken configuration: the default
+## features with every target (tests, benches, examples), every other feature
+## set the library and binaries (the tests are written for the defaults).
+## clippy, not build: linking adds nothing here (`make python` links nsb-cli
+## and nsb-py alone), and clippy is `cargo check` plus the lints. nsb-core's
+## default is no features; nsb-cli's `cli` implies `plot`, so `cli` alone is
+## its default.
+CLIPPY_ALONE = $(CARGO) clippy -q
 crates:
-	$(CLIPPY_ALONE) -p nsb-core -- -D warnings
+	$(CLIPPY_ALONE) -p nsb-core --all-targets -- -D warnings
 	$(CLIPPY_ALONE) -p nsb-core --features serde -- -D warnings
 	$(CLIPPY_ALONE) -p nsb-core --features hw-sqrt -- -D warnings
 	$(CLIPPY_ALONE) -p nsb-core --features libm-force -- -D warnings
-	$(CLIPPY_ALONE) -p nsb-scenario -- -D warnings
-	$(CLIPPY_ALONE) -p nsb-cli -- -D warnings
+	$(CLIPPY_ALONE) -p nsb-scenario --all-targets -- -D warnings
+	$(CLIPPY_ALONE) -p nsb-cli --all-targets -- -D warnings
 	$(CLIPPY_ALONE) -p nsb-cli --no-default-features -- -D warnings
 	$(CLIPPY_ALONE) -p nsb-cli --no-default-features --features plot -- -D warnings
-	$(CLIPPY_ALONE) -p nsb-py -- -D warnings
-	$(CLIPPY_ALONE) -p nsb -- -D warnings
-	$(CLIPPY_ALONE) -p nsb-firmware-report -- -D warnings
+	$(CLIPPY_ALONE) -p nsb-py --all-targets -- -D warnings
+	$(CLIPPY_ALONE) -p nsb --all-targets -- -D warnings
+	$(CLIPPY_ALONE) -p nsb-firmware-report --all-targets -- -D warnings
 
 ## The declared `rust-version` ($(MSRV)) compiles everything: the workspace
 ## (pyo3 included) and the firmware, its own workspace (installed by `setup`).
