@@ -6,7 +6,44 @@
 //! velocity `v_d` of eq. (17). The paper (text after eq. 16) expects the
 //! avoidance task to give a non-null velocity only when `σ1 < d`; the rules
 //! below make that explicit, so that `σ1 < d` is part of every rule but
-//! [`Rule::Always`].
+//! [`Rule::Always`] and [`Rule::Damper`].
+//!
+//! # Clearance: a reaction distance, or a guarantee
+//!
+//! Under the paper's rule the task acts only once `σ1 < d`: `d` is where the
+//! robot *starts* to react, so it always ends up a little inside it (one step
+//! of travel and more, fig. 8), and `thr` has no effect once `thr > d`. Where
+//! the robot must never come closer than `d` (robots among robots, people),
+//! use [`Rule::Damper`], the velocity damper of Faverjon & Tournassoud (1987):
+//! from `σ1 < thr` on, the task is active exactly when the velocity of the
+//! lower-priority tasks `v_d` would close the clearance faster than
+//! `λ (σ1 − d)`,
+//!
+//! ```text
+//! active  ⇔  σ1 < thr  ∧  r̂·(v_d − u) < λ (d − σ1)
+//! ```
+//!
+//! with r̂ the outward normal (obstacle to robot) and `u` the obstacle's
+//! velocity. Active on top of an NSB stack, the task enforces
+//! `J1 v = r̂·v = λ (d − σ1) + r̂·u` (eq. 14 with the feed-forward of eq. 4),
+//! so `σ̇1 = λ (d − σ1)`; inactive, the lower tasks already satisfy
+//! `σ̇1 ≥ λ (d − σ1)`. Either way, after one forward-Euler step of Δt, since
+//! the distance to a convex shape is a convex function of the robot's
+//! position relative to the shape (`σ1(p + δ) ≥ σ1(p) + r̂·δ`),
+//!
+//! ```text
+//! σ1(k+1) − d  ≥  (1 − λΔt) (σ1(k) − d)
+//! ```
+//!
+//! so a robot that starts at `σ1 ≥ d` stays there for every `λΔt ≤ 1`, and one
+//! that starts inside is pushed out at rate λ. What the bound needs: the task
+//! is the highest active one (NSB keeps the top task exact; a lower one may be
+//! disturbed by those above it), the command is not clipped by a speed limit
+//! that shortens its `r̂` part, and the obstacle moves at the `u` fed forward.
+//! An obstacle that changes velocity by `Δu` during the step costs at most
+//! `|Δu| Δt` per step (one step of its unforeseen travel; with `λΔt = 1` that
+//! loss does not accumulate). `tests/clearance.rs` checks all of this on
+//! random geometry.
 
 use crate::error::{Error, Param};
 use crate::limits::check;
@@ -57,6 +94,8 @@ pub enum RuleKind {
     Hysteresis,
     /// [`Rule::Smooth`].
     Smooth,
+    /// [`Rule::Damper`].
+    Damper,
 }
 
 names!(RuleKind, "activation rule", [
@@ -65,6 +104,7 @@ names!(RuleKind, "activation rule", [
     Geometric => "geometric",
     Hysteresis => "hysteresis",
     Smooth => "smooth",
+    Damper => "damper",
 ]);
 
 impl RuleKind {
@@ -80,6 +120,7 @@ impl RuleKind {
             (RuleKind::Always, None) => Ok(Rule::Always),
             (RuleKind::Inside, None) => Ok(Rule::Inside),
             (RuleKind::Geometric, None) => Ok(Rule::Geometric),
+            (RuleKind::Damper, None) => Ok(Rule::Damper),
             (RuleKind::Hysteresis, Some(b)) => Rule::hysteresis(b),
             (RuleKind::Smooth, Some(b)) => Rule::smooth(b),
             (kind, Some(_)) => Err(Error::BandNotApplicable(kind)),
@@ -128,6 +169,23 @@ pub enum Rule<T> {
         /// Width of the transition beyond `d` (same unit as `d`).
         band: T,
     },
+    /// The velocity damper (see the [module docs](self)): active while
+    /// `σ1 < thr` and the reference velocity would close the clearance faster
+    /// than `λ (σ1 − d)`, net of the obstacle's own velocity u. On top of an
+    /// NSB stack it keeps a robot that starts outside `d` outside it for
+    /// `λΔt ≤ 1`, and `thr` is where it starts acting.
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::activation::{Approach, Rule};
+    /// // 2 beyond d = 1, closing at 3 with λ = 1: faster than λ(σ − d) = 2, on.
+    /// let a = Approach::new(3.0_f64, 0.0, 1.0, 5.0, 3.0, 9.0).with_motion(0.0, 1.0);
+    /// assert_eq!(Rule::Damper.level(&a, false), 1.0);
+    /// // The obstacle recedes at 1.5: the gap closes at 1.5 only, off.
+    /// let receding = Approach::new(3.0_f64, 0.0, 1.0, 5.0, 3.0, 9.0).with_motion(1.5, 1.0);
+    /// assert_eq!(Rule::Damper.level(&receding, false), 0.0);
+    /// ```
+    Damper,
 }
 
 impl<T: Real> Rule<T> {
@@ -153,6 +211,7 @@ impl<T: Real> Rule<T> {
             Rule::Geometric => RuleKind::Geometric,
             Rule::Hysteresis { .. } => RuleKind::Hysteresis,
             Rule::Smooth { .. } => RuleKind::Smooth,
+            Rule::Damper => RuleKind::Damper,
         }
     }
 
@@ -172,6 +231,7 @@ impl<T: Real> Rule<T> {
             Rule::Always => T::one(),
             Rule::Inside => on(a.forbidden()),
             Rule::Geometric => on(a.eq16() && a.forbidden()),
+            Rule::Damper => on(a.detected() && a.too_fast()),
             Rule::Hysteresis { band } => {
                 let stays = was_active && a.heading_in() && a.clearance < a.desired + band;
                 on(stays || (a.eq16() && a.forbidden()))
@@ -209,6 +269,12 @@ pub struct Approach<T> {
     pub speed_squared: T,
     /// `(R + d) / ‖r‖`: the sine of `rng` before the real part of eq. (18) is taken.
     pub tangent_ratio: T,
+    /// `r̂_o · (v_d − u)`: how fast the reference velocity closes σ1, net of
+    /// the obstacle's own velocity u (`along` for an obstacle at rest).
+    pub closing: T,
+    /// `λ`, the task's gain: [`Rule::Damper`] lets σ1 close at `λ (σ1 − d)` at most
+    /// (0 unless given by [`Approach::with_motion`]).
+    pub gain: T,
 }
 
 impl<T: Real> Approach<T> {
@@ -238,7 +304,24 @@ impl<T: Real> Approach<T> {
             along,
             speed_squared,
             tangent_ratio,
+            closing: along,
+            gain: T::zero(),
         }
+    }
+
+    /// The same approach of an obstacle moving at a velocity `u` whose
+    /// component towards the obstacle's side, `r̂_o · u`, is `obstacle_along`
+    /// (positive: it recedes), for a task of gain `gain` (λ).
+    pub fn with_motion(mut self, obstacle_along: T, gain: T) -> Self {
+        self.closing = self.along - obstacle_along;
+        self.gain = gain;
+        self
+    }
+
+    /// The damper's test: the reference velocity closes σ1 faster than
+    /// `λ (σ1 − d)`, i.e. `r̂·(v_d − u) < λ (d − σ1)` with r̂ = −r̂_o.
+    pub fn too_fast(&self) -> bool {
+        self.closing > self.gain * (self.clearance - self.desired)
     }
 
     /// `σ1 < thr`: inside the detection zone (first part of eq. 16).

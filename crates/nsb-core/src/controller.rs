@@ -141,6 +141,43 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
             .map_err(|_| Error::CapacityExceeded { capacity: CAP })
     }
 
+    /// Inserts a task at priority `index` (0 is the highest; an index past the
+    /// end appends), with default [`Tuning`]; the tasks from `index` on move
+    /// one place down, each with its own state. Between steps, this adds a
+    /// task (a neighbour that came close) without rebuilding the controller.
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::prelude::*;
+    /// use nsb_core::nalgebra::Vector2;
+    /// let mut c = Controller::<f64, Builtin<f64, 2>, 2, 3>::new(Scheme::Nsb);
+    /// c.push(Goal::new(Vector2::new(5.0, 0.0), 1.0).unwrap().into()).unwrap();
+    /// let o = Obstacle::point(Vector2::new(2.0, 0.0), 0.5, 1.0).unwrap();
+    /// c.insert(0, o.into()).unwrap();
+    /// assert!(matches!(c.slots()[0].task, Builtin::Obstacle(_)));
+    /// assert!(matches!(c.remove(0), Some(Builtin::Obstacle(_))));
+    /// assert_eq!(c.slots().len(), 1);
+    /// ```
+    pub fn insert(&mut self, index: usize, task: K) -> Result<(), Error> {
+        let index = index.min(self.slots.len());
+        self.slots
+            .insert(
+                index,
+                Slot {
+                    task,
+                    tuning: Tuning::default(),
+                    output: TaskOutput::inactive(),
+                },
+            )
+            .map_err(|_| Error::CapacityExceeded { capacity: CAP })
+    }
+
+    /// Removes the task at priority `index` and returns it (`None` past the
+    /// end); the tasks below move one place up, each with its own state.
+    pub fn remove(&mut self, index: usize) -> Option<K> {
+        (index < self.slots.len()).then(|| self.slots.remove(index).task)
+    }
+
     /// The scheme in use.
     pub fn scheme(&self) -> Scheme {
         self.scheme

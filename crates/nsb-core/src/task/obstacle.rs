@@ -132,6 +132,29 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
         Ok(self)
     }
 
+    /// Changes the obstacle's velocity u (see [`Obstacle::with_velocity`])
+    /// between steps; the task's state (hysteresis, escape side) is kept.
+    pub fn set_velocity(&mut self, velocity: SVector<T, N>) -> Result<(), Error> {
+        self.velocity = check_vector(velocity, Param::Velocity)?;
+        Ok(())
+    }
+
+    /// Replaces the obstacle's shape (a neighbour that moved, or grew) between
+    /// steps; the task's state (hysteresis, escape side) is kept. Build the
+    /// shape with its checked constructors ([`Shape::circle`], [`Shape::segment`]).
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::prelude::*;
+    /// use nsb_core::nalgebra::Vector2;
+    /// let mut o = Obstacle::<f64, 2>::point(Vector2::new(0.0, 0.0), 1.0, 2.0).unwrap();
+    /// o.set_shape(Shape::circle(Vector2::new(3.0, 4.0), 0.5).unwrap());
+    /// assert_eq!((o.centre(), o.radius()), (Vector2::new(3.0, 4.0), 0.5));
+    /// ```
+    pub fn set_shape(&mut self, shape: Shape<T, N>) {
+        self.shape = shape;
+    }
+
     /// Moves the obstacle so that its representative point is at `centre`.
     pub fn set_centre(&mut self, centre: SVector<T, N>) -> Result<(), Error> {
         let delta = check_vector(centre, Param::Position)? - self.shape.centre();
@@ -209,6 +232,7 @@ impl<T: Real, const N: usize> Task<T, N> for Obstacle<T, N> {
             }
         });
         let (distance, radius) = near.reach;
+        let towards = r_hat.dot(&self.velocity);
         let approach = Approach::new(
             distance,
             radius,
@@ -216,11 +240,12 @@ impl<T: Real, const N: usize> Task<T, N> for Obstacle<T, N> {
             self.detection,
             -r_hat.dot(&v_ref),
             v_ref.norm_squared(),
-        );
+        )
+        .with_motion(-towards, self.gain);
         let activation = self.rule.level(&approach, self.was_active);
         self.was_active = activation > T::zero();
         // Eq. (14) with the feed-forward of eq. (4): v1 = r̂ (λ1 (d − σ1) + r̂·u).
-        let rate = self.gain * (self.desired - approach.clearance) + r_hat.dot(&self.velocity);
+        let rate = self.gain * (self.desired - approach.clearance) + towards;
         let (bias, side) = self.escape.bias(&r_hat, &v_ref, self.escape_side);
         if !approach.detected() {
             self.escape_side = None;

@@ -1,0 +1,47 @@
+//! Starts and goals of the classic swarm tests.
+
+use std::f64::consts::TAU;
+
+/// `n` robots evenly on a circle of `radius` around `centre`, each going to
+/// the antipodal point: the circle swap (RVO2's "Circle" benchmark).
+///
+/// # Example
+/// ```
+/// let (starts, goals) = nsb_swarm::layout::circle(4, 10.0, [0.0, 0.0]);
+/// assert_eq!(starts[0], [10.0, 0.0]);
+/// assert!((goals[0][0] + 10.0).abs() < 1e-12 && goals[0][1].abs() < 1e-12);
+/// ```
+pub fn circle(n: usize, radius: f64, centre: [f64; 2]) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
+    let at = |a: f64| [centre[0] + radius * a.cos(), centre[1] + radius * a.sin()];
+    let angles = (0..n).map(|i| TAU * i as f64 / n as f64);
+    let starts = angles.clone().map(at).collect();
+    let goals = angles.map(|a| at(a + TAU / 2.0)).collect();
+    (starts, goals)
+}
+
+/// `copies` circle swaps of `n` robots each, on a square grid of centres
+/// `spacing` apart (far enough, and they never interact): the same work per
+/// robot at any scale.
+///
+/// # Example
+/// ```
+/// let (starts, _) = nsb_swarm::layout::tiled_circles(4, 250, 200.0, 450.0);
+/// assert_eq!(starts.len(), 1000);
+/// ```
+pub fn tiled_circles(
+    copies: usize,
+    n: usize,
+    radius: f64,
+    spacing: f64,
+) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
+    let side = (copies as f64).sqrt().ceil() as usize;
+    let mut starts = Vec::with_capacity(copies * n);
+    let mut goals = Vec::with_capacity(copies * n);
+    for c in 0..copies {
+        let centre = [(c % side) as f64 * spacing, (c / side) as f64 * spacing];
+        let (s, g) = circle(n, radius, centre);
+        starts.extend(s);
+        goals.extend(g);
+    }
+    (starts, goals)
+}

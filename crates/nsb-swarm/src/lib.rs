@@ -1,0 +1,23 @@
+#![doc = include_str!("../README.md")]
+#![deny(missing_docs)]
+
+mod agent;
+pub mod contacts;
+pub mod error;
+mod grid;
+pub mod halfplane;
+pub mod layout;
+pub mod options;
+pub mod report;
+mod swarm;
+
+pub use contacts::{Closest, Contacts};
+pub use error::SwarmError;
+pub use nsb_core::sim::Outcome;
+pub use options::{MAX_TASKS, Model, SwarmOptions};
+pub use report::Report;
+pub use swarm::{PerRobot, Swarm};
+
+/// Robots per parallel work item: fixed, so that the work split (and any
+/// reduction over it) does not depend on the number of threads.
+const CHUNK: usize = 64;

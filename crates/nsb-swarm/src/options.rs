@@ -1,0 +1,151 @@
+//! What every robot's stack and body are made of: [`SwarmOptions`] and [`Model`].
+
+use nsb_core::Scheme;
+use nsb_core::activation::Rule;
+use nsb_core::task::Shape;
+
+/// The most tasks in one robot's controller: its keep-apart and obstacle
+/// slots plus the goal. A controller is this wide whatever it holds (about
+/// 400 bytes a slot), which is most of a robot's memory.
+pub const MAX_TASKS: usize = 12;
+
+/// How a robot moves.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum Model {
+    /// A holonomic point robot: `ṗ = v` (forward Euler).
+    #[default]
+    Holonomic,
+    /// A differential-drive robot (nsb-core's [`Unicycle`](nsb_core::robot::Unicycle)),
+    /// driven through the point `b = look_ahead` ahead of its axle. Its body
+    /// is the disc of its radius around the axle; starts and goals are the
+    /// look-ahead point's, and the robot starts facing its goal.
+    Unicycle {
+        /// `b > 0`: keep it below the goal tolerance, so that the point can
+        /// reach the goal while the body turns.
+        look_ahead: f64,
+        /// The wheel base (track width) `L > 0`.
+        wheel_base: f64,
+        /// Each wheel's largest ground speed; `None`: the robot's max speed.
+        max_wheel_speed: Option<f64>,
+    },
+}
+
+impl Model {
+    /// The look-ahead `b` (0 for a holonomic robot).
+    pub fn look_ahead(&self) -> f64 {
+        match *self {
+            Model::Holonomic => 0.0,
+            Model::Unicycle { look_ahead, .. } => look_ahead,
+        }
+    }
+}
+
+/// The recipe of every robot's NSB stack, and the run's bookkeeping.
+///
+/// Each robot's controller holds, highest priority first, a keep-apart task
+/// for each of its nearest neighbours and each static obstacle within
+/// `detection` (nearest first, at most [`MAX_TASKS`] − 1 of them), then its
+/// goal. Distances are gaps: `0` is contact. `None` picks the default named
+/// on the field, from the swarm's time step Δt, largest max speed `V` and
+/// radii; with Δt, `V` and the radii in one unit system, so are the defaults.
+///
+/// # Example
+/// ```
+/// use nsb_swarm::{Model, SwarmOptions};
+/// let options = SwarmOptions {
+///     neighbours: 8,
+///     model: Model::Unicycle { look_ahead: 0.1, wheel_base: 0.5, max_wheel_speed: None },
+///     ..SwarmOptions::default()
+/// };
+/// assert_eq!(options.rule.kind().name(), "damper");
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct SwarmOptions {
+    /// How each robot combines its tasks (NSB by default).
+    pub scheme: Scheme,
+    /// `K`: the most neighbours a robot keeps apart from (its nearest, by gap).
+    pub neighbours: usize,
+    /// `d`, the clearance kept from neighbours and obstacles, as a gap beyond
+    /// contact. `None`: `3 V Δt`: more than two robots at full speed close in
+    /// one step, the margin that what the damper cannot promise in a crowd
+    /// (see the crate docs) needs.
+    pub clearance: Option<f64>,
+    /// `thr`, the gap within which a neighbour or an obstacle gets a slot (and
+    /// the damper may act). `None`: `d + 6 V Δt`.
+    pub detection: Option<f64>,
+    /// When a keep-apart task is active. The default [`Rule::Damper`] keeps
+    /// robots outside `d` (see the crate docs); `Rule::Geometric` is the paper's.
+    pub rule: Rule<f64>,
+    /// λ of the keep-apart tasks (eq. 14). `None`: `1/Δt`, the fastest the
+    /// damper allows (`λΔt ≤ 1`): robots close at full speed until one step
+    /// from `d`.
+    pub gain: Option<f64>,
+    /// The tangential escape of each keep-apart task (nsb-core's
+    /// [`Escape::Tangential`](nsb_core::task::Escape)), as a fraction of the
+    /// robot's max speed; `None`: no escape.
+    pub escape: Option<f64>,
+    /// The reciprocal damper: two running robots each take half of their
+    /// avoidance (see the crate docs), so neither overreacts to the other's
+    /// velocity of the step before; a stopped robot is avoided in full.
+    /// Off, each robot feeds its neighbours' velocities forward in full
+    /// (eq. 4) and pairs oscillate.
+    pub reciprocal: bool,
+    /// With the damper rule, enforce the keep-apart level as inequalities
+    /// after the NSB step (see [`halfplane`](crate::halfplane)): NSB alone
+    /// holds only the top active keep-apart task exactly, so a robot squeezed
+    /// between neighbours can be pushed into one of them.
+    pub inequalities: bool,
+    /// Λ of the goal task. `None`: `1/Δt` (a robot within one step of its
+    /// goal lands on it).
+    pub goal_gain: Option<f64>,
+    /// A robot within this distance of its goal has arrived: it stops and
+    /// stays as an obstacle for the others. `None`: one step of travel,
+    /// `V_i Δt` (at least twice a unicycle's look-ahead). Far larger, robots
+    /// park off their goals and can wall in a late neighbour's goal.
+    pub goal_tolerance: Option<f64>,
+    /// Saturates each robot's command at its max speed (the goal task always
+    /// is). Off, keep-apart tasks may push a robot faster than that.
+    pub speed_limit: bool,
+    /// The stall detector's window in steps: a robot that moves less than
+    /// `stall_distance` over that many steps is stuck, stops and stays as an
+    /// obstacle. `None` (the default): no detector, since a robot waiting
+    /// its turn in a crowd is not in a local minimum, and stopping it for
+    /// good makes it an obstacle that blocks the others.
+    pub stall_window: Option<usize>,
+    /// See `stall_window`. `None`: the robot's radius.
+    pub stall_distance: Option<f64>,
+    /// Static obstacles, any nsb-core shape; each robot keeps `d` from them
+    /// with its body (the shape inflated by the robot's radius).
+    pub obstacles: Vec<Shape<f64, 2>>,
+    /// How the robots move.
+    pub model: Model,
+    /// A deterministic spread of cruising speeds: robot i's goal task is
+    /// saturated at `V_i (1 − jitter · h(i))`, `h(i) ∈ [0, 1)` a hash of its
+    /// index. Breaks the symmetry of the circle swap, where robots that all
+    /// arrive together jam in a ring (see the crate docs). `0`: none.
+    pub jitter: f64,
+}
+
+impl Default for SwarmOptions {
+    fn default() -> Self {
+        Self {
+            scheme: Scheme::Nsb,
+            neighbours: 10,
+            clearance: None,
+            detection: None,
+            rule: Rule::Damper,
+            gain: None,
+            escape: Some(0.25),
+            reciprocal: true,
+            inequalities: true,
+            goal_gain: None,
+            goal_tolerance: None,
+            speed_limit: true,
+            stall_window: None,
+            stall_distance: None,
+            obstacles: Vec::new(),
+            model: Model::Holonomic,
+            jitter: 0.3,
+        }
+    }
+}

@@ -1,0 +1,515 @@
+//! The engine: all robots in flat arrays, stepped together.
+
+use nsb_core::limits::check;
+use nsb_core::nalgebra::Vector2;
+use nsb_core::prelude::*;
+use rayon::prelude::*;
+
+use crate::CHUNK;
+use crate::agent::{Agent, Body, Recipe, Stack, World};
+use crate::contacts::{Bodies, Contacts};
+use crate::error::SwarmError;
+use crate::grid::Grid;
+use crate::options::{MAX_TASKS, Model, SwarmOptions};
+use crate::report::Report;
+
+/// One value for every robot, or one each.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum PerRobot<'a> {
+    /// The same for all robots.
+    All(f64),
+    /// One per robot, in robot order.
+    Each(&'a [f64]),
+}
+
+impl From<f64> for PerRobot<'_> {
+    fn from(x: f64) -> Self {
+        PerRobot::All(x)
+    }
+}
+
+impl<'a> From<&'a [f64]> for PerRobot<'a> {
+    fn from(x: &'a [f64]) -> Self {
+        PerRobot::Each(x)
+    }
+}
+
+impl<'a> From<&'a Vec<f64>> for PerRobot<'a> {
+    fn from(x: &'a Vec<f64>) -> Self {
+        PerRobot::Each(x)
+    }
+}
+
+impl PerRobot<'_> {
+    fn expand(self, n: usize, what: &'static str) -> Result<Vec<f64>, SwarmError> {
+        match self {
+            PerRobot::All(x) => Ok(vec![x; n]),
+            PerRobot::Each(v) if v.len() == n => Ok(v.to_vec()),
+            PerRobot::Each(v) => Err(SwarmError::Length {
+                what,
+                expected: n,
+                got: v.len(),
+            }),
+        }
+    }
+}
+
+/// A swarm of robots, each with its own NSB stack (see the crate docs).
+///
+/// # Example
+/// ```
+/// use nsb_swarm::{Swarm, SwarmOptions};
+/// use nsb_core::sim::Outcome;
+/// // Two robots swap places head-on.
+/// let mut s = Swarm::new(&[[0.0, 0.0], [10.0, 0.0]], &[[10.0, 0.0], [0.0, 0.0]],
+///                        0.5, 1.0, 0.1, SwarmOptions::default()).unwrap();
+/// let report = s.run(1000);
+/// assert!(s.outcomes().iter().all(|o| *o == Outcome::Reached));
+/// assert_eq!(report.contacts.robots_touched, 0);
+/// ```
+#[derive(Debug)]
+pub struct Swarm {
+    agents: Vec<Agent>,
+    positions: Vec<[f64; 2]>,
+    velocities: Vec<[f64; 2]>,
+    centres: Vec<[f64; 2]>,
+    outcomes: Vec<Outcome>,
+    present: Vec<bool>,
+    running: Vec<bool>,
+    touched: Vec<bool>,
+    goals: Vec<[f64; 2]>,
+    radii: Vec<f64>,
+    max_speeds: Vec<f64>,
+    obstacles: Vec<Shape<f64, 2>>,
+    recipe: Recipe,
+    grid: Grid,
+    steps: usize,
+    last_arrival: Option<usize>,
+    contacts: Contacts,
+}
+
+fn robot_err(index: usize, what: &'static str) -> impl Fn(nsb_core::Error) -> SwarmError {
+    move |error| SwarmError::Robot { index, what, error }
+}
+
+fn core_err(what: &'static str) -> impl Fn(nsb_core::Error) -> SwarmError {
+    move |error| SwarmError::Core { what, error }
+}
+
+impl Swarm {
+    /// Robots that start at `starts` and go to `goals` (one each), with
+    /// `radius` and `max_speed` for all or one each, stepped every `dt`.
+    ///
+    /// Every value is checked (by nsb-core's bounds, see
+    /// [`nsb_core::limits`]) and an error names the robot and the argument.
+    pub fn new<'a>(
+        starts: &[[f64; 2]],
+        goals: &[[f64; 2]],
+        radius: impl Into<PerRobot<'a>>,
+        max_speed: impl Into<PerRobot<'a>>,
+        dt: f64,
+        options: SwarmOptions,
+    ) -> Result<Self, SwarmError> {
+        let n = starts.len();
+        if goals.len() != n {
+            return Err(SwarmError::Length {
+                what: "goals",
+                expected: n,
+                got: goals.len(),
+            });
+        }
+        let radii = radius.into().expand(n, "radii")?;
+        let max_speeds = max_speed.into().expand(n, "max_speeds")?;
+        let dt = check(dt, Param::TimeStep).map_err(core_err("dt"))?;
+        for i in 0..n {
+            check(radii[i], Param::Radius).map_err(robot_err(i, "radii"))?;
+            check(max_speeds[i], Param::MaxSpeed).map_err(robot_err(i, "max_speeds"))?;
+        }
+        let recipe = resolve(&options, dt, &radii, &max_speeds)?;
+        let mut agents = Vec::with_capacity(n);
+        for i in 0..n {
+            let start = Vector2::from(starts[i]);
+            let goal = Vector2::from(goals[i]);
+            agents.push(agent(
+                i,
+                start,
+                goal,
+                radii[i],
+                max_speeds[i],
+                &options,
+                &recipe,
+            )?);
+        }
+        let mut swarm = Self {
+            positions: vec![[0.0; 2]; n],
+            velocities: vec![[0.0; 2]; n],
+            centres: vec![[0.0; 2]; n],
+            outcomes: vec![Outcome::Running; n],
+            present: vec![true; n],
+            running: vec![true; n],
+            touched: vec![false; n],
+            goals: goals.to_vec(),
+            radii,
+            max_speeds,
+            obstacles: options.obstacles,
+            recipe,
+            grid: Grid::default(),
+            steps: 0,
+            last_arrival: None,
+            contacts: Contacts::default(),
+            agents,
+        };
+        swarm.publish();
+        Ok(swarm)
+    }
+
+    /// One step for every running robot: each computes its command from the
+    /// state at step k (no robot sees another's step k + 1), then all move.
+    /// Returns whether any robot was still running.
+    pub fn step(&mut self) -> bool {
+        if !self.outcomes.contains(&Outcome::Running) {
+            return false;
+        }
+        let world = World {
+            positions: &self.positions,
+            velocities: &self.velocities,
+            radii: &self.radii,
+            running: &self.running,
+            grid: &self.grid,
+            obstacles: &self.obstacles,
+            recipe: &self.recipe,
+            step: self.steps,
+        };
+        self.agents
+            .par_chunks_mut(CHUNK)
+            .enumerate()
+            .for_each(|(c, chunk)| {
+                for (o, a) in chunk.iter_mut().enumerate() {
+                    a.step(c * CHUNK + o, &world);
+                }
+            });
+        self.steps += 1;
+        self.publish();
+        true
+    }
+
+    /// Steps until no robot is running or `max_steps` more steps are taken;
+    /// the robots still running then are [timed out](Outcome::TimedOut) (and
+    /// stop: a run ends once).
+    pub fn run(&mut self, max_steps: usize) -> Report {
+        for _ in 0..max_steps {
+            if !self.step() {
+                break;
+            }
+        }
+        for (a, o) in self.agents.iter_mut().zip(&mut self.outcomes) {
+            if a.outcome == Outcome::Running {
+                a.outcome = Outcome::TimedOut;
+                a.velocity = Vector2::zeros();
+                *o = Outcome::TimedOut;
+            }
+        }
+        self.report()
+    }
+
+    /// Copies every robot's state into the flat arrays the next step reads,
+    /// re-indexes them and counts contacts at the new state.
+    fn publish(&mut self) {
+        for (i, a) in self.agents.iter().enumerate() {
+            if a.outcome == Outcome::Diverged {
+                // Its last finite state stays published; it is no obstacle any more.
+                self.present[i] = false;
+                self.velocities[i] = [0.0; 2];
+            } else {
+                self.positions[i] = a.body.position().into();
+                self.centres[i] = a.body.centre().into();
+                self.velocities[i] = a.velocity.into();
+            }
+            if a.outcome == Outcome::Reached && self.outcomes[i] != Outcome::Reached {
+                self.last_arrival = Some(self.steps);
+            }
+            self.outcomes[i] = a.outcome;
+            self.running[i] = a.outcome == Outcome::Running;
+        }
+        let r = &self.recipe;
+        let reach = r.detection + 2.0 * (r.largest_radius + r.look_ahead);
+        let present = &self.present;
+        self.grid = Grid::build(&self.positions, reach, |i| present[i]);
+        let bodies = Bodies {
+            positions: &self.positions,
+            centres: &self.centres,
+            radii: &self.radii,
+            present: &self.present,
+            grid: &self.grid,
+            offset: r.look_ahead,
+            reach: r.clearance,
+            largest_radius: r.largest_radius,
+        };
+        self.contacts.record(self.steps, &bodies, &mut self.touched);
+    }
+
+    /// The number of robots.
+    pub fn len(&self) -> usize {
+        self.agents.len()
+    }
+
+    /// Whether the swarm has no robot.
+    pub fn is_empty(&self) -> bool {
+        self.agents.is_empty()
+    }
+
+    /// Steps taken.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// The time step Δt.
+    pub fn dt(&self) -> f64 {
+        self.recipe.dt
+    }
+
+    /// Each robot's controlled point (the look-ahead point of a unicycle).
+    pub fn positions(&self) -> &[[f64; 2]] {
+        &self.positions
+    }
+
+    /// The positions as one flat slice `[x0, y0, x1, y1, …]` (a NumPy `(n, 2)` view).
+    pub fn positions_flat(&self) -> &[f64] {
+        self.positions.as_flattened()
+    }
+
+    /// The centre of each robot's disc (the axle of a unicycle, else the position).
+    pub fn centres(&self) -> &[[f64; 2]] {
+        &self.centres
+    }
+
+    /// Each robot's velocity over the latest step (zero once it has stopped).
+    pub fn velocities(&self) -> &[[f64; 2]] {
+        &self.velocities
+    }
+
+    /// The velocities as one flat slice `[vx0, vy0, …]`.
+    pub fn velocities_flat(&self) -> &[f64] {
+        self.velocities.as_flattened()
+    }
+
+    /// Each robot's outcome: running, reached, stuck, timed out or diverged.
+    pub fn outcomes(&self) -> &[Outcome] {
+        &self.outcomes
+    }
+
+    /// Each robot's goal.
+    pub fn goals(&self) -> &[[f64; 2]] {
+        &self.goals
+    }
+
+    /// Each robot's radius.
+    pub fn radii(&self) -> &[f64] {
+        &self.radii
+    }
+
+    /// Each robot's max speed.
+    pub fn max_speeds(&self) -> &[f64] {
+        &self.max_speeds
+    }
+
+    /// Moves robot `i`'s goal (its goal task keeps its place and gains);
+    /// a robot that had arrived sets off again.
+    pub fn set_goal(&mut self, i: usize, goal: [f64; 2]) -> Result<(), SwarmError> {
+        let Some(a) = self.agents.get_mut(i) else {
+            return Err(SwarmError::Length {
+                what: "robot index",
+                expected: self.goals.len(),
+                got: i,
+            });
+        };
+        let target = Vector2::from(goal);
+        let last = a.stack.slots().len() - 1;
+        if let Builtin::Goal(g) = &mut a.stack.slots_mut()[last].task {
+            g.set_target(target).map_err(robot_err(i, "goals"))?;
+        }
+        a.goal = target;
+        if a.outcome == Outcome::Reached {
+            a.outcome = Outcome::Running;
+        }
+        self.goals[i] = goal;
+        self.outcomes[i] = a.outcome;
+        Ok(())
+    }
+
+    /// Robot `i`'s controller, with each task's latest output (its
+    /// keep-apart slots first, nearest first, the goal last).
+    pub fn controller(&self, i: usize) -> Option<&Controller<f64, Builtin<f64, 2>, 2, MAX_TASKS>> {
+        self.agents.get(i).map(|a| &a.stack)
+    }
+
+    /// Robot `i`'s heading, for unicycles.
+    pub fn heading(&self, i: usize) -> Option<f64> {
+        match self.agents.get(i)?.body {
+            Body::Unicycle(u) => Some(u.heading()),
+            Body::Holonomic(_) => None,
+        }
+    }
+
+    /// Contacts so far.
+    pub fn contacts(&self) -> &Contacts {
+        &self.contacts
+    }
+
+    /// The run so far in numbers.
+    pub fn report(&self) -> Report {
+        Report::new(self.steps, &self.outcomes, self.last_arrival, self.contacts)
+    }
+
+    /// Bytes held by the swarm's arrays and index (not counting the allocator's overhead).
+    pub fn bytes(&self) -> usize {
+        use std::mem::size_of;
+        let n = self.agents.capacity();
+        n * size_of::<Agent>()
+            + (self.positions.capacity() * 4 + self.goals.capacity()) * size_of::<[f64; 2]>()
+            + (self.radii.capacity() + self.max_speeds.capacity()) * size_of::<f64>()
+            + self.outcomes.capacity() * size_of::<Outcome>()
+            + (self.present.capacity() + self.running.capacity() + self.touched.capacity())
+            + self.grid.bytes()
+    }
+}
+
+/// The options with every default filled in, checked.
+fn resolve(
+    o: &SwarmOptions,
+    dt: f64,
+    radii: &[f64],
+    max_speeds: &[f64],
+) -> Result<Recipe, SwarmError> {
+    let fastest = max_speeds.iter().copied().fold(0.0, f64::max);
+    let largest_radius = radii.iter().copied().fold(0.0, f64::max);
+    let option = |what, value: f64, ok: bool, expected| {
+        if ok && value.is_finite() {
+            Ok(value)
+        } else {
+            Err(SwarmError::Option {
+                what,
+                value,
+                expected,
+            })
+        }
+    };
+    let n = o.neighbours as f64;
+    option(
+        "neighbours",
+        n,
+        o.neighbours < MAX_TASKS,
+        "at most 11 (MAX_TASKS − 1)",
+    )?;
+    let clearance = o.clearance.unwrap_or(3.0 * fastest * dt);
+    let clearance = check(clearance, Param::Desired).map_err(core_err("clearance"))?;
+    let detection = o.detection.unwrap_or(clearance + 6.0 * fastest * dt);
+    let gain = o.gain.unwrap_or(1.0 / dt);
+    if o.rule == nsb_core::activation::Rule::Damper {
+        option(
+            "gain",
+            gain * dt,
+            gain * dt <= 1.0 + 1e-12,
+            "at most 1/dt for the damper rule",
+        )?;
+    }
+    if let Some(e) = o.escape {
+        option(
+            "escape",
+            e,
+            e > 0.0 && e <= 10.0,
+            "in (0, 10] (a fraction of max speed)",
+        )?;
+    }
+    option(
+        "jitter",
+        o.jitter,
+        (0.0..=1.0).contains(&o.jitter),
+        "in [0, 1]",
+    )?;
+    if let Some(w) = o.stall_window {
+        option("stall_window", w as f64, w >= 1, "at least 1 step")?;
+    }
+    let look_ahead = o.model.look_ahead();
+    let prototype = Obstacle::circle(Vector2::zeros(), 0.0, clearance, detection)
+        .map_err(core_err("detection"))?
+        .with_gain(gain)
+        .map_err(core_err("gain"))?
+        .with_rule(o.rule);
+    Ok(Recipe {
+        dt,
+        neighbours: o.neighbours,
+        clearance,
+        detection,
+        look_ahead,
+        largest_radius,
+        prototype,
+        escape: o.escape,
+        reciprocal: o.reciprocal,
+        inequalities: o.inequalities && o.rule == nsb_core::activation::Rule::Damper,
+        stall_window: o.stall_window,
+    })
+}
+
+/// Robot `i`'s body and stack.
+fn agent(
+    i: usize,
+    start: Vector2<f64>,
+    goal: Vector2<f64>,
+    radius: f64,
+    max_speed: f64,
+    o: &SwarmOptions,
+    r: &Recipe,
+) -> Result<Agent, SwarmError> {
+    let body = match o.model {
+        Model::Holonomic => Body::Holonomic(Holonomic::new(start).map_err(robot_err(i, "starts"))?),
+        Model::Unicycle {
+            look_ahead,
+            wheel_base,
+            max_wheel_speed,
+        } => {
+            let to_goal = goal - start;
+            let heading = if to_goal.norm() > 0.0 {
+                to_goal.y.atan2(to_goal.x)
+            } else {
+                0.0
+            };
+            let u = Unicycle::with_point_at(start, heading, look_ahead, wheel_base)
+                .map_err(robot_err(i, "starts"))?
+                .with_max_wheel_speed(max_wheel_speed.unwrap_or(max_speed))
+                .map_err(core_err("max_wheel_speed"))?;
+            Body::Unicycle(u)
+        }
+    };
+    let mut stack: Stack = Controller::new(o.scheme);
+    if o.speed_limit {
+        stack = stack
+            .with_speed_limit(max_speed)
+            .map_err(robot_err(i, "max_speeds"))?;
+    }
+    let cruise = max_speed * (1.0 - o.jitter * unit_hash(i));
+    let goal_task = Goal::new(goal, o.goal_gain.unwrap_or(1.0 / r.dt))
+        .map_err(robot_err(i, "goals"))?
+        .with_max_speed(cruise)
+        .map_err(robot_err(i, "max_speeds"))?;
+    stack
+        .push(goal_task.into())
+        .map_err(core_err("neighbours"))?;
+    let tolerance = o
+        .goal_tolerance
+        .unwrap_or((max_speed * r.dt).max(2.0 * r.look_ahead));
+    let tolerance = check(tolerance, Param::Tolerance).map_err(core_err("goal_tolerance"))?;
+    let mut a = Agent::new(stack, body, goal, tolerance, max_speed);
+    a.stall_distance = o.stall_distance.unwrap_or(radius);
+    Ok(a)
+}
+
+/// A number in `[0, 1)` drawn from `i` alone (SplitMix64's finaliser): the
+/// same for robot `i` on every run, machine and thread count.
+fn unit_hash(i: usize) -> f64 {
+    let mut z = (i as u64).wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^= z >> 31;
+    (z >> 11) as f64 / (1u64 << 53) as f64
+}
