@@ -356,8 +356,7 @@ impl Agent {
         }
     }
 
-    /// The keep-apart slots' keys, highest priority first (for tests).
-    #[cfg(test)]
+    /// What the keep-apart slots follow, highest priority first.
     pub(crate) fn keys(&self) -> &[Key] {
         &self.keys
     }

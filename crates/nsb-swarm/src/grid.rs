@@ -88,9 +88,12 @@ impl Grid {
         grid
     }
 
+    #[inline]
     fn coordinate(&self, x: f64, axis: usize, n: usize) -> usize {
-        let c = ((x - self.origin[axis]) * self.inv_cell).floor();
-        if c <= 0.0 { 0 } else { (c as usize).min(n - 1) }
+        // Truncation is the floor for the positive values that are kept (and
+        // `as` maps NaN to 0): no call to `floor`, which baseline x86-64 lacks.
+        let c = ((x - self.origin[axis]) * self.inv_cell) as isize;
+        if c <= 0 { 0 } else { (c as usize).min(n - 1) }
     }
 
     fn cell_of(&self, p: &[f64; 2]) -> usize {

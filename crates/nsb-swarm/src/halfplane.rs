@@ -186,9 +186,7 @@ mod tests {
         let v = solve(Vector2::new(0.0, 0.0), &[plane(0.0, 5.0)], 2.0);
         assert!((v - Vector2::new(2.0, 0.0)).norm() < 1e-12);
         // Unconstrained: the preferred velocity, clipped to the disc.
-        assert_eq!(
-            solve(Vector2::new(3.0, 4.0), &[], 1.0),
-            Vector2::new(0.6, 0.8)
-        );
+        let v = solve(Vector2::new(3.0, 4.0), &[], 1.0);
+        assert!((v - Vector2::new(0.6, 0.8)).norm() < 1e-15, "{v}");
     }
 }

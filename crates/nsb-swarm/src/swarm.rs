@@ -6,7 +6,7 @@ use nsb_core::prelude::*;
 use rayon::prelude::*;
 
 use crate::CHUNK;
-use crate::agent::{Agent, Body, Recipe, Stack, World};
+use crate::agent::{Agent, Body, Key, Recipe, Stack, World};
 use crate::contacts::{Bodies, Contacts};
 use crate::error::SwarmError;
 use crate::grid::Grid;
@@ -341,6 +341,21 @@ impl Swarm {
     /// keep-apart slots first, nearest first, the goal last).
     pub fn controller(&self, i: usize) -> Option<&Controller<f64, Builtin<f64, 2>, 2, MAX_TASKS>> {
         self.agents.get(i).map(|a| &a.stack)
+    }
+
+    /// What robot `i`'s keep-apart slots follow, highest priority first (the
+    /// controller's slots in the same order): `(true, j)` for robot j,
+    /// `(false, s)` for static obstacle s.
+    pub fn followed(&self, i: usize) -> Vec<(bool, usize)> {
+        self.agents.get(i).map_or_else(Vec::new, |a| {
+            a.keys()
+                .iter()
+                .map(|k| match *k {
+                    Key::Robot(j) => (true, j as usize),
+                    Key::Obstacle(s) => (false, s as usize),
+                })
+                .collect()
+        })
     }
 
     /// Robot `i`'s heading, for unicycles.

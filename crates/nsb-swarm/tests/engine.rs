@@ -1,0 +1,250 @@
+//! The engine's bookkeeping: contacts counted, outcomes, obstacles, errors.
+
+use nsb_core::nalgebra::Vector2;
+use nsb_core::task::Shape;
+use nsb_swarm::{Model, Outcome, Swarm, SwarmError, SwarmOptions, layout};
+
+fn distance(a: [f64; 2], b: [f64; 2]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
+}
+
+#[test]
+fn robots_that_start_in_contact_are_counted_and_pushed_apart() {
+    // Centres 0.6 apart, radii 0.5: overlapping by 0.4 from the start.
+    let starts = [[0.0, 0.0], [0.6, 0.0]];
+    let goals = [[-1.0, 5.0], [1.6, 5.0]];
+    let mut s = Swarm::new(&starts, &goals, 0.5, 1.0, 0.1, SwarmOptions::default()).unwrap();
+    assert_eq!(s.contacts().pairs_now, 1);
+    assert_eq!(s.contacts().robots_touched, 2);
+    let closest = s.contacts().closest.unwrap();
+    assert_eq!(closest.robots, (0, 1));
+    assert!((closest.gap + 0.4).abs() < 1e-12);
+    let report = s.run(500);
+    assert_eq!(report.reached, 2, "{report}");
+    assert_eq!(s.contacts().pairs_now, 0);
+    // Counted for every state they overlapped, never hidden.
+    assert!(report.contacts.pair_steps >= 1);
+    assert_eq!(report.contacts.robots_touched, 2);
+}
+
+#[test]
+fn an_arrived_robot_stops_and_stays_an_obstacle() {
+    // Robot 0 starts on its goal, in the middle of robot 1's straight path.
+    let starts = [[0.0, 0.0], [-5.0, 0.0]];
+    let goals = [[0.0, 0.0], [5.0, 0.0]];
+    let mut s = Swarm::new(&starts, &goals, 0.5, 1.0, 0.1, SwarmOptions::default()).unwrap();
+    assert_eq!(s.outcomes()[0], Outcome::Reached);
+    let report = s.run(1000);
+    assert_eq!(report.reached, 2, "{report}");
+    assert_eq!(s.positions()[0], [0.0, 0.0]);
+    assert_eq!(report.contacts.robots_touched, 0);
+    // Closest pairs are recorded once within d (0.3 here) of contact.
+    assert!(report.contacts.closest.is_none_or(|c| c.gap > 0.0));
+}
+
+#[test]
+fn each_slot_follows_its_neighbour_and_keeps_its_state() {
+    // Two robots head-on: robot 0's single keep-apart slot follows robot 1
+    // throughout, and the tangential escape's side it chose stays chosen.
+    let mut s = Swarm::new(
+        &[[0.0, 0.0], [6.0, 0.0]],
+        &[[6.0, 0.0], [0.0, 0.0]],
+        0.5,
+        1.0,
+        0.1,
+        SwarmOptions::default(),
+    )
+    .unwrap();
+    let mut sides = Vec::new();
+    for _ in 0..1000 {
+        if !s.step() {
+            break;
+        }
+        if s.followed(0) == [(true, 1)] {
+            let c = s.controller(0).unwrap();
+            assert_eq!(c.slots().len(), 2); // keep-apart, goal
+            let task = format!("{:?}", c.slots()[0].task);
+            let side = task.split("escape_side: ").nth(1).unwrap();
+            sides.push(side.split(' ').next().unwrap().to_owned());
+        }
+    }
+    assert_eq!(s.report().reached, 2);
+    let chosen: Vec<&String> = sides.iter().filter(|x| x.starts_with("Some")).collect();
+    assert!(chosen.len() > 5, "{sides:?}");
+    assert!(chosen.windows(2).all(|w| w[0] == w[1]), "{sides:?}");
+}
+
+#[test]
+fn unicycles_swap_without_contact() {
+    let (starts, goals) = layout::circle(12, 6.0, [0.0, 0.0]);
+    let options = SwarmOptions {
+        model: Model::Unicycle {
+            look_ahead: 0.04,
+            wheel_base: 0.3,
+            max_wheel_speed: None,
+        },
+        ..SwarmOptions::default()
+    };
+    let mut s = Swarm::new(&starts, &goals, 0.4, 1.0, 0.1, options).unwrap();
+    let report = s.run(3000);
+    assert_eq!(report.reached, 12, "{report}");
+    assert_eq!(report.contacts.robots_touched, 0, "{report}");
+    assert!(s.heading(0).is_some());
+    // Its disc is centred on the axle, b behind the controlled point.
+    assert!((distance(s.centres()[0], s.positions()[0]) - 0.04).abs() < 1e-9);
+}
+
+#[test]
+fn static_obstacles_are_kept_clear_of_with_the_body() {
+    // A wall and a disc between the robots and their goals (the disc dead
+    // ahead: the tangential escape takes the robot round it).
+    let wall = Shape::segment(Vector2::new(-2.0, 3.0), Vector2::new(2.0, 3.0)).unwrap();
+    let disc = Shape::circle(Vector2::new(6.0, 3.0), 1.0).unwrap();
+    let options = SwarmOptions {
+        obstacles: vec![wall, disc],
+        ..SwarmOptions::default()
+    };
+    let starts = [[0.0, 0.0], [6.0, 0.0]];
+    let goals = [[3.0, 6.0], [6.0, 6.0]];
+    let mut s = Swarm::new(&starts, &goals, 0.5, 1.0, 0.1, options).unwrap();
+    let mut closest = f64::INFINITY;
+    for _ in 0..1000 {
+        if !s.step() {
+            break;
+        }
+        for p in s.positions() {
+            for shape in [wall, disc] {
+                closest = closest.min(shape.nearest(&Vector2::from(*p)).clearance);
+            }
+        }
+    }
+    assert_eq!(s.report().reached, 2, "{}", s.report());
+    // The body (radius 0.5) never touched either obstacle.
+    assert!(closest > 0.5, "{closest}");
+}
+
+#[test]
+fn the_stall_detector_stops_a_robot_in_a_local_minimum() {
+    // Goal straight behind a long wall, no escape: NSB alone stalls (the paper's
+    // local minimum); without the detector the robot would time out instead.
+    let wall = Shape::segment(Vector2::new(-20.0, 3.0), Vector2::new(20.0, 3.0)).unwrap();
+    let options = SwarmOptions {
+        obstacles: vec![wall],
+        escape: None,
+        stall_window: Some(50),
+        ..SwarmOptions::default()
+    };
+    let mut s = Swarm::new(&[[0.0, 0.0]], &[[0.0, 6.0]], 0.5, 1.0, 0.1, options.clone()).unwrap();
+    let report = s.run(2000);
+    assert_eq!(s.outcomes()[0], Outcome::Stuck, "{report}");
+    assert!(report.steps < 200);
+    let free = SwarmOptions {
+        stall_window: None,
+        ..options
+    };
+    let mut s = Swarm::new(&[[0.0, 0.0]], &[[0.0, 6.0]], 0.5, 1.0, 0.1, free).unwrap();
+    assert_eq!(s.run(300).timed_out, 1);
+    assert_eq!(s.outcomes()[0], Outcome::TimedOut);
+}
+
+#[test]
+fn a_moved_goal_is_followed() {
+    let mut s = Swarm::new(
+        &[[0.0, 0.0]],
+        &[[1.0, 0.0]],
+        0.2,
+        1.0,
+        0.1,
+        SwarmOptions::default(),
+    )
+    .unwrap();
+    s.run(100);
+    assert_eq!(s.outcomes()[0], Outcome::Reached);
+    let mut s = Swarm::new(
+        &[[0.0, 0.0]],
+        &[[1.0, 0.0]],
+        0.2,
+        1.0,
+        0.1,
+        SwarmOptions::default(),
+    )
+    .unwrap();
+    for _ in 0..5 {
+        s.step();
+    }
+    s.set_goal(0, [0.0, 3.0]).unwrap();
+    s.run(200);
+    assert!(distance(s.positions()[0], [0.0, 3.0]) < 0.1);
+}
+
+#[test]
+fn bad_input_names_the_robot_and_the_argument() {
+    let o = SwarmOptions::default;
+    let starts = [[0.0, 0.0], [1.0, 0.0]];
+    let err = Swarm::new(&starts, &starts, &vec![0.5, -1.0], 1.0, 0.1, o()).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            SwarmError::Robot {
+                index: 1,
+                what: "radii",
+                ..
+            }
+        ),
+        "{err}"
+    );
+    assert!(
+        err.to_string()
+            .starts_with("robot 1, `radii`: `radius` = -1 is out of range"),
+        "{err}"
+    );
+    let err = Swarm::new(&starts, &starts, 0.5, &vec![1.0], 0.1, o()).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "`max_speeds` has 1 entries; expected 2 (one per robot)"
+    );
+    let err = Swarm::new(&[[f64::NAN, 0.0]], &[[0.0, 0.0]], 0.5, 1.0, 0.1, o()).unwrap_err();
+    assert!(
+        err.to_string()
+            .starts_with("robot 0, `starts`: `state` must be a finite number"),
+        "{err}"
+    );
+    let too_many = SwarmOptions {
+        neighbours: 12,
+        ..o()
+    };
+    let err = Swarm::new(&starts, &starts, 0.5, 1.0, 0.1, too_many).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "`neighbours` = 12 is out of range; it must be at most 11 (MAX_TASKS − 1)"
+    );
+    let fast = SwarmOptions {
+        gain: Some(20.0),
+        ..o()
+    };
+    let err = Swarm::new(&starts, &starts, 0.5, 1.0, 0.1, fast).unwrap_err();
+    assert!(
+        err.to_string().starts_with("`gain` = 2 is out of range"),
+        "{err}"
+    );
+    let err = Swarm::new(&starts, &starts, 0.5, 1.0, 0.0, o()).unwrap_err();
+    assert!(
+        err.to_string()
+            .starts_with("`dt`: `dt` = 0 is out of range"),
+        "{err}"
+    );
+}
+
+#[test]
+fn the_paper_rule_runs_too_and_is_told_apart() {
+    // The geometric rule acts only inside d: no guarantee, but no panic and honest counts.
+    let (starts, goals) = layout::circle(20, 8.0, [0.0, 0.0]);
+    let options = SwarmOptions {
+        rule: nsb_core::activation::Rule::Geometric,
+        ..SwarmOptions::default()
+    };
+    let mut s = Swarm::new(&starts, &goals, 0.4, 1.0, 0.1, options).unwrap();
+    let report = s.run(2000);
+    assert_eq!(report.robots, 20);
+    assert_eq!(report.reached + report.timed_out + report.stuck, 20);
+}

@@ -1,0 +1,40 @@
+//! The same swarm gives the same bits whatever the number of threads.
+
+use nsb_swarm::{Model, Swarm, SwarmOptions, layout};
+
+/// Everything a run publishes, bit for bit.
+fn fingerprint(options: SwarmOptions, threads: usize) -> (Vec<u64>, String) {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| {
+        // Four circles of 60 (240 robots: several work chunks per step).
+        let (starts, goals) = layout::tiled_circles(4, 60, 12.0, 30.0);
+        let mut s = Swarm::new(&starts, &goals, 0.4, 1.0, 0.1, options).unwrap();
+        let report = s.run(400);
+        let mut bits: Vec<u64> = s.positions_flat().iter().map(|x| x.to_bits()).collect();
+        bits.extend(s.velocities_flat().iter().map(|x| x.to_bits()));
+        (bits, format!("{report:?} {:?}", s.outcomes()))
+    })
+}
+
+#[test]
+fn one_and_two_threads_agree_bit_for_bit() {
+    let unicycle = SwarmOptions {
+        model: Model::Unicycle {
+            look_ahead: 0.04,
+            wheel_base: 0.3,
+            max_wheel_speed: None,
+        },
+        ..SwarmOptions::default()
+    };
+    for options in [SwarmOptions::default(), unicycle] {
+        let one = fingerprint(options.clone(), 1);
+        let two = fingerprint(options, 2);
+        assert!(one.0 == two.0, "positions or velocities differ");
+        assert_eq!(one.1, two.1);
+        // Not vacuous: the robots moved and met.
+        assert!(one.1.contains("closest: Some"), "{}", one.1);
+    }
+}
