@@ -67,7 +67,7 @@ impl PerRobot<'_> {
 /// assert!(s.outcomes().iter().all(|o| *o == Outcome::Reached));
 /// assert_eq!(report.contacts.robots_touched, 0);
 /// ```
-#[derive(Debug)]
+#[derive(Clone, Debug)]
 pub struct Swarm {
     agents: Vec<Agent>,
     positions: Vec<[f64; 2]>,
