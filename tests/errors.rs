@@ -309,7 +309,7 @@ fn names_round_trip_and_unknown_names_list_the_choices() {
     let err = "sticky".parse::<RuleKind>().unwrap_err();
     assert_eq!(
         err.given("sticky").to_string(),
-        "unknown activation rule `sticky`; expected one of always, inside, geometric, hysteresis, smooth"
+        "unknown activation rule `sticky`; expected one of always, inside, geometric, hysteresis, smooth, damper"
     );
     assert_eq!(
         "box".parse::<ShapeKind>().unwrap_err().to_string(),

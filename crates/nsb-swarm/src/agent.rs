@@ -231,11 +231,12 @@ impl Agent {
     }
 
     /// Keeps the slots of neighbours still near (updating where they are and
-    /// how fast they move), drops the others, adds new ones, and orders them
-    /// as `near` is, nearest first; the goal stays last. Each kept task keeps
-    /// its own state (hysteresis memory, escape side).
+    /// how fast they move), drops the others and adds new ones below the
+    /// kept ones, above the goal. A kept slot never moves, so its task keeps
+    /// its state (hysteresis memory, escape side) and no slot is copied: the
+    /// priority among neighbours is the order they came near in (the
+    /// inequality pass takes them nearest first).
     fn update_slots(&mut self, i: usize, world: &World<'_>, near: &[Candidate]) {
-        let r = world.recipe;
         // Drop the slots whose neighbour is no longer near.
         let mut s = self.keys.len();
         while s > 0 {
@@ -245,7 +246,6 @@ impl Agent {
                 self.stack.remove(s);
             }
         }
-        let mut placed = 0;
         for c in near {
             let slot = match self.keys.iter().position(|k| *k == c.key) {
                 Some(at) => at,
@@ -265,24 +265,13 @@ impl Agent {
                 let j = j as usize;
                 let (centre, velocity) = self.share(i, j, world);
                 if let Builtin::Obstacle(o) = &mut self.stack.slots_mut()[slot].task {
-                    o.set_shape(Shape::Circle {
-                        centre,
-                        radius: world.radii[i] + world.radii[j] + 2.0 * r.look_ahead,
-                    });
-                    // Published velocities are finite and in range (a robot
-                    // whose state leaves the range is diverged and stops).
+                    // Published positions and velocities are finite and in
+                    // range (a robot whose state leaves the range is diverged
+                    // and stops), and so is a point between two of them.
+                    let _ = o.set_centre(centre);
                     let _ = o.set_velocity(velocity);
                 }
             }
-            // Bring it to its rank: the slots before `placed` already hold the
-            // nearer candidates, so it only ever moves up.
-            let mut at = slot;
-            while at > placed {
-                self.keys.swap(at, at - 1);
-                self.stack.slots_mut().swap(at, at - 1);
-                at -= 1;
-            }
-            placed += 1;
         }
     }
 
@@ -290,7 +279,7 @@ impl Agent {
     /// `v` (see [`crate::halfplane`]): every detected neighbour's and
     /// obstacle's damper constraint `r̂·v ≥ λ (d − σ) + r̂·u`, nearest first.
     fn settle(&self, v: Vector2<f64>) -> Vector2<f64> {
-        let mut planes = heapless::Vec::<HalfPlane, MAX_TASKS>::new();
+        let mut planes = heapless::Vec::<(f64, HalfPlane), MAX_TASKS>::new();
         for slot in &self.stack.slots()[..self.keys.len()] {
             let (Builtin::Obstacle(o), Some(a)) = (&slot.task, slot.output().approach()) else {
                 continue;
@@ -298,10 +287,23 @@ impl Agent {
             if a.detected() {
                 let normal = slot.output().jacobian.row(0);
                 let bound = a.gain * (a.desired - a.clearance) + normal.dot(&o.velocity());
-                let _ = planes.push(HalfPlane { normal, bound });
+                let plane = HalfPlane { normal, bound };
+                // Nearest (smallest σ) first; ties keep the slot order.
+                let at = planes
+                    .iter()
+                    .position(|(c, _)| a.clearance < *c)
+                    .unwrap_or(planes.len());
+                let _ = planes.insert(at, (a.clearance, plane));
             }
         }
-        halfplane::solve(v, &planes, self.max_speed.min(1e9))
+        let mut sorted = [HalfPlane {
+            normal: Vector2::zeros(),
+            bound: 0.0,
+        }; MAX_TASKS];
+        for (to, (_, h)) in sorted.iter_mut().zip(&planes) {
+            *to = *h;
+        }
+        halfplane::solve(v, &sorted[..planes.len()], self.max_speed.min(1e9))
     }
 
     /// Where robot i's keep-apart task for neighbour j puts the obstacle,
@@ -340,7 +342,15 @@ impl Agent {
             None => Escape::None,
         };
         match key {
-            Key::Robot(_) => Some(r.prototype.with_escape(escape)),
+            Key::Robot(j) => {
+                let j = j as usize;
+                let mut o = r.prototype.with_escape(escape);
+                o.set_shape(Shape::Circle {
+                    centre: Vector2::from(world.positions[j]),
+                    radius: world.radii[i] + world.radii[j] + 2.0 * r.look_ahead,
+                });
+                Some(o)
+            }
             Key::Obstacle(s) => {
                 // The shape inflated by the body: d and thr grow by its radius.
                 let own = world.radii[i] + r.look_ahead;
@@ -364,7 +374,7 @@ impl Agent {
 
 /// Inserts `c` into `list` (sorted by gap, then key), keeping at most `cap`.
 fn insert_sorted<const M: usize>(list: &mut heapless::Vec<Candidate, M>, cap: usize, c: Candidate) {
-    let before = |a: &Candidate, b: &Candidate| (a.gap, a.key) < (b.gap, b.key);
+    let before = |a: &Candidate, b: &Candidate| a.gap < b.gap || (a.gap == b.gap && a.key < b.key);
     let at = list
         .iter()
         .position(|x| before(&c, x))

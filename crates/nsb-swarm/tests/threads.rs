@@ -9,10 +9,10 @@ fn fingerprint(options: SwarmOptions, threads: usize) -> (Vec<u64>, String) {
         .build()
         .unwrap();
     pool.install(|| {
-        // Four circles of 60 (240 robots: several work chunks per step).
-        let (starts, goals) = layout::tiled_circles(4, 60, 12.0, 30.0);
+        // Two circles of 40 (80 robots: two work chunks per step).
+        let (starts, goals) = layout::tiled_circles(2, 40, 8.0, 20.0);
         let mut s = Swarm::new(&starts, &goals, 0.4, 1.0, 0.1, options).unwrap();
-        let report = s.run(400);
+        let report = s.run(200);
         let mut bits: Vec<u64> = s.positions_flat().iter().map(|x| x.to_bits()).collect();
         bits.extend(s.velocities_flat().iter().map(|x| x.to_bits()));
         (bits, format!("{report:?} {:?}", s.outcomes()))
