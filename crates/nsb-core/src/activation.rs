@@ -310,8 +310,8 @@ impl<T: Real> Approach<T> {
     }
 
     /// The same approach of an obstacle moving at a velocity `u` whose
-    /// component towards the obstacle's side, `r̂_o · u`, is `obstacle_along`
-    /// (positive: it recedes), for a task of gain `gain` (λ).
+    /// component along `r̂_o` (robot to obstacle), `r̂_o · u`, is
+    /// `obstacle_along` (positive: it recedes), for a task of gain `gain` (λ).
     pub fn with_motion(mut self, obstacle_along: T, gain: T) -> Self {
         self.closing = self.along - obstacle_along;
         self.gain = gain;

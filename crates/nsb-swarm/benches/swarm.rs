@@ -17,8 +17,10 @@ use nsb_swarm::{Swarm, SwarmOptions, layout};
 /// The swarm of `copies` circles, advanced to step 300.
 fn snapshot(copies: usize) -> Swarm {
     let (starts, goals) = layout::tiled_circles(copies, 250, 200.0, 450.0);
+    // RVO2's 10 neighbours within 15 m (centre to centre): a detection gap of 12 m.
     let options = SwarmOptions {
         neighbours: 10,
+        detection: Some(15.0 - 3.0),
         ..SwarmOptions::default()
     };
     let mut s = Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, options).expect("valid benchmark");

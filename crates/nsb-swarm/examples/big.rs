@@ -1,7 +1,8 @@
 //! 100 000 robots in memory and stepping: 400 copies of the RVO2 circle
 //! (250 robots each, 450 m apart). Prints the memory (the swarm's own count
 //! and the process's peak resident size) and robot-steps per second on 1 and
-//! 2 threads over a window of steps from the start.
+//! 2 threads over a window of steps from the start (the rings are still
+//! sparse then; the `circle` example and the criterion bench see the crowd).
 //!
 //! `cargo run --release -p nsb-swarm --example big [robots] [steps]`
 
@@ -24,7 +25,13 @@ fn main() {
     let copies = robots.div_ceil(250);
     let (starts, goals) = layout::tiled_circles(copies, 250, 200.0, 450.0);
     let t = Instant::now();
-    let swarm = match Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, SwarmOptions::default()) {
+    // RVO2's 10 neighbours within 15 m, as in the `circle` example.
+    let options = SwarmOptions {
+        neighbours: 10,
+        detection: Some(15.0 - 3.0),
+        ..SwarmOptions::default()
+    };
+    let swarm = match Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, options) {
         Ok(s) => s,
         Err(e) => {
             eprintln!("big: {e}");

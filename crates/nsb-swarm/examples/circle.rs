@@ -12,6 +12,8 @@ fn main() {
     let copies: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(1);
     let max_steps: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(20_000);
     let (starts, goals) = layout::tiled_circles(copies, 250, 200.0, 450.0);
+    // RVO2's 10 neighbours within 15 m (centre to centre) are a detection gap
+    // of 15 − 2·1.5 = 12 m here.
     let options = SwarmOptions {
         neighbours: 10,
         detection: Some(15.0 - 3.0),
@@ -28,6 +30,7 @@ fn main() {
     let report = swarm.run(max_steps);
     let secs = t.elapsed().as_secs_f64();
     println!("{report}");
+    println!("robots never arriving: {}", report.not_arrived());
     println!(
         "{:.2} s, {:.3} M agent-steps/s",
         secs,

@@ -33,6 +33,20 @@ pub enum SwarmError {
         /// The core's reason.
         error: nsb_core::Error,
     },
+    /// A static obstacle (`obstacles[index]`) has a coordinate or radius out of range.
+    Obstacle {
+        /// Its index in the options' list.
+        index: usize,
+        /// The core's reason.
+        error: nsb_core::Error,
+    },
+    /// There is no robot `index`.
+    NoRobot {
+        /// The index asked for.
+        index: usize,
+        /// How many robots there are.
+        robots: usize,
+    },
     /// A swarm-wide parameter was refused by nsb-core's checks.
     Core {
         /// The [`SwarmOptions`](crate::SwarmOptions) field (or `dt`).
@@ -64,6 +78,10 @@ impl fmt::Display for SwarmError {
             ),
             SwarmError::Robot { index, what, error } => {
                 write!(f, "robot {index}, `{what}`: {error}")
+            }
+            SwarmError::Obstacle { index, error } => write!(f, "`obstacles[{index}]`: {error}"),
+            SwarmError::NoRobot { index, robots } => {
+                write!(f, "there is no robot {index}; the swarm has {robots}")
             }
             SwarmError::Core { what, error } => write!(f, "`{what}`: {error}"),
             SwarmError::Option {

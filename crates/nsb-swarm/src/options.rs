@@ -44,8 +44,8 @@ impl Model {
 ///
 /// Each robot's controller holds, highest priority first, a keep-apart task
 /// for each of its nearest neighbours and each static obstacle within
-/// `detection` (nearest first, at most [`MAX_TASKS`] − 1 of them), then its
-/// goal. Distances are gaps: `0` is contact. `None` picks the default named
+/// `detection` (at most [`MAX_TASKS`] − 1 of them, in the order they came
+/// near), then its goal. Distances are gaps: `0` is contact. `None` picks the default named
 /// on the field, from the swarm's time step Δt, largest max speed `V` and
 /// radii; with Δt, `V` and the radii in one unit system, so are the defaults.
 ///
@@ -66,9 +66,9 @@ pub struct SwarmOptions {
     /// `K`: the most neighbours a robot keeps apart from (its nearest, by gap).
     pub neighbours: usize,
     /// `d`, the clearance kept from neighbours and obstacles, as a gap beyond
-    /// contact. `None`: `3 V Δt`: more than two robots at full speed close in
-    /// one step, the margin that what the damper cannot promise in a crowd
-    /// (see the crate docs) needs.
+    /// contact. `None`: `3 V Δt`, a little more than two robots at full speed
+    /// close in one step: the margin for what a crowd takes from the damper's
+    /// guarantee (constraints that cannot all hold, see the crate docs).
     pub clearance: Option<f64>,
     /// `thr`, the gap within which a neighbour or an obstacle gets a slot (and
     /// the damper may act). `None`: `d + 6 V Δt`.

@@ -1,4 +1,16 @@
 //! The engine: all robots in flat arrays, stepped together.
+//!
+//! One step `k → k + 1`, with the published state `(p_k, v_k, outcome_k)`
+//! read by every robot and written by none until the step ends:
+//!
+//! 1. each running robot i (in parallel, fixed chunks) gathers its `K`
+//!    nearest neighbours by gap `σ_ij = ‖p_i − p_j‖ − (r_i + r_j)` from the
+//!    grid, updates its keep-apart slots, steps its NSB controller
+//!    (`v = v_1 + N_1 (v_2 + N_2 (… + v_goal))`, eq. 8), enforces the damper
+//!    half-planes `n_j·v ≥ λ (d − σ'_j) + n_j·u'_j` ([`crate::halfplane`]) and
+//!    moves: `p_{k+1} = p_k + v Δt` (or the unicycle's Euler step);
+//! 2. the new states are published, the grid rebuilt and contacts
+//!    (`‖c_i − c_j‖ < r_i + r_j` between disc centres) counted.
 
 use nsb_core::limits::check;
 use nsb_core::nalgebra::Vector2;
@@ -124,6 +136,9 @@ impl Swarm {
         for i in 0..n {
             check(radii[i], Param::Radius).map_err(robot_err(i, "radii"))?;
             check(max_speeds[i], Param::MaxSpeed).map_err(robot_err(i, "max_speeds"))?;
+        }
+        for (index, shape) in options.obstacles.iter().enumerate() {
+            check_shape(shape).map_err(|error| SwarmError::Obstacle { index, error })?;
         }
         let recipe = resolve(&options, dt, &radii, &max_speeds)?;
         let mut agents = Vec::with_capacity(n);
@@ -316,12 +331,9 @@ impl Swarm {
     /// Moves robot `i`'s goal (its goal task keeps its place and gains);
     /// a robot that had arrived sets off again.
     pub fn set_goal(&mut self, i: usize, goal: [f64; 2]) -> Result<(), SwarmError> {
+        let robots = self.agents.len();
         let Some(a) = self.agents.get_mut(i) else {
-            return Err(SwarmError::Length {
-                what: "robot index",
-                expected: self.goals.len(),
-                got: i,
-            });
+            return Err(SwarmError::NoRobot { index: i, robots });
         };
         let target = Vector2::from(goal);
         let last = a.stack.slots().len() - 1;
@@ -338,7 +350,7 @@ impl Swarm {
     }
 
     /// Robot `i`'s controller, with each task's latest output (its
-    /// keep-apart slots first, nearest first, the goal last).
+    /// keep-apart slots first, in the order of [`Swarm::followed`], the goal last).
     pub fn controller(&self, i: usize) -> Option<&Controller<f64, Builtin<f64, 2>, 2, MAX_TASKS>> {
         self.agents.get(i).map(|a| &a.stack)
     }
@@ -381,11 +393,31 @@ impl Swarm {
         use std::mem::size_of;
         let n = self.agents.capacity();
         n * size_of::<Agent>()
-            + (self.positions.capacity() * 4 + self.goals.capacity()) * size_of::<[f64; 2]>()
+            + (self.positions.capacity() * 3 + self.goals.capacity()) * size_of::<[f64; 2]>()
             + (self.radii.capacity() + self.max_speeds.capacity()) * size_of::<f64>()
             + self.outcomes.capacity() * size_of::<Outcome>()
             + (self.present.capacity() + self.running.capacity() + self.touched.capacity())
             + self.grid.bytes()
+    }
+}
+
+/// Every coordinate and radius of a shape within nsb-core's bounds (shapes
+/// can be written as enum literals, past their checked constructors).
+fn check_shape(shape: &Shape<f64, 2>) -> Result<(), nsb_core::Error> {
+    use nsb_core::limits::check_vector;
+    match shape {
+        Shape::Circle { centre, radius } => {
+            check_vector(*centre, Param::Position)?;
+            check(*radius, Param::Radius).map(|_| ())
+        }
+        Shape::Segment { a, b } => {
+            check_vector(*a, Param::Position)?;
+            check_vector(*b, Param::Position).map(|_| ())
+        }
+        Shape::Polygon(p) => p
+            .vertices()
+            .iter()
+            .try_for_each(|v| check_vector(*v, Param::Position).map(|_| ())),
     }
 }
 

@@ -227,6 +227,22 @@ fn bad_input_names_the_robot_and_the_argument() {
         err.to_string().starts_with("`gain` = 2 is out of range"),
         "{err}"
     );
+    let nan_disc = SwarmOptions {
+        obstacles: vec![Shape::Circle {
+            centre: Vector2::new(f64::NAN, 0.0),
+            radius: 1.0,
+        }],
+        ..o()
+    };
+    let err = Swarm::new(&starts, &starts, 0.5, 1.0, 0.1, nan_disc).unwrap_err();
+    assert!(
+        err.to_string()
+            .starts_with("`obstacles[0]`: `position` must be a finite number"),
+        "{err}"
+    );
+    let mut s = Swarm::new(&starts, &starts, 0.5, 1.0, 0.1, o()).unwrap();
+    let err = s.set_goal(2, [0.0, 0.0]).unwrap_err();
+    assert_eq!(err.to_string(), "there is no robot 2; the swarm has 2");
     let err = Swarm::new(&starts, &starts, 0.5, 1.0, 0.0, o()).unwrap_err();
     assert!(
         err.to_string()
