@@ -166,14 +166,14 @@ impl Agent {
         };
         self.check_arrival();
         let k = world.step + 1;
-        if let (Outcome::Running, Some(window)) = (self.outcome, r.stall_window) {
-            if k % window == 0 {
-                if (moved - self.checkpoint).norm() < self.stall_distance {
-                    self.outcome = Outcome::Stuck;
-                    self.velocity = Vector2::zeros();
-                }
-                self.checkpoint = moved;
+        if let (Outcome::Running, Some(window)) = (self.outcome, r.stall_window)
+            && k.is_multiple_of(window)
+        {
+            if (moved - self.checkpoint).norm() < self.stall_distance {
+                self.outcome = Outcome::Stuck;
+                self.velocity = Vector2::zeros();
             }
+            self.checkpoint = moved;
         }
     }
 

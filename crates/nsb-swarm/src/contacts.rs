@@ -85,15 +85,15 @@ impl Contacts {
         self.pair_steps += total.pairs;
         self.most_pairs = self.most_pairs.max(total.pairs);
         self.robots_touched = touched.iter().filter(|t| **t).count();
-        if let Some((gap, distance, i, j)) = total.closest {
-            if self.closest.is_none_or(|c| gap < c.gap) {
-                self.closest = Some(Closest {
-                    distance,
-                    gap,
-                    robots: (i, j),
-                    step,
-                });
-            }
+        if let Some((gap, distance, i, j)) = total.closest
+            && self.closest.is_none_or(|c| gap < c.gap)
+        {
+            self.closest = Some(Closest {
+                distance,
+                gap,
+                robots: (i, j),
+                step,
+            });
         }
     }
 }
