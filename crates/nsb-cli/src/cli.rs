@@ -13,13 +13,16 @@ use nsb_core::Scheme;
 
 use crate::console;
 use crate::output::{csv, table, write_all};
-use nsb_scenario::scenario::{DEFAULT_MAX_RECORDS, Limits, Scenario};
+use nsb_scenario::scenario::{AnyScenario, DEFAULT_MAX_RECORDS, Limits, Scenario};
 use nsb_scenario::summary::RunSummary;
 use nsb_scenario::trace::{Trace, simulate};
+
+mod team;
 
 const EXAMPLES: &str = "\
 Examples:
   nsb run scenarios/paper.toml                 # LCS, MSC, NSB: table, CSV, JSON, SVG in out/
+  nsb run scenarios/formation.toml             # a team of 4 robots keeps a square
   nsb run scenarios/paper.toml --scheme nsb    # one scheme only
   nsb run scenarios/field.toml --out results --format json
   nsb check scenarios/chatter.toml             # validate only
@@ -35,8 +38,9 @@ Examples:
 
 Writes to DIR (default out/): <scenario>-<scheme>.csv (one row per step),
 <scenario>-summary.json (the table), <scenario>-<figure>.svg (trajectory, zoom,
-velocity, distance, angles, activation). The files appear all together or not
-at all: if any cannot be written, none is and the old ones stay as they were.
+velocity, distance, angles, activation; for a team: trajectory, formation-error,
+barycenter-error, distance). The files appear all together or not at all: if
+any cannot be written, none is and the old ones stay as they were.
 
 Exit codes: 0 ok, 1 run-time error (cannot write output), 2 bad input.";
 
@@ -133,16 +137,19 @@ fn runtime(message: String) -> Failure {
     Failure { code: 1, message }
 }
 
-/// Reads and validates the scenario, and prints its warnings (e.g. a goal
-/// ranked above other tasks, which NSB then ignores) on stderr.
-fn read(path: &Path, max_records: u64) -> Result<Scenario, Failure> {
+/// Reads and validates the scenario (one robot or a team), and prints its
+/// warnings (e.g. a goal ranked above other tasks, which NSB then ignores)
+/// on stderr.
+fn read(path: &Path, max_records: u64) -> Result<AnyScenario, Failure> {
     let limits = Limits::default().with_max_records(max_records);
-    let scenario = Scenario::from_path_with(path, &limits).map_err(|e| Failure {
+    let scenario = AnyScenario::from_path_with(path, &limits).map_err(|e| Failure {
         code: 2,
         message: e.to_string(),
     })?;
-    for w in scenario.warnings() {
-        console::err(&format!("warning: {w}\n"));
+    if let AnyScenario::Robot(s) = &scenario {
+        for w in s.warnings() {
+            console::err(&format!("warning: {w}\n"));
+        }
     }
     Ok(scenario)
 }
@@ -190,7 +197,10 @@ fn stdout(text: &str) -> Result<(), Failure> {
 }
 
 fn check(file: &Path, max_records: u64) -> Result<(), Failure> {
-    let s = read(file, max_records)?;
+    let s = match read(file, max_records)? {
+        AnyScenario::Robot(s) => s,
+        AnyScenario::Team(t) => return team::check(file, &t),
+    };
     let schemes: Vec<&str> = s.schemes().iter().map(|k| k.name()).collect();
     stdout(&format!(
         "{}: ok (scenario `{}`: {} tasks, {} obstacles; schemes {})\n",
@@ -202,19 +212,23 @@ fn check(file: &Path, max_records: u64) -> Result<(), Failure> {
     ))
 }
 
-fn schemes(s: &Scenario, choice: SchemeChoice) -> Vec<Scheme> {
+/// The schemes to run: `choice`, or with `all` those the file `listed`.
+fn schemes(listed: &[Scheme], choice: SchemeChoice) -> Vec<Scheme> {
     match choice {
         SchemeChoice::Lcs => vec![Scheme::Lcs],
         SchemeChoice::Msc => vec![Scheme::Msc],
         SchemeChoice::Nsb => vec![Scheme::Nsb],
         SchemeChoice::NsbStrict => vec![Scheme::NsbStrict],
-        SchemeChoice::All => s.schemes().to_vec(),
+        SchemeChoice::All => listed.to_vec(),
     }
 }
 
 fn run(args: &RunArgs) -> Result<(), Failure> {
-    let scenario = read(&args.file, args.max_records)?;
-    let traces: Vec<Trace> = schemes(&scenario, args.scheme)
+    let scenario: Box<Scenario> = match read(&args.file, args.max_records)? {
+        AnyScenario::Robot(s) => s,
+        AnyScenario::Team(t) => return team::run(args, &t),
+    };
+    let traces: Vec<Trace> = schemes(scenario.schemes(), args.scheme)
         .into_iter()
         .map(|k| simulate(&scenario, k))
         .collect();
@@ -245,12 +259,6 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
         );
     }
 
-    let contents: Vec<(&str, &[u8])> = files
-        .iter()
-        .map(|(name, text)| (name.as_str(), text.as_bytes()))
-        .collect();
-    write_all(&args.out, &contents).map_err(|e| runtime(e.to_string()))?;
-
     let text = match args.format {
         Format::Table => {
             let mut t = format!("scenario `{}` ({})\n\n", scenario.name, args.file.display());
@@ -260,7 +268,18 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
         Format::Json => table::render_json(&summaries),
         Format::Csv => table::render_csv(&scenario, &summaries),
     };
-    stdout(&text)?;
+    finish(args, &files, &text)
+}
+
+/// Writes the rendered `files` into `--out` (all or none), then prints the
+/// results `table` on stdout and the file count on stderr.
+fn finish(args: &RunArgs, files: &[(String, String)], table: &str) -> Result<(), Failure> {
+    let contents: Vec<(&str, &[u8])> = files
+        .iter()
+        .map(|(name, text)| (name.as_str(), text.as_bytes()))
+        .collect();
+    write_all(&args.out, &contents).map_err(|e| runtime(e.to_string()))?;
+    stdout(table)?;
     // The file list goes to stderr so that stdout stays machine-readable.
     console::err(&format!(
         "wrote {} files to {}\n",

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use assert_cmd::Command;
 use nsb_core::{Scheme, paper};
-use nsb_scenario::scenario::Scenario;
+use nsb_scenario::scenario::{AnyScenario, Limits, Scenario};
 use nsb_scenario::trace::simulate;
 use predicates::prelude::*;
 
@@ -43,6 +43,7 @@ fn the_required_scenarios_are_shipped() {
         "unicycle",
         "corridor",
         "moving",
+        "formation",
     ] {
         assert!(
             names.iter().any(|n| n == required),
@@ -66,7 +67,11 @@ fn check_accepts_every_shipped_scenario() {
 #[test]
 fn run_writes_table_csv_json_and_plots_for_every_shipped_scenario() {
     for path in shipped() {
-        let s = Scenario::from_path(&path).unwrap();
+        // Team scenarios write other columns and figures: tests/team.rs.
+        let AnyScenario::Robot(s) = AnyScenario::from_path_with(&path, &Limits::default()).unwrap()
+        else {
+            continue;
+        };
         let out = tempfile::tempdir().unwrap();
         nsb()
             .arg("run")

@@ -5,6 +5,7 @@ pub mod outline;
 pub mod robot;
 pub mod scenario;
 pub mod summary;
+pub mod team;
 pub mod trace;
 
 pub use scenario::{MAX_TASKS, PlanarController, Scenario, ScenarioError};

@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use nsb_core::Scheme;
-use nsb_scenario::scenario::{Limits, Scenario};
+use nsb_scenario::scenario::{AnyScenario, Limits, Scenario};
 use nsb_scenario::trace::simulate;
 
 fn paper_text() -> String {
@@ -27,7 +27,9 @@ fn the_default_limit_passes_every_shipped_scenario() {
     for entry in std::fs::read_dir(dir).unwrap() {
         let path = entry.unwrap().path();
         if path.extension().is_some_and(|e| e == "toml") {
-            Scenario::from_path(&path).unwrap_or_else(|e| panic!("{e}"));
+            // One-robot and team scenarios alike.
+            AnyScenario::from_path_with(&path, &Limits::default())
+                .unwrap_or_else(|e| panic!("{e}"));
         }
     }
 }

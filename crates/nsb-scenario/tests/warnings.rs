@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use nsb_scenario::scenario::Scenario;
+use nsb_scenario::scenario::{AnyScenario, Limits, Scenario};
 
 const OBSTACLE: &str =
     "[[tasks]]\nkind = \"obstacle\"\ncentre = [20.0, -5.0]\nd = 8.0\nthr = 10.0\n";
@@ -53,7 +53,12 @@ fn no_shipped_scenario_has_a_warning() {
     for entry in std::fs::read_dir(dir).unwrap() {
         let path = entry.unwrap().path();
         if path.extension().is_some_and(|e| e == "toml") {
-            let s = Scenario::from_path(&path).unwrap();
+            // Team scenarios have none to give: no team task has full rank.
+            let AnyScenario::Robot(s) =
+                AnyScenario::from_path_with(&path, &Limits::default()).unwrap()
+            else {
+                continue;
+            };
             assert!(
                 s.warnings().is_empty(),
                 "{}: {:?}",

@@ -7,7 +7,7 @@ use nsb_scenario::summary::RunSummary;
 use nsb_scenario::trace::Trace;
 
 /// Decimals that show every multiple of `dt` exactly (2 for 50 ms, at most 6).
-fn time_decimals(dt: f64) -> usize {
+pub(crate) fn time_decimals(dt: f64) -> usize {
     (0..=6)
         .find(|&d| {
             let scaled = dt * 10f64.powi(d as i32);
@@ -88,40 +88,48 @@ pub fn render(scenario: &Scenario, traces: &[Trace]) -> String {
     }
     row("steps", &|t| t.summary.steps.to_string());
 
+    let schemes: Vec<&str> = traces.iter().map(|t| t.summary.scheme.as_str()).collect();
+    let mut out = layout(&schemes, &rows);
+    let _ = writeln!(
+        out,
+        "\nTimes are sample times k·Δt (Δt = {dt} s); in parentheses the paper's \
+         convention (k+1)·Δt (MATLAB's 1-based sample index)."
+    );
+    out
+}
+
+/// The aligned text of a results table: a header of `schemes`, then each
+/// row's label and one value per scheme, right-aligned in its column.
+pub(crate) fn layout(schemes: &[&str], rows: &[(String, Vec<String>)]) -> String {
     let label_w = rows
         .iter()
         .map(|(l, _)| l.chars().count())
         .max()
         .unwrap_or(0);
-    let col_w: Vec<usize> = traces
+    let col_w: Vec<usize> = schemes
         .iter()
         .enumerate()
-        .map(|(j, t)| {
+        .map(|(j, scheme)| {
             rows.iter()
                 .filter_map(|(_, v)| v.get(j).map(|c| c.chars().count()))
-                .chain([t.summary.scheme.len()])
+                .chain([scheme.len()])
                 .max()
                 .unwrap_or(0)
         })
         .collect();
     let mut out = String::new();
     let _ = write!(out, "{:label_w$}", "");
-    for (t, w) in traces.iter().zip(&col_w) {
-        let _ = write!(out, "  {:>w$}", t.summary.scheme);
+    for (scheme, w) in schemes.iter().zip(&col_w) {
+        let _ = write!(out, "  {scheme:>w$}");
     }
     out.push('\n');
-    for (label, values) in &rows {
+    for (label, values) in rows {
         let _ = write!(out, "{label:label_w$}");
         for (v, w) in values.iter().zip(&col_w) {
             let _ = write!(out, "  {v:>w$}");
         }
         out.push('\n');
     }
-    let _ = writeln!(
-        out,
-        "\nTimes are sample times k·Δt (Δt = {dt} s); in parentheses the paper's \
-         convention (k+1)·Δt (MATLAB's 1-based sample index)."
-    );
     out
 }
 

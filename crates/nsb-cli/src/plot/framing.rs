@@ -50,7 +50,7 @@ fn run_points(scenario: &Scenario, traces: &[Trace]) -> Vec<(f64, f64)> {
     pts
 }
 
-fn beyond_limit() -> String {
+pub(crate) fn beyond_limit() -> String {
     format!(
         "no position of the runs is finite and within ±{} cm",
         axis::short(axis::LIMIT)
@@ -77,7 +77,11 @@ pub(crate) fn obstacle_path(
 
 /// The points of obstacle `o`'s detection zone inside `reach` (over its
 /// path, if it moves), with the points where the zone's outline leaves it.
-fn zone_near(o: &ObstacleInfo, path: Option<&[(f64, f64)]>, reach: &Window) -> Vec<(f64, f64)> {
+pub(crate) fn zone_near(
+    o: &ObstacleInfo,
+    path: Option<&[(f64, f64)]>,
+    reach: &Window,
+) -> Vec<(f64, f64)> {
     let zone = outline(&o.shape, o.thr);
     let mut pts: Vec<(f64, f64)> = reach.clip(&zone).into_iter().flatten().collect();
     if let Some(path @ [start, ..]) = path {

@@ -11,6 +11,9 @@
 //! fitted to its values, and whatever cannot be drawn at all (values beyond
 //! ±10¹⁵ or not finite) is left out with a note saying so in the figure.
 //! Every coordinate in the SVG is a finite number.
+//!
+//! A team scenario has figures of its own ([`render_team`]): the robots'
+//! trajectories, the formation and barycenter errors and the distances kept.
 
 mod axis;
 mod error;
@@ -18,17 +21,21 @@ mod figures;
 mod framing;
 mod panels;
 mod style;
+mod team;
+mod team_figures;
 mod trajectory;
 mod window;
 
 pub use error::PlotError;
+pub use team::render_team;
 
 use nsb_scenario::scenario::{Model, Scenario};
 use nsb_scenario::trace::Trace;
 
 /// One rendered figure: `kind` names it (`trajectory`, `zoom`, `velocity`,
-/// `distance`, `angles`, `activation`, and `wheels` for a unicycle); files
-/// are `<scenario>-<kind>.svg`.
+/// `distance`, `angles`, `activation`, and `wheels` for a unicycle; for a
+/// team `trajectory`, `formation-error`, `barycenter-error`, `distance`);
+/// files are `<scenario>-<kind>.svg`.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Figure {
     /// What the figure shows, used in its file name.

@@ -19,7 +19,7 @@ use nsb_scenario::scenario::{ObstacleInfo, Scenario};
 use nsb_scenario::trace::Trace;
 
 /// The corner of `window` where the legend hides the fewest of `points`.
-fn quietest_corner(window: &Window, points: &[(f64, f64)]) -> SeriesLabelPosition {
+pub(crate) fn quietest_corner(window: &Window, points: &[(f64, f64)]) -> SeriesLabelPosition {
     // The legend covers roughly a third of the width and height.
     let (w, h) = (window.x.1 - window.x.0, window.y.1 - window.y.0);
     let corners = [
@@ -66,7 +66,7 @@ fn quietest_corner(window: &Window, points: &[(f64, f64)]) -> SeriesLabelPositio
     best.1
 }
 
-fn circle(c: [f64; 2], r: f64) -> Vec<(f64, f64)> {
+pub(crate) fn circle(c: [f64; 2], r: f64) -> Vec<(f64, f64)> {
     (0..=180)
         .map(|i| {
             let a = i as f64 * std::f64::consts::TAU / 180.0;
@@ -75,13 +75,13 @@ fn circle(c: [f64; 2], r: f64) -> Vec<(f64, f64)> {
         .collect()
 }
 
-type Chart<'a, DB> = ChartContext<
+pub(crate) type Chart<'a, DB> = ChartContext<
     'a,
     DB,
     Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
 >;
 
-fn build_chart<'a, DB: DrawingBackend>(
+pub(crate) fn build_chart<'a, DB: DrawingBackend>(
     area: &DrawingArea<DB, plotters::coord::Shift>,
     caption: &str,
     w: Window,
@@ -119,6 +119,52 @@ pub(crate) fn render(
     Ok(svg)
 }
 
+/// A chart with both axes to one scale, its window and its pixels per unit.
+pub(crate) type Scaled<'a, DB> = (Chart<'a, DB>, Window, f64);
+
+/// A chart on `root` of `window` widened to the plotting area's aspect, so
+/// that both axes have one scale, with its mesh drawn; with the window and
+/// the pixels per unit. `Err(reason)` if that window cannot be drawn.
+pub(crate) fn equal_axes<'a, DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    caption: &str,
+    window: Window,
+) -> Result<Result<Scaled<'a, DB>, String>, PlotError>
+where
+    DB::ErrorType: 'static,
+{
+    let build = |w: Window| build_chart(root, caption, w);
+    // Measure the plotting area, then widen the window to its aspect.
+    let (pw, ph) = {
+        let probe = build(window)?;
+        let (x, y) = probe.plotting_area().dim_in_pixel();
+        (f64::from(x.max(1)), f64::from(y.max(1)))
+    };
+    let Some(window) = window.with_aspect(pw, ph) else {
+        return Ok(Err(format!(
+            "the runs span more than ±{} cm at one scale",
+            axis::short(axis::LIMIT)
+        )));
+    };
+    let px_per_unit = pw / (window.x.1 - window.x.0);
+    let mut chart = build(window)?;
+    let (fx, fy) = (
+        axis::labeller(window.x.0, window.x.1),
+        axis::labeller(window.y.0, window.y.1),
+    );
+    chart
+        .configure_mesh()
+        .x_desc("x [cm]")
+        .y_desc("y [cm]")
+        .x_label_formatter(&fx)
+        .y_label_formatter(&fy)
+        .axis_desc_style((FONT, LABEL))
+        .label_style((FONT, 13))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()?;
+    Ok(Ok((chart, window, px_per_unit)))
+}
+
 /// Draws the figure in `window`, widened to the plotting area's aspect.
 fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, plotters::coord::Shift>,
@@ -131,39 +177,14 @@ where
 {
     {
         let caption = format!("scenario `{}`; both axes to the same scale", scenario.name);
-        let build = |w: Window| build_chart(root, &caption, w);
-        // Measure the plotting area, then widen the window to its aspect.
-        let (pw, ph) = {
-            let probe = build(window)?;
-            let (x, y) = probe.plotting_area().dim_in_pixel();
-            (f64::from(x.max(1)), f64::from(y.max(1)))
+        let (mut chart, window, px_per_unit) = match equal_axes(root, &caption, window)? {
+            Ok(drawn) => drawn,
+            Err(reason) => return nothing(root, &reason),
         };
-        let Some(window) = window.with_aspect(pw, ph) else {
-            let reason = format!(
-                "the runs span more than ±{} cm at one scale",
-                axis::short(axis::LIMIT)
-            );
-            return nothing(root, &reason);
-        };
-        let px_per_unit = pw / (window.x.1 - window.x.0);
-        let mut chart = build(window)?;
-        let (fx, fy) = (
-            axis::labeller(window.x.0, window.x.1),
-            axis::labeller(window.y.0, window.y.1),
-        );
-        chart
-            .configure_mesh()
-            .x_desc("x [cm]")
-            .y_desc("y [cm]")
-            .x_label_formatter(&fx)
-            .y_label_formatter(&fy)
-            .axis_desc_style((FONT, LABEL))
-            .label_style((FONT, 13))
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()?;
 
         for (i, o) in scenario.obstacles().iter().enumerate() {
-            obstacle(&mut chart, &window, px_per_unit, traces, i, o)?;
+            let path = obstacle_path(traces, i, o.velocity);
+            obstacle(&mut chart, &window, px_per_unit, path.as_deref(), i, o)?;
         }
 
         for t in traces {
@@ -244,7 +265,7 @@ where
 }
 
 /// The figure without a plot: the title and `reason` (see [`Framing::Nothing`]).
-fn nothing<DB: DrawingBackend>(
+pub(crate) fn nothing<DB: DrawingBackend>(
     root: &DrawingArea<DB, plotters::coord::Shift>,
     reason: &str,
 ) -> Result<(), PlotError>
@@ -266,13 +287,13 @@ where
 }
 
 /// Obstacle `o` (the `i`-th): its forbidden zone filled, its detection zone
-/// dashed, its body, and for a moving one its centre's path and its
-/// forbidden zone at the end of the longest run; all cut to `window`.
-fn obstacle<DB: DrawingBackend>(
+/// dashed, its body, and for a moving one its centre's `path` and its
+/// forbidden zone at the path's end (that of the longest run); all cut to `window`.
+pub(crate) fn obstacle<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
     window: &Window,
     px_per_unit: f64,
-    traces: &[Trace],
+    path: Option<&[(f64, f64)]>,
     i: usize,
     o: &ObstacleInfo,
 ) -> Result<(), PlotError>
@@ -333,8 +354,8 @@ where
     }
     // A moving obstacle: its centre's path, and its forbidden zone where the
     // longest run ended (dotted).
-    if let Some(path) = obstacle_path(traces, i, o.velocity) {
-        for run in window.clip(&path) {
+    if let Some(path) = path {
+        for run in window.clip(path) {
             chart.draw_series(DashedLineSeries::new(run, 2, 3, grey.stroke_width(2)))?;
         }
         if let (Some(&first), Some(&last)) = (path.first(), path.last()) {

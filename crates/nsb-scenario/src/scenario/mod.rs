@@ -23,6 +23,7 @@
 //! assert_eq!(s.goal(), [40.0, -3.0]);
 //! ```
 
+mod any;
 mod build;
 mod error;
 mod limits;
@@ -36,6 +37,7 @@ mod robot;
 mod simulation;
 mod source;
 mod task;
+pub(crate) mod team;
 mod warning;
 
 use std::path::Path;
@@ -46,6 +48,7 @@ use nsb_core::{Controller, Scheme, Tuning};
 
 use crate::robot::PlanarRobot;
 
+pub use any::AnyScenario;
 pub use error::{ErrorKind, ScenarioError};
 pub use limits::{DEFAULT_MAX_RECORDS, Limits};
 pub use model::{Model, ModelKind, UnicycleSpec};

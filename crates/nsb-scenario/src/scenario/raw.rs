@@ -149,6 +149,11 @@ raw_task! {
     cone: f64,
     // Goal and obstacle.
     gain: f64,
+    // Teams (`scenario::team`): a formation's shape, the robot pairs that
+    // keep apart, a desired spread.
+    offsets: Vec<RawPoint>,
+    pairs: Vec<Spanned<Vec<Spanned<i64>>>>,
+    spread: f64,
     // Every kind: the LCS dead-band and the MSC weight.
     dead_band: f64,
     weight: f64,

@@ -13,7 +13,7 @@ use super::super::source::Source;
 pub(crate) const EVERY_KIND: &[&str] = &["name", "dead_band", "weight"];
 
 /// A task entry and its place in the file.
-pub(super) struct Entry<'a> {
+pub(in crate::scenario) struct Entry<'a> {
     pub src: &'a Source<'a>,
     /// `tasks[i]`, the prefix of the entry's field paths.
     pub base: String,

@@ -2,9 +2,9 @@
 //! one-goal rule and the geometry no scheme could cope with. One builder per
 //! kind: [`goal`], [`obstacle`], [`wall_follow`].
 
-mod entry;
+pub(super) mod entry;
 mod goal;
-mod obstacle;
+pub(super) mod obstacle;
 mod wall_follow;
 
 #[cfg(test)]
@@ -61,7 +61,8 @@ pub(super) fn tasks(src: &Source<'_>, list: &RawList) -> Result<Vec<TaskSpec>, S
     Ok(tasks)
 }
 
-fn entry<'a>(src: &'a Source<'a>, list: &'a RawList, i: usize) -> Entry<'a> {
+/// Entry `i` of `list` (the team format reads the same entries).
+pub(super) fn entry<'a>(src: &'a Source<'a>, list: &'a RawList, i: usize) -> Entry<'a> {
     let t = &list.get_ref()[i];
     Entry {
         src,
@@ -71,7 +72,8 @@ fn entry<'a>(src: &'a Source<'a>, list: &'a RawList, i: usize) -> Entry<'a> {
     }
 }
 
-fn task(e: &Entry<'_>, earlier: &[TaskSpec]) -> Result<TaskSpec, ScenarioError> {
+/// The entry's MSC weight and LCS dead-band, read by every kind.
+pub(super) fn tuning(e: &Entry<'_>) -> Result<Tuning<f64>, ScenarioError> {
     let (src, t) = (e.src, e.raw);
     let weight = src.or(
         &e.field("weight"),
@@ -86,7 +88,12 @@ fn task(e: &Entry<'_>, earlier: &[TaskSpec]) -> Result<TaskSpec, ScenarioError> 
         defaults::DEAD_BAND,
     )?;
     let keys = [(Param::Weight, "weight"), (Param::DeadBand, "dead_band")];
-    let tuning = Tuning::new(weight, dead_band).map_err(|err| e.core_of(&keys, "weight", err))?;
+    Tuning::new(weight, dead_band).map_err(|err| e.core_of(&keys, "weight", err))
+}
+
+fn task(e: &Entry<'_>, earlier: &[TaskSpec]) -> Result<TaskSpec, ScenarioError> {
+    let (src, t) = (e.src, e.raw);
+    let tuning = tuning(e)?;
     let kind: TaskKind = t.kind.get_ref().parse().map_err(|err: UnknownName| {
         src.invalid(
             Some(t.kind.span()),

@@ -43,7 +43,7 @@ pub(crate) fn shape_keys(kind: ShapeKind) -> &'static [&'static str] {
 }
 
 /// An obstacle task.
-pub(super) fn obstacle(e: &Entry<'_>) -> Result<Builtin<f64, 2>, ScenarioError> {
+pub(in crate::scenario) fn obstacle(e: &Entry<'_>) -> Result<Builtin<f64, 2>, ScenarioError> {
     let (src, t) = (e.src, e.raw);
     let kind = shape_kind(e)?;
     let allowed: Vec<&str> = KEYS.iter().chain(shape_keys(kind)).copied().collect();
@@ -179,7 +179,10 @@ fn polygon(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
 /// The activation rule, `geometric` (the core's default) if not given;
 /// `band` is required by exactly the rules that take one, as the core's
 /// [`RuleKind::rule`](nsb_core::activation::RuleKind::rule) decides.
-fn rule(e: &Entry<'_>, band: Option<f64>) -> Result<Rule<f64>, ScenarioError> {
+pub(in crate::scenario) fn rule(
+    e: &Entry<'_>,
+    band: Option<f64>,
+) -> Result<Rule<f64>, ScenarioError> {
     let src = e.src;
     let kind = match &e.raw.activation {
         None => Rule::<f64>::default().kind(),

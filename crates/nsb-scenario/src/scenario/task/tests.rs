@@ -90,6 +90,8 @@ fn bad_value(key: &str) -> &'static str {
     match key {
         "position" | "centre" | "a" | "b" | "velocity" => "[nan, 0.0]",
         "vertices" => "[[nan, 0.0], [1.0, 0.0], [0.0, 1.0]]",
+        "offsets" => "[[nan, 0.0], [0.0, 0.0]]",
+        "pairs" => "[[0, 0]]",
         "activation" | "reference" | "shape" | "obstacle" => "\"bogus\"",
         "escape" => "{ tangential = nan }",
         "name" => "\"not a name\"",
@@ -102,6 +104,8 @@ fn good_value(key: &str) -> &'static str {
     match key {
         "position" | "centre" | "a" | "b" | "velocity" => "[1.0, 1.0]",
         "vertices" => "[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]",
+        "offsets" => "[[1.0, 1.0], [0.0, 0.0]]",
+        "pairs" => "[[0, 1]]",
         "activation" => "\"always\"",
         "reference" => "\"previous\"",
         "shape" => "\"circle\"",
@@ -122,9 +126,12 @@ fn is_at(field: &str, key: &str) -> bool {
 #[test]
 fn every_raw_key_is_allowed_somewhere_and_every_allowed_key_exists() {
     let kinds = kinds();
+    let team = crate::scenario::team::keys();
     for key in RawTask::KEYS {
         assert!(
-            EVERY_KIND.contains(key) || kinds.iter().any(|k| k.allowed.contains(key)),
+            EVERY_KIND.contains(key)
+                || kinds.iter().any(|k| k.allowed.contains(key))
+                || team.contains(key),
             "`{key}` is a field of RawTask that no kind reads"
         );
     }
@@ -194,7 +201,7 @@ fn every_numeric_key_has_its_range_documented() {
     let doc = std::fs::read_to_string(path).unwrap();
     for key in RawTask::KEYS {
         let field = match bad_value(key) {
-            "nan" | "[nan, 0.0]" => format!("`tasks[].{key}`"),
+            "nan" | "[nan, 0.0]" | "[[nan, 0.0], [0.0, 0.0]]" => format!("`tasks[].{key}`"),
             "{ tangential = nan }" => format!("`tasks[].{key}.tangential`"),
             "[[nan, 0.0], [1.0, 0.0], [0.0, 1.0]]" => format!("`tasks[].{key}`"),
             _ => continue,

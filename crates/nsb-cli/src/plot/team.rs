@@ -1,0 +1,268 @@
+//! The figures of a team scenario: every robot's trajectory for every
+//! scheme over the obstacles and their zones (the window, clipping and
+//! obstacle drawing of the one-robot trajectory figure), and the
+//! formation-error, barycenter-error and distance time series
+//! ([`super::team_figures`]).
+
+use plotters::prelude::*;
+
+use nsb_scenario::scenario::ObstacleInfo;
+use nsb_scenario::team::{TeamScenario, TeamTrace};
+
+use super::error::PlotError;
+use super::framing::{REACH, beyond_limit, zone_near};
+use super::style::{FONT, TITLE, WIDTH, scheme_colour};
+use super::trajectory::{circle, equal_axes, nothing, obstacle, quietest_corner};
+use super::window::Window;
+use super::{Figure, team_figures};
+
+/// Renders every figure of a team run: `trajectory`, `formation-error`
+/// (with a formation task), `barycenter-error` and `distance`.
+///
+/// # Example
+/// ```
+/// use nsb_scenario::team::{TeamScenario, simulate};
+/// use nsb_cli::plot;
+/// let s = TeamScenario::from_path("../../scenarios/formation.toml".as_ref()).unwrap();
+/// let traces: Vec<_> = s.schemes().iter().map(|&k| simulate(&s, k)).collect();
+/// let figs = plot::render_team(&s, &traces).unwrap();
+/// let kinds: Vec<_> = figs.iter().map(|f| f.kind).collect();
+/// assert_eq!(kinds, ["trajectory", "formation-error", "barycenter-error", "distance"]);
+/// ```
+pub fn render_team(
+    scenario: &TeamScenario,
+    traces: &[TeamTrace],
+) -> Result<Vec<Figure>, PlotError> {
+    let mut out = vec![Figure {
+        kind: "trajectory",
+        svg: trajectories(scenario, traces)?,
+    }];
+    if scenario.formation_member().is_some() {
+        out.push(Figure {
+            kind: "formation-error",
+            svg: team_figures::formation_error(scenario, traces)?,
+        });
+    }
+    out.push(Figure {
+        kind: "barycenter-error",
+        svg: team_figures::barycenter_error(scenario, traces)?,
+    });
+    out.push(Figure {
+        kind: "distance",
+        svg: team_figures::distances(scenario, traces)?,
+    });
+    Ok(out)
+}
+
+/// The path of obstacle entry `j`'s centre over the longest run, if it moves.
+fn obstacle_path(traces: &[TeamTrace], j: usize, o: &ObstacleInfo) -> Option<Vec<(f64, f64)>> {
+    if o.velocity == [0.0, 0.0] {
+        return None;
+    }
+    let longest = traces.iter().max_by_key(|t| t.samples.len())?;
+    let path: Vec<(f64, f64)> = longest
+        .samples
+        .iter()
+        .filter_map(|r| r.obstacles.get(j).map(|c| (c[0], c[1])))
+        .collect();
+    (path.len() > 1).then_some(path)
+}
+
+/// Where each robot is when the team has arrived: the goal plus its offset
+/// in the shape (for a fixed goal and a formation).
+fn places(scenario: &TeamScenario) -> Vec<(f64, f64)> {
+    let g = scenario.goal();
+    match (scenario.shape(), scenario.goal_velocity()) {
+        (Some(shape), [0.0, 0.0]) => shape.iter().map(|s| (g[0] + s[0], g[1] + s[1])).collect(),
+        _ => Vec::new(),
+    }
+}
+
+/// Every robot's positions over every run, its end, and the starts.
+fn run_points(scenario: &TeamScenario, traces: &[TeamTrace]) -> Vec<(f64, f64)> {
+    let mut pts: Vec<(f64, f64)> = scenario.starts().iter().map(|s| (s[0], s[1])).collect();
+    for t in traces {
+        for r in &t.samples {
+            pts.extend(r.positions.iter().map(|p| (p[0], p[1])));
+        }
+        pts.extend(t.final_positions.iter().map(|p| (p[0], p[1])));
+    }
+    pts
+}
+
+/// The view: the runs, and the goal, the robots' places there and the
+/// detection zones near them (as the one-robot figure chooses its view).
+fn window(scenario: &TeamScenario, traces: &[TeamTrace]) -> Option<Window> {
+    let runs = Window::around(run_points(scenario, traces))?;
+    let reach = runs.grown(runs.size().max(REACH));
+    let mut pts = vec![(runs.x.0, runs.y.0), (runs.x.1, runs.y.1)];
+    let g = scenario.goal();
+    pts.extend(
+        places(scenario)
+            .into_iter()
+            .chain([(g[0], g[1])])
+            .filter(|&p| reach.contains(p)),
+    );
+    for (j, o) in scenario.obstacles().iter().enumerate() {
+        let path = obstacle_path(traces, j, o);
+        pts.extend(zone_near(o, path.as_deref(), &reach));
+    }
+    Window::around(pts).and_then(|w| w.padded(0.04, 0.5))
+}
+
+/// The trajectories of every robot under every scheme.
+fn trajectories(scenario: &TeamScenario, traces: &[TeamTrace]) -> Result<String, PlotError> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (WIDTH, 620)).into_drawing_area();
+        root.fill(&WHITE)?;
+        let title = format!(
+            "Trajectories of a team of {} robots under each scheme",
+            scenario.robots()
+        );
+        let root = root.titled(&title, (FONT, TITLE))?;
+        match window(scenario, traces) {
+            Some(w) => draw(&root, scenario, traces, w)?,
+            None => nothing(&root, &beyond_limit())?,
+        }
+        root.present()?;
+    }
+    Ok(svg)
+}
+
+/// `points` closed into a polygon's outline.
+fn closed(points: &[[f64; 2]]) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = points.iter().map(|p| (p[0], p[1])).collect();
+    if let Some(&first) = out.first() {
+        out.push(first);
+    }
+    out
+}
+
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    scenario: &TeamScenario,
+    traces: &[TeamTrace],
+    window: Window,
+) -> Result<(), PlotError>
+where
+    DB::ErrorType: 'static,
+{
+    let caption = format!(
+        "scenario `{}`; solid: robots, dashed: barycenter, thin: formation at the end",
+        scenario.name
+    );
+    let (mut chart, window, px_per_unit) = match equal_axes(root, &caption, window)? {
+        Ok(drawn) => drawn,
+        Err(reason) => return nothing(root, &reason),
+    };
+    for (j, o) in scenario.obstacles().iter().enumerate() {
+        let path = obstacle_path(traces, j, o);
+        obstacle(&mut chart, &window, px_per_unit, path.as_deref(), j, o)?;
+    }
+    // The shape at the start, in black.
+    for run in window.clip(&closed(scenario.starts())) {
+        chart.draw_series(LineSeries::new(run, BLACK.mix(0.5).stroke_width(1)))?;
+    }
+    for t in traces {
+        let colour = scheme_colour(t.scheme);
+        let robots = t.final_positions.len();
+        let mut labelled = false;
+        for i in 0..robots {
+            let mut path: Vec<(f64, f64)> = t
+                .samples
+                .iter()
+                .filter_map(|r| r.positions.get(i).map(|p| (p[0], p[1])))
+                .collect();
+            path.push((t.final_positions[i][0], t.final_positions[i][1]));
+            for run in window.clip(&path) {
+                let anno = chart.draw_series(LineSeries::new(run, colour.stroke_width(2)))?;
+                if !labelled {
+                    let outcome = if t.summary.reached_goal {
+                        String::new()
+                    } else {
+                        format!(" ({}; ○ = end)", t.summary.outcome.replace('_', " "))
+                    };
+                    anno.label(format!("{}{outcome}", t.summary.scheme))
+                        .legend(move |(x, y)| {
+                            PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2))
+                        });
+                    labelled = true;
+                }
+            }
+        }
+        let n = robots.max(1) as f64;
+        let mut barycenter: Vec<(f64, f64)> = t
+            .samples
+            .iter()
+            .map(|r| &r.positions)
+            .chain([&t.final_positions])
+            .map(|ps| {
+                let (x, y) = ps.iter().fold((0.0, 0.0), |a, p| (a.0 + p[0], a.1 + p[1]));
+                (x / n, y / n)
+            })
+            .collect();
+        barycenter.dedup();
+        for run in window.clip(&barycenter) {
+            chart.draw_series(DashedLineSeries::new(run, 6, 4, colour.stroke_width(1)))?;
+        }
+        for run in window.clip(&closed(&t.final_positions)) {
+            chart.draw_series(LineSeries::new(run, colour.mix(0.7).stroke_width(1)))?;
+        }
+        if !t.summary.reached_goal {
+            for p in &t.final_positions {
+                let end = (p[0], p[1]);
+                if window.contains(end) {
+                    chart.draw_series([Circle::new(end, 6, colour.stroke_width(2))])?;
+                }
+            }
+        }
+    }
+    let starts: Vec<(f64, f64)> = scenario
+        .starts()
+        .iter()
+        .map(|s| (s[0], s[1]))
+        .filter(|&p| window.contains(p))
+        .collect();
+    if !starts.is_empty() {
+        chart
+            .draw_series(starts.iter().map(|&p| Circle::new(p, 4, BLACK.filled())))?
+            .label("starts")
+            .legend(|(x, y)| Circle::new((x + 10, y), 4, BLACK.filled()));
+    }
+    let green = RGBColor(0, 100, 0);
+    let g = scenario.goal();
+    if window.contains((g[0], g[1])) {
+        chart
+            .draw_series([TriangleMarker::new((g[0], g[1]), 7, green.filled())])?
+            .label("barycenter goal")
+            .legend(move |(x, y)| TriangleMarker::new((x + 10, y), 5, green.filled()));
+        for run in window.clip(&circle(g, scenario.goal_tolerance())) {
+            chart.draw_series(LineSeries::new(run, green.stroke_width(1)))?;
+        }
+    }
+    let places: Vec<(f64, f64)> = places(scenario)
+        .into_iter()
+        .filter(|&p| window.contains(p))
+        .collect();
+    if !places.is_empty() {
+        chart
+            .draw_series(
+                places
+                    .iter()
+                    .map(|&p| Cross::new(p, 5, green.stroke_width(2))),
+            )?
+            .label("places at the goal")
+            .legend(move |(x, y)| Cross::new((x + 10, y), 4, green.stroke_width(2)));
+    }
+    let mut drawn = run_points(scenario, traces);
+    drawn.push((g[0], g[1]));
+    chart
+        .configure_series_labels()
+        .position(quietest_corner(&window, &drawn))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font((FONT, 13))
+        .draw()?;
+    Ok(())
+}

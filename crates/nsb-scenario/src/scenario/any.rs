@@ -1,0 +1,64 @@
+//! A scenario file of either format: one robot (`[robot]`) or a team
+//! (`[team]`), told apart by its tables.
+
+use std::path::Path;
+
+use super::team::{TeamScenario, is_team};
+use super::{Limits, Scenario, ScenarioError, read_text};
+
+/// A validated scenario of either format.
+///
+/// # Example
+/// ```
+/// use nsb_scenario::scenario::AnyScenario;
+/// let team = "[team]\nstarts = [[0.0, 0.0], [5.0, 0.0]]\n\
+///     [[tasks]]\nkind = \"barycenter\"\nposition = [20.0, 0.0]\n";
+/// assert!(matches!(AnyScenario::from_toml_str(team, "<string>"), Ok(AnyScenario::Team(_))));
+/// let robot = "[robot]\nstart = [0.0, 0.0]\n[[tasks]]\nkind = \"goal\"\nposition = [20.0, 0.0]\n";
+/// assert!(matches!(AnyScenario::from_toml_str(robot, "<string>"), Ok(AnyScenario::Robot(_))));
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub enum AnyScenario {
+    /// A one-robot scenario.
+    Robot(Box<Scenario>),
+    /// A team scenario.
+    Team(Box<TeamScenario>),
+}
+
+impl AnyScenario {
+    /// Reads ([`read_text`]) and validates the file at `path`, within `limits`.
+    pub fn from_path_with(path: &Path, limits: &Limits) -> Result<AnyScenario, ScenarioError> {
+        let text = read_text(path)?;
+        Self::from_toml_str_with(&text, &path.display().to_string(), limits)
+    }
+
+    /// Parses and validates `text` within the default [`Limits`].
+    pub fn from_toml_str(text: &str, origin: &str) -> Result<AnyScenario, ScenarioError> {
+        Self::from_toml_str_with(text, origin, &Limits::default())
+    }
+
+    /// Parses and validates `text` within `limits`: a team scenario if it
+    /// has a `[team]` table, else a one-robot scenario (whose reader also
+    /// reports text that is not TOML).
+    pub fn from_toml_str_with(
+        text: &str,
+        origin: &str,
+        limits: &Limits,
+    ) -> Result<AnyScenario, ScenarioError> {
+        if is_team(text) {
+            TeamScenario::from_toml_str_with(text, origin, limits)
+                .map(|t| AnyScenario::Team(Box::new(t)))
+        } else {
+            Scenario::from_toml_str_with(text, origin, limits)
+                .map(|s| AnyScenario::Robot(Box::new(s)))
+        }
+    }
+
+    /// The scenario's name.
+    pub fn name(&self) -> &str {
+        match self {
+            AnyScenario::Robot(s) => &s.name,
+            AnyScenario::Team(t) => &t.name,
+        }
+    }
+}
