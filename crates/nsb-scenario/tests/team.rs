@@ -600,3 +600,21 @@ fn a_team_trace_agrees_with_its_own_positions() {
         assert!(clearance <= seen + 1e-9, "{scheme}: {clearance} vs {seen}");
     }
 }
+
+#[test]
+fn the_record_limit_counts_the_controllers_tasks() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/formation.toml");
+    // 120 s / 50 ms = 2400 steps × (4 + 4 obstacle tasks, 6 pairs, the
+    // formation and the barycenter: 16 tasks + 1) × 3 schemes.
+    let records = 2400 * 17 * 3;
+    let limits = |n| Limits::default().with_max_records(n);
+    TeamScenario::from_path_with(&path, &limits(records)).unwrap();
+    let err = TeamScenario::from_path_with(&path, &limits(records - 1)).unwrap_err();
+    assert!(
+        err.to_string().contains(
+            "simulation.duration: duration / dt = 2400 steps × (16 tasks + 1) × 3 schemes = \
+             122400 records, more than the limit of 122399"
+        ),
+        "{err}"
+    );
+}

@@ -25,20 +25,13 @@ pub(super) fn roles(
             .collect()
     };
     let (bary, form) = (of(TeamTaskKind::Barycenter), of(TeamTaskKind::Formation));
-    let twice = |which: &[usize], what: &str| {
+    // The second entry of a kind there must be at most one of.
+    let twice = |which: &[usize], kind: TeamTaskKind, rule: &str| {
         let second = which[1];
         src.invalid(
             Some(list.get_ref()[second].span()),
             &format!("tasks[{second}].kind"),
-            format!(
-                "{} {what} tasks given; {}",
-                which.len(),
-                if what == "barycenter" {
-                    "exactly one barycenter task is allowed (the run ends when it arrives)"
-                } else {
-                    "at most one formation task is allowed (its error ends the run)"
-                }
-            ),
+            format!("{} {kind} tasks given; {rule}", which.len()),
         )
     };
     let barycenter = match bary.as_slice() {
@@ -54,12 +47,24 @@ pub(super) fn roles(
                 ),
             ));
         }
-        _ => return Err(twice(&bary, "barycenter")),
+        _ => {
+            return Err(twice(
+                &bary,
+                TeamTaskKind::Barycenter,
+                "exactly one barycenter task is allowed (the run ends when it arrives)",
+            ));
+        }
     };
     let formation = match form.as_slice() {
         [] => None,
         [f] => Some(entries[*f].members.start),
-        _ => return Err(twice(&form, "formation")),
+        _ => {
+            return Err(twice(
+                &form,
+                TeamTaskKind::Formation,
+                "at most one formation task is allowed (its error ends the run)",
+            ));
+        }
     };
     Ok((barycenter, formation))
 }
