@@ -10,18 +10,30 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-use crate::controller::{PyController, scheme_from};
 use crate::convert::vector;
-use crate::error::{scenario as scenario_error, scenario_file as scenario_file_error};
+use crate::error::{scenario as scenario_error, scenario_file as scenario_file_error, warn};
 use crate::task::task_object;
 
 /// A parsed and validated scenario: robot, prioritised tasks, simulation
 /// settings and the schemes to compare (format: `docs/scenario-format.md`).
 ///
-/// Build one with `Scenario.from_toml(path)` or `Scenario.from_str(text)`.
+/// Build one with `Scenario.from_toml(path)` or `Scenario.from_str(text)`;
+/// `Controller.from_scenario(scenario, scheme)` builds its controller and
+/// `nsb.simulate(scenario, scheme)` runs it.
 #[pyclass(name = "Scenario", module = "nsb", frozen)]
 pub struct PyScenario {
     pub(crate) inner: Scenario,
+}
+
+impl PyScenario {
+    /// The scenario, once its warnings (e.g. a goal ranked above other
+    /// tasks) are issued as Python `UserWarning`s.
+    fn warned(py: Python<'_>, inner: Scenario) -> PyResult<Self> {
+        for w in inner.warnings() {
+            warn(py, &w.to_string())?;
+        }
+        Ok(Self { inner })
+    }
 }
 
 #[pymethods]
@@ -48,7 +60,7 @@ impl PyScenario {
         let inner = py
             .detach(|| Scenario::from_toml_str(&text, &origin))
             .map_err(scenario_error)?;
-        Ok(Self { inner })
+        Self::warned(py, inner)
     }
 
     /// Parses and validates a scenario from TOML text.
@@ -64,23 +76,9 @@ impl PyScenario {
     ///     ScenarioError: The text is not valid TOML or a value is wrong.
     #[staticmethod]
     #[pyo3(signature = (text, origin = "<string>"))]
-    fn from_str(text: &str, origin: &str) -> PyResult<Self> {
+    fn from_str(py: Python<'_>, text: &str, origin: &str) -> PyResult<Self> {
         let inner = Scenario::from_toml_str(text, origin).map_err(scenario_error)?;
-        Ok(Self { inner })
-    }
-
-    /// The controller the scenario describes, for `scheme`.
-    ///
-    /// Args:
-    ///     scheme: "nsb", "nsb-strict", "lcs" or "msc".
-    ///
-    /// Returns:
-    ///     A new `nsb.Controller`, same as `Controller.from_scenario(self, scheme)`.
-    #[pyo3(signature = (scheme = "nsb"))]
-    fn controller(&self, scheme: &str) -> PyResult<PyController> {
-        Ok(PyController {
-            inner: self.inner.controller(scheme_from(scheme)?),
-        })
+        Self::warned(py, inner)
     }
 
     /// The scenario's name: `[scenario].name`, else the file stem.
