@@ -157,3 +157,50 @@ pub fn warn(py: Python<'_>, message: &str) -> PyResult<()> {
     let message = std::ffi::CString::new(message).unwrap_or_default();
     PyErr::warn(py, &category, &message, 1)
 }
+
+/// The Python argument a swarm engine's argument name stands for: the
+/// engine's per-robot arrays are plural (`radii`), `nsb.Swarm`'s keywords
+/// are not (`radius`, a float or one per robot).
+fn swarm_argument(what: &str) -> &str {
+    match what {
+        "radii" => "radius",
+        "max_speeds" => "max_speed",
+        other => other,
+    }
+}
+
+/// A swarm the engine refused, as `nsb.NsbError` naming the `nsb.Swarm`
+/// argument (and the robot's index, `radius[3]`) and the problem.
+pub fn swarm(err: nsb_swarm::SwarmError) -> PyErr {
+    use nsb_swarm::SwarmError as E;
+    match err {
+        E::Length {
+            what,
+            expected,
+            got,
+        } => invalid(
+            &format!("Swarm: {}", swarm_argument(what)),
+            format!("has {got} entries; expected {expected} (one per robot)"),
+        ),
+        E::Robot { index, what, error } => invalid(
+            &format!("Swarm: {}[{index}] (robot {index})", swarm_argument(what)),
+            error,
+        ),
+        E::Obstacle { index, error } => invalid(&format!("Swarm: obstacles[{index}]"), error),
+        E::NoRobot { index, robots } => invalid(
+            "Swarm: robot",
+            format!("there is no robot {index}; the swarm has {robots}"),
+        ),
+        E::Core { what, error } => invalid(&format!("Swarm: {what}"), error),
+        E::Option {
+            what,
+            value,
+            expected,
+        } => invalid(
+            &format!("Swarm: {what}"),
+            format!("{} is out of range; it must be {expected}", Number(value)),
+        ),
+        // `SwarmError` is non-exhaustive: any later variant keeps its own message.
+        other => invalid("Swarm", other),
+    }
+}

@@ -8,7 +8,8 @@
 //!
 //! The modules depend one way: [`error`] ← [`convert`] ← [`task`] ←
 //! [`scenario`] ← {[`controller`], [`simulate`]}, and [`scheme`] parses the
-//! scheme names of the last two.
+//! scheme names of the last two; [`swarm`] wraps the swarm engine
+//! (`nsb-swarm`) on [`convert`] and [`task`].
 #![deny(missing_docs)]
 
 pub mod controller;
@@ -17,6 +18,7 @@ pub mod error;
 pub mod scenario;
 pub mod scheme;
 pub mod simulate;
+pub mod swarm;
 pub mod task;
 
 use pyo3::prelude::*;
@@ -38,6 +40,7 @@ fn nsb_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<scenario::PyScenario>()?;
     m.add_class::<simulate::PyRunResult>()?;
     m.add_class::<simulate::PyTaskTrace>()?;
+    m.add_class::<swarm::PySwarm>()?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     Ok(())
 }

@@ -16,12 +16,13 @@ use pyo3::types::{PyDict, PyDictMethods};
 use crate::convert::{optional_point, optional_real, point, points, real, vector};
 use crate::error::{core, invalid, wrong_type};
 
-/// The activation rule named `name`, with `band` for the rules that take one.
-fn rule_from(name: &str, band: Option<f64>) -> PyResult<Rule<f64>> {
+/// The activation rule named `name`, with `band` for the rules that take
+/// one; `context` is the Python constructor that got them.
+pub(crate) fn rule_from(context: &str, name: &str, band: Option<f64>) -> PyResult<Rule<f64>> {
     let kind: RuleKind = name
         .parse()
-        .map_err(|e: UnknownName| invalid("Obstacle: activation", e.given(name)))?;
-    kind.rule(band).map_err(|e| core("Obstacle", e))
+        .map_err(|e: UnknownName| invalid(&format!("{context}: activation"), e.given(name)))?;
+    kind.rule(band).map_err(|e| core(context, e))
 }
 
 fn reference_from(name: &str) -> PyResult<ReferenceVelocity> {
@@ -445,7 +446,7 @@ impl Common<'_, '_> {
     fn build(self, shape: Shape<f64, 2>, d: f64, thr: f64) -> PyResult<PyObstacle> {
         let velocity =
             optional_point(self.velocity, "Obstacle: velocity")?.unwrap_or_else(Vector2::zeros);
-        let rule = rule_from(self.activation, self.band)?;
+        let rule = rule_from("Obstacle", self.activation, self.band)?;
         let reference = reference_from(self.reference)?;
         let escape = escape_from(self.escape)?;
         let inner = Obstacle::new(shape, d, thr)

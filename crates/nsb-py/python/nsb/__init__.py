@@ -9,6 +9,7 @@ NumPy interface:
   ``"lcs"`` or ``"msc"``; ``step``, ``step_detailed``, ``step_many``;
 - :class:`Scenario`: the TOML scenario files of the ``nsb`` command line;
 - :func:`simulate`: one closed-loop run as NumPy arrays (:class:`Result`);
+- :class:`Swarm`: thousands of robots, one NSB stack each, stepped in Rust;
 - :func:`plot`: the paper's figures with matplotlib (``pip install nsb[plot]``).
 
 Example:
@@ -29,6 +30,7 @@ from ._nsb import (
     Scenario,
     ScenarioError,
     Step,
+    Swarm,
     TaskStep,
     TaskTrace,
     WallFollow,
@@ -46,6 +48,7 @@ __all__ = [
     "Scenario",
     "ScenarioError",
     "Step",
+    "Swarm",
     "TaskStep",
     "TaskTrace",
     "WallFollow",

@@ -14,6 +14,7 @@ __all__ = [
     "Scenario",
     "ScenarioError",
     "Step",
+    "Swarm",
     "TaskStep",
     "TaskTrace",
     "WallFollow",
@@ -29,6 +30,8 @@ _ReferenceName = Literal["lower_priority", "previous"]
 _ShapeName = Literal["circle", "segment", "polygon"]
 _KindName = Literal["goal", "obstacle", "wall_follow"]
 _OutcomeName = Literal["reached", "stuck", "timed_out"]
+_RobotOutcomeName = Literal["running", "reached", "stuck", "timed_out", "diverged"]
+_SwarmActivationName = Literal["always", "inside", "geometric", "hysteresis", "smooth", "damper"]
 
 class NsbError(ValueError): ...
 class ScenarioError(NsbError): ...
@@ -310,3 +313,58 @@ class Result:
     def __len__(self) -> int: ...
 
 def simulate(scenario: Scenario, scheme: _SchemeName = "nsb") -> Result: ...
+
+class Swarm:
+    def __new__(
+        cls,
+        starts: ArrayLike,
+        goals: ArrayLike,
+        *,
+        radius: float | ArrayLike,
+        max_speed: float | ArrayLike,
+        dt: float,
+        scheme: _SchemeName = "nsb",
+        neighbours: int | None = None,
+        clearance: float | None = None,
+        detection: float | None = None,
+        activation: _SwarmActivationName = "damper",
+        band: float | None = None,
+        gain: float | None = None,
+        escape: float | None = None,
+        reciprocal: bool | None = None,
+        inequalities: bool | None = None,
+        goal_gain: float | None = None,
+        goal_tolerance: float | None = None,
+        speed_limit: bool | None = None,
+        stall_window: int | None = None,
+        stall_distance: float | None = None,
+        jitter: float | None = None,
+        obstacles: Sequence[Obstacle] | None = None,
+        model: Literal["holonomic", "unicycle"] = "holonomic",
+        look_ahead: float | None = None,
+        wheel_base: float | None = None,
+        max_wheel_speed: float | None = None,
+        threads: int | None = None,
+    ) -> Swarm: ...
+    def step(self) -> bool: ...
+    def run(self, max_steps: int) -> dict[str, Any]: ...
+    def set_goal(self, i: int, goal: ArrayLike) -> None: ...
+    @property
+    def report(self) -> dict[str, Any]: ...
+    @property
+    def positions(self) -> NDArray[np.float64]: ...
+    @property
+    def velocities(self) -> NDArray[np.float64]: ...
+    @property
+    def goals(self) -> NDArray[np.float64]: ...
+    @property
+    def radii(self) -> NDArray[np.float64]: ...
+    @property
+    def outcomes(self) -> list[_RobotOutcomeName]: ...
+    @property
+    def steps(self) -> int: ...
+    @property
+    def dt(self) -> float: ...
+    @property
+    def threads(self) -> int | None: ...
+    def __len__(self) -> int: ...

@@ -1,0 +1,451 @@
+//! `nsb.Swarm`: the swarm engine (`nsb-swarm`), thousands of robots with one
+//! NSB stack each, stepped with the GIL released.
+
+use std::sync::Arc;
+
+use nsb_swarm::{Model, PerRobot, Report, Swarm, SwarmOptions};
+use numpy::{PyArray1, PyArray2, PyArrayMethods};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+
+use crate::convert::{check_points, optional_real, points_array, real};
+use crate::error::{invalid, swarm as swarm_err, wrong_type};
+use crate::scheme::scheme_from;
+use crate::task::{PyObstacle, rule_from};
+
+/// Rows of two floats from an (N, 2) array-like, checked within the core's range.
+fn rows(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<[f64; 2]>> {
+    let a = points_array(obj, what)?;
+    let view = a.as_array();
+    check_points(&view, what)?;
+    Ok(view.outer_iter().map(|r| [r[0], r[1]]).collect())
+}
+
+/// A float for every robot, or one each from an `(n,)` array-like.
+enum Values {
+    All(f64),
+    Each(Vec<f64>),
+}
+
+impl Values {
+    fn read(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Self> {
+        if let Ok(x) = real(obj) {
+            return Ok(Values::All(x));
+        }
+        let a = obj
+            .extract::<numpy::PyArrayLikeDyn<'_, f64, numpy::AllowTypeChange>>()
+            .map_err(|_| wrong_type(what, "a float or an array-like of shape (n,)", obj))?;
+        let view = a.as_array();
+        if view.ndim() != 1 {
+            return Err(invalid(
+                &format!("Swarm: {what}"),
+                format!(
+                    "expected a float or shape (n,), got {} dimensions",
+                    view.ndim()
+                ),
+            ));
+        }
+        Ok(Values::Each(view.iter().copied().collect()))
+    }
+
+    fn per_robot(&self) -> PerRobot<'_> {
+        match self {
+            Values::All(x) => PerRobot::All(*x),
+            Values::Each(v) => PerRobot::Each(v),
+        }
+    }
+}
+
+/// The robot model named `model`, with its parameters.
+fn model_from(
+    model: &str,
+    look_ahead: Option<f64>,
+    wheel_base: Option<f64>,
+    max_wheel_speed: Option<f64>,
+) -> PyResult<Model> {
+    match model {
+        "holonomic" => {
+            if look_ahead.is_some() || wheel_base.is_some() || max_wheel_speed.is_some() {
+                return Err(invalid(
+                    "Swarm: model",
+                    "look_ahead, wheel_base and max_wheel_speed are for model=\"unicycle\"",
+                ));
+            }
+            Ok(Model::Holonomic)
+        }
+        "unicycle" => {
+            let need = |x: Option<f64>, name: &str| {
+                x.ok_or_else(|| {
+                    invalid(
+                        &format!("Swarm: {name}"),
+                        "model=\"unicycle\" needs it (a float > 0)",
+                    )
+                })
+            };
+            Ok(Model::Unicycle {
+                look_ahead: need(look_ahead, "look_ahead")?,
+                wheel_base: need(wheel_base, "wheel_base")?,
+                max_wheel_speed,
+            })
+        }
+        other => Err(invalid(
+            "Swarm: model",
+            format!("unknown model {other:?}: expected \"holonomic\" or \"unicycle\""),
+        )),
+    }
+}
+
+/// The static obstacles' shapes, from a sequence of `nsb.Obstacle`.
+fn obstacle_shapes(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<nsb_core::task::Shape<f64, 2>>> {
+    let Some(obj) = obj.filter(|o| !o.is_none()) else {
+        return Ok(Vec::new());
+    };
+    let expected = "a sequence of nsb.Obstacle";
+    let iter = obj
+        .try_iter()
+        .map_err(|_| wrong_type("obstacles", expected, obj))?;
+    iter.enumerate()
+        .map(|(i, item)| {
+            let item = item?;
+            let o = item
+                .cast::<PyObstacle>()
+                .map_err(|_| wrong_type(&format!("obstacles[{i}]"), "an nsb.Obstacle", &item))?;
+            Ok(*o.get().inner.shape())
+        })
+        .collect()
+}
+
+/// The report as a new dict (see `Swarm.run`).
+fn report_dict<'py>(py: Python<'py>, r: &Report) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("robots", r.robots)?;
+    d.set_item("steps", r.steps)?;
+    d.set_item("reached", r.reached)?;
+    d.set_item("stuck", r.stuck)?;
+    d.set_item("timed_out", r.timed_out)?;
+    d.set_item("diverged", r.diverged)?;
+    d.set_item("running", r.running)?;
+    d.set_item("not_arrived", r.not_arrived())?;
+    d.set_item("makespan", r.makespan)?;
+    let c = &r.contacts;
+    d.set_item("contacts_now", c.pairs_now)?;
+    d.set_item("contact_pair_steps", c.pair_steps)?;
+    d.set_item("most_contacts", c.most_pairs)?;
+    d.set_item("robots_touched", c.robots_touched)?;
+    match c.closest {
+        Some(p) => {
+            let closest = PyDict::new(py);
+            closest.set_item("distance", p.distance)?;
+            closest.set_item("gap", p.gap)?;
+            closest.set_item("robots", p.robots)?;
+            closest.set_item("step", p.step)?;
+            d.set_item("closest", closest)?;
+        }
+        None => d.set_item("closest", py.None())?,
+    }
+    Ok(d)
+}
+
+/// A read-only `(n, 2)` float64 array, a copy of `flat` (two per robot).
+fn copy_pairs<'py>(py: Python<'py>, flat: &[f64]) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let a = PyArray1::from_slice(py, flat).reshape([flat.len() / 2, 2])?;
+    a.call_method1("setflags", (false,))?;
+    Ok(a)
+}
+
+/// A swarm: `n` planar robots, each running its own NSB stack (keep-apart
+/// from its nearest neighbours and the static obstacles, then its goal),
+/// stepped together by the Rust engine with the GIL released. Neighbours
+/// come from a uniform grid; robots step in parallel with the same bits for
+/// any number of threads. Distances are gaps (0 is contact).
+///
+/// Every keyword left at None takes the engine's default, named below (from
+/// `dt`, the largest max speed `V` and the radii).
+///
+/// Args:
+///     starts: Start positions, an array-like of shape (n, 2).
+///     goals: Goal positions, shape (n, 2).
+///     radius: Each robot's radius (> 0): a float, or shape (n,).
+///     max_speed: Each robot's max speed (> 0): a float, or shape (n,).
+///     dt: The time step, s (> 0).
+///     scheme: How each robot combines its tasks: "nsb" (default),
+///         "nsb-strict", "lcs" or "msc".
+///     neighbours: K, the most neighbours a robot keeps apart from (its
+///         nearest by gap, at most 11). None: 10.
+///     clearance: d, the gap kept from neighbours and obstacles. None: 3 V dt.
+///     detection: thr, the gap within which a neighbour or an obstacle gets
+///         a task. None: d + 6 V dt.
+///     activation: The keep-apart rule: "damper" (default: a robot outside
+///         d stays outside), "geometric" (the paper's), "hysteresis", ...
+///     band: The band of the "hysteresis" and "smooth" rules.
+///     gain: λ of the keep-apart tasks. None: 1/dt (at most that for "damper").
+///     escape: The tangential escape speed as a fraction of max speed;
+///         0 turns it off. None: 0.25.
+///     reciprocal: Whether two running robots each take half of their
+///         avoidance. None: True.
+///     inequalities: Whether the keep-apart level is enforced as
+///         half-planes after the NSB step (damper only). None: True.
+///     goal_gain: Λ of the goal task. None: 1/dt.
+///     goal_tolerance: Distance within which a robot has arrived. None: one
+///         step of travel, max_speed·dt.
+///     speed_limit: Whether each command is saturated at the robot's max
+///         speed. None: True.
+///     stall_window: The stall detector's window in steps. None: no detector.
+///     stall_distance: Movement below which a robot is stuck over the
+///         window. None: its radius.
+///     jitter: Deterministic spread of cruising speeds in [0, 1] (breaks the
+///         circle swap's symmetry). None: 0.3.
+///     obstacles: Static obstacles, a sequence of `nsb.Obstacle`: only their
+///         shapes are used (the swarm's clearance and detection apply).
+///     model: "holonomic" (default) or "unicycle" (differential drive,
+///         driven through the point look_ahead ahead of its axle).
+///     look_ahead: The unicycle's look-ahead b (> 0).
+///     wheel_base: The unicycle's wheel base L (> 0).
+///     max_wheel_speed: Each wheel's largest speed. None: max_speed.
+///     threads: Threads to step with (≥ 1). None: rayon's global pool (one
+///         per core). Results are identical for any number.
+///
+/// Raises:
+///     NsbError: A value out of range, naming the argument and, for
+///         per-robot values, the robot (`radius[3]`).
+#[pyclass(name = "Swarm", module = "nsb")]
+pub struct PySwarm {
+    inner: Swarm,
+    pool: Option<Arc<rayon::ThreadPool>>,
+}
+
+impl PySwarm {
+    /// Steps once in this swarm's thread pool (or the global one).
+    fn step_inner(&mut self) -> bool {
+        let swarm = &mut self.inner;
+        match &self.pool {
+            Some(pool) => pool.install(|| swarm.step()),
+            None => swarm.step(),
+        }
+    }
+}
+
+#[pymethods]
+impl PySwarm {
+    #[new]
+    #[pyo3(signature = (
+        starts, goals, *, radius, max_speed, dt, scheme = "nsb", neighbours = None,
+        clearance = None, detection = None, activation = "damper", band = None, gain = None,
+        escape = None, reciprocal = None, inequalities = None, goal_gain = None,
+        goal_tolerance = None, speed_limit = None, stall_window = None, stall_distance = None,
+        jitter = None, obstacles = None, model = "holonomic", look_ahead = None,
+        wheel_base = None, max_wheel_speed = None, threads = None
+    ))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        starts: &Bound<'_, PyAny>,
+        goals: &Bound<'_, PyAny>,
+        radius: &Bound<'_, PyAny>,
+        max_speed: &Bound<'_, PyAny>,
+        #[pyo3(from_py_with = real)] dt: f64,
+        scheme: &str,
+        neighbours: Option<i64>,
+        #[pyo3(from_py_with = optional_real)] clearance: Option<f64>,
+        #[pyo3(from_py_with = optional_real)] detection: Option<f64>,
+        activation: &str,
+        #[pyo3(from_py_with = optional_real)] band: Option<f64>,
+        #[pyo3(from_py_with = optional_real)] gain: Option<f64>,
+        #[pyo3(from_py_with = optional_real)] escape: Option<f64>,
+        reciprocal: Option<bool>,
+        inequalities: Option<bool>,
+        #[pyo3(from_py_with = optional_real)] goal_gain: Option<f64>,
+        #[pyo3(from_py_with = optional_real)] goal_tolerance: Option<f64>,
+        speed_limit: Option<bool>,
+        stall_window: Option<i64>,
+        #[pyo3(from_py_with = optional_real)] stall_distance: Option<f64>,
+        #[pyo3(from_py_with = optional_real)] jitter: Option<f64>,
+        obstacles: Option<&Bound<'_, PyAny>>,
+        model: &str,
+        #[pyo3(from_py_with = optional_real)] look_ahead: Option<f64>,
+        #[pyo3(from_py_with = optional_real)] wheel_base: Option<f64>,
+        #[pyo3(from_py_with = optional_real)] max_wheel_speed: Option<f64>,
+        threads: Option<i64>,
+    ) -> PyResult<Self> {
+        let starts = rows(starts, "starts")?;
+        let goals = rows(goals, "goals")?;
+        let radius = Values::read(radius, "radius")?;
+        let max_speed = Values::read(max_speed, "max_speed")?;
+        let count = |x: i64, what: &str, at_least: i64| {
+            usize::try_from(x)
+                .ok()
+                .filter(|_| x >= at_least)
+                .ok_or_else(|| {
+                    invalid(
+                        &format!("Swarm: {what}"),
+                        format!("must be ≥ {at_least}, got {x}"),
+                    )
+                })
+        };
+        let defaults = SwarmOptions::default();
+        let mut options = SwarmOptions {
+            scheme: scheme_from(scheme)?,
+            rule: rule_from("Swarm", activation, band)?,
+            clearance,
+            detection,
+            gain,
+            goal_gain,
+            goal_tolerance,
+            stall_distance,
+            obstacles: obstacle_shapes(obstacles)?,
+            model: model_from(model, look_ahead, wheel_base, max_wheel_speed)?,
+            ..defaults.clone()
+        };
+        if let Some(k) = neighbours {
+            options.neighbours = count(k, "neighbours", 0)?;
+        }
+        if let Some(e) = escape {
+            options.escape = (e != 0.0).then_some(e);
+        }
+        options.reciprocal = reciprocal.unwrap_or(defaults.reciprocal);
+        options.inequalities = inequalities.unwrap_or(defaults.inequalities);
+        options.speed_limit = speed_limit.unwrap_or(defaults.speed_limit);
+        if let Some(w) = stall_window {
+            options.stall_window = Some(count(w, "stall_window", 1)?);
+        }
+        options.jitter = jitter.unwrap_or(defaults.jitter);
+        let pool = match threads {
+            None => None,
+            Some(t) => {
+                let t = count(t, "threads", 1)?;
+                let pool = rayon::ThreadPoolBuilder::new()
+                    .num_threads(t)
+                    .build()
+                    .map_err(|e| invalid("Swarm: threads", e))?;
+                Some(Arc::new(pool))
+            }
+        };
+        let inner = py
+            .detach(|| {
+                Swarm::new(
+                    &starts,
+                    &goals,
+                    radius.per_robot(),
+                    max_speed.per_robot(),
+                    dt,
+                    options,
+                )
+            })
+            .map_err(swarm_err)?;
+        Ok(Self { inner, pool })
+    }
+
+    /// One step for every running robot, with the GIL released: each
+    /// computes its command from the state at step k, then all move.
+    ///
+    /// Returns:
+    ///     Whether any robot was still running (False: nothing moved).
+    fn step(&mut self, py: Python<'_>) -> bool {
+        py.detach(|| self.step_inner())
+    }
+
+    /// Steps until no robot is running or `max_steps` more steps are taken,
+    /// with the GIL released; the robots still running then are timed out
+    /// (a run ends once).
+    ///
+    /// Args:
+    ///     max_steps: The most steps to take (≥ 0).
+    ///
+    /// Returns:
+    ///     The report, a dict: robots, steps, reached, stuck, timed_out,
+    ///     diverged, running, not_arrived, makespan (the step at which the
+    ///     last robot arrived, or None), contacts_now, contact_pair_steps
+    ///     (pairs in contact summed over every state), most_contacts,
+    ///     robots_touched, closest (None, or a dict distance, gap, robots,
+    ///     step: the closest pair among those that came within the clearance).
+    fn run<'py>(&mut self, py: Python<'py>, max_steps: usize) -> PyResult<Bound<'py, PyDict>> {
+        let report = py.detach(|| {
+            let swarm = &mut self.inner;
+            match &self.pool {
+                Some(pool) => pool.install(|| swarm.run(max_steps)),
+                None => swarm.run(max_steps),
+            }
+        });
+        report_dict(py, &report)
+    }
+
+    /// The report so far, the dict `run` returns (without ending the run).
+    #[getter]
+    fn report<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        report_dict(py, &self.inner.report())
+    }
+
+    /// Moves robot `i`'s goal; its tasks keep their state.
+    ///
+    /// Args:
+    ///     i: The robot's index.
+    ///     goal: The new goal, an array-like of shape (2,).
+    fn set_goal(&mut self, i: usize, goal: &Bound<'_, PyAny>) -> PyResult<()> {
+        let g = crate::convert::point(goal, "goal")?;
+        self.inner.set_goal(i, [g.x, g.y]).map_err(swarm_err)
+    }
+
+    /// The controlled points (a unicycle's look-ahead point), a read-only
+    /// float64 copy of shape (n, 2): it does not change as the swarm steps.
+    #[getter]
+    fn positions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        copy_pairs(py, self.inner.positions_flat())
+    }
+
+    /// The velocities of the latest step, a read-only float64 copy of shape (n, 2).
+    #[getter]
+    fn velocities<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        copy_pairs(py, self.inner.velocities_flat())
+    }
+
+    /// The goals, a read-only float64 copy of shape (n, 2).
+    #[getter]
+    fn goals<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let flat: Vec<f64> = self.inner.goals().iter().flatten().copied().collect();
+        copy_pairs(py, &flat)
+    }
+
+    /// Each robot's radius, a float64 array of shape (n,).
+    #[getter]
+    fn radii<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, self.inner.radii())
+    }
+
+    /// Each robot's outcome: "running", "reached", "stuck", "timed_out" or
+    /// "diverged", a new list.
+    #[getter]
+    fn outcomes<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        PyList::new(py, self.inner.outcomes().iter().map(|o| o.name()))
+    }
+
+    /// Steps taken so far.
+    #[getter]
+    fn steps(&self) -> usize {
+        self.inner.steps()
+    }
+
+    /// The time step, s.
+    #[getter]
+    fn dt(&self) -> f64 {
+        self.inner.dt()
+    }
+
+    /// The threads given to the constructor, or None (rayon's global pool).
+    #[getter]
+    fn threads(&self) -> Option<usize> {
+        self.pool.as_ref().map(|p| p.current_num_threads())
+    }
+
+    /// The number of robots.
+    fn __len__(&self) -> usize {
+        self.inner.len()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Swarm(<{} robots>, steps={})",
+            self.inner.len(),
+            self.inner.steps()
+        )
+    }
+}
