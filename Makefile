@@ -95,12 +95,14 @@ firmware-count:
 
 ## The Python module: one wheel built by maturin (target/dist/wheel/) and
 ## installed into `.venv`; then the same wheel in a fresh venv whose PATH has
-## no cargo or rustc, with pytest there (against the CLI's CSV too); then the
-## stub check in `.venv`.
+## no cargo or rustc, with pytest there (against the CLI's CSV, and nsb.Swarm
+## against nsb-swarm's `circle` example); then the stub check in `.venv`.
 python:
 	bash scripts/setup-python.sh
 	$(CARGO) build --release -q -p nsb-cli
-	NSB_CLI=$(CURDIR)/target/release/nsb bash scripts/check-wheel.sh
+	$(CARGO) build --release -q -p nsb-swarm --example circle
+	NSB_CLI=$(CURDIR)/target/release/nsb NSB_SWARM_CIRCLE=$(CURDIR)/target/release/examples/circle \
+	  bash scripts/check-wheel.sh
 	.venv/bin/python -m mypy.stubtest nsb
 
 ## The sdist has the Rust sources it needs and `pip wheel` builds it (with
@@ -116,7 +118,7 @@ sdist:
 bench:
 	command -v hyperfine >/dev/null || { apt-get update && apt-get install -y hyperfine; }
 	bash scripts/setup-python.sh
-	.venv/bin/python -m pip install --quiet threadpoolctl
+	.venv/bin/python -m pip install --quiet threadpoolctl pyrvo scipy
 	$(CARGO) bench -p nsb --bench '*' -- --noplot
 	command -v valgrind >/dev/null || { apt-get update && apt-get install -y valgrind; }
 	.venv/bin/python benches/count.py
@@ -127,13 +129,16 @@ bench:
 	hyperfine --warmup 5 --runs 50 --export-json target/bench/cli.json \
 	  'target/release/nsb run scenarios/paper.toml --scheme all'
 	.venv/bin/python benches/report.py
+	.venv/bin/python benches/python/swarm_vs_orca.py | tee target/bench/swarm.md
 
 ## Compiles every bench and runs each benchmark once, untimed, so they cannot rot.
 bench-test:
 	$(CARGO) bench -p nsb --bench '*' -- --test
 
 ## The NumPy comparison once, quickly: checks the baseline still agrees with
-## nsb (same commands, same trajectories) and that the script runs. Needs the
-## venv of `make python`.
+## nsb (same commands, same trajectories) and that the script runs; the swarm
+## race once on small circles (ORCA skipped when pyrvo is not installed, as in
+## CI: `make bench` installs it). Needs the venv of `make python`.
 bench-python-test:
 	.venv/bin/python benches/python/compare.py --quick --n 10000
+	.venv/bin/python benches/python/swarm_vs_orca.py --quick

@@ -238,3 +238,41 @@ def test_rvo2_circle_matches_the_rust_engine():
     assert (r["contact_pair_steps"], r["robots_touched"]) == (int(pair_steps), int(touched))
     c = r["closest"]
     assert f"{c['distance']:.3f}" == dist and f"{c['gap']:.3f}" == gap and c["step"] == int(at)
+
+
+def test_record_samples_every_k_steps_and_ends_the_run():
+    starts, goals = circle(8, 6.0)
+    rec = nsb.record(nsb.Swarm(starts, goals, radius=0.3, max_speed=1.0, dt=0.1), 1000, every=10)
+    ref = nsb.Swarm(starts, goals, radius=0.3, max_speed=1.0, dt=0.1)
+    report = ref.run(1000)
+    assert rec.report == report
+    last = report["steps"]
+    assert rec.steps[0] == 0 and rec.steps[-1] == last
+    assert (np.diff(rec.steps)[:-1] == 10).all() and 0 < rec.steps[-1] - rec.steps[-2] <= 10
+    assert rec.positions.shape == (len(rec.steps), 8, 2)
+    assert np.array_equal(rec.positions[0], starts)
+    assert np.array_equal(rec.positions[-1], ref.positions)
+    assert rec.outcomes == ["reached"] * 8
+    # The same run as one that is not recorded, at a sampled step too.
+    mid = nsb.Swarm(starts, goals, radius=0.3, max_speed=1.0, dt=0.1)
+    for _ in range(20):
+        mid.step()
+    assert np.array_equal(rec.positions[2], mid.positions)
+    with pytest.raises(ValueError, match="every"):
+        nsb.record(ref, 10, every=0)
+
+
+def test_plot_of_a_swarm_record():
+    matplotlib = pytest.importorskip("matplotlib")
+    matplotlib.use("Agg")
+    starts, goals = circle(8, 6.0)
+    rec = nsb.record(nsb.Swarm(starts, goals, radius=0.3, max_speed=1.0, dt=0.1), 1000, every=5)
+    fig = nsb.plot(rec)
+    ax = fig.axes[0]
+    paths = ax.collections[0].get_segments()
+    assert len(paths) == 8 and np.array_equal(paths[3], rec.positions[:, 3, :])
+    lines = {line.get_label(): line for line in ax.get_lines()}
+    assert np.array_equal(lines["goals"].get_xdata(), goals[:, 0])
+    assert "8 robots, 8 reached" in ax.get_title()
+    with pytest.raises(ValueError, match="only the 'trajectory' figure"):
+        nsb.plot(rec, "velocity")

@@ -10,7 +10,8 @@ NumPy interface:
 - :class:`Scenario`: the TOML scenario files of the ``nsb`` command line;
 - :func:`simulate`: one closed-loop run as NumPy arrays (:class:`Result`);
 - :class:`Swarm`: thousands of robots, one NSB stack each, stepped in Rust;
-- :func:`plot`: the paper's figures with matplotlib (``pip install nsb[plot]``).
+- :func:`plot`: the paper's figures with matplotlib (``pip install nsb[plot]``),
+  and a swarm's paths from :func:`record`.
 
 Example:
     >>> import nsb
@@ -38,6 +39,7 @@ from ._nsb import (
     simulate,
 )
 from ._plot import plot
+from ._swarm import SwarmRecord, record
 
 __all__ = [
     "Controller",
@@ -49,10 +51,12 @@ __all__ = [
     "ScenarioError",
     "Step",
     "Swarm",
+    "SwarmRecord",
     "TaskStep",
     "TaskTrace",
     "WallFollow",
     "__version__",
     "plot",
+    "record",
     "simulate",
 ]

@@ -314,6 +314,7 @@ class Result:
 
 def simulate(scenario: Scenario, scheme: _SchemeName = "nsb") -> Result: ...
 
+@final
 class Swarm:
     def __new__(
         cls,

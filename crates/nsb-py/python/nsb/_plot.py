@@ -12,6 +12,7 @@ import numpy as np
 
 from . import _frame as frame
 from ._nsb import Obstacle, Result, TaskTrace
+from ._swarm import SwarmRecord
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -306,8 +307,34 @@ def _activation(ax: Axes, runs: list[Result], task: int | str | None) -> None:
     _finish(ax, "t [s]", "activation / speed", "Obstacle avoidance activation")
 
 
+def _swarm(record: SwarmRecord, kind: str, ax: Axes | None) -> Figure:
+    """Every robot's path, its goal and where it ended (a disc of its radius)."""
+    if kind not in ("all", "trajectory"):
+        raise ValueError(f"kind: a swarm record has only the 'trajectory' figure, got {kind!r}")
+    plt = _pyplot()
+    from matplotlib.collections import EllipseCollection, LineCollection
+
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(7, 7), layout="constrained")
+    p = record.positions
+    paths = np.transpose(p, (1, 0, 2))  # (n, frames, 2)
+    ax.add_collection(LineCollection(list(paths), linewidths=0.6, alpha=0.7, label="paths"))
+    ax.plot(p[0, :, 0], p[0, :, 1], ".", ms=2, color="0.4", label="starts")
+    ax.plot(record.goals[:, 0], record.goals[:, 1], "x", ms=3, color="tab:green", label="goals")
+    d = 2 * record.radii
+    ax.add_collection(EllipseCollection(d, d, np.zeros_like(d), units="xy", offsets=p[-1],
+                                        offset_transform=ax.transData, facecolors="none",
+                                        edgecolors="tab:red", linewidths=0.6))
+    ax.set_aspect("equal")
+    ax.autoscale_view()
+    r = record.report
+    _finish(ax, "x", "y", f"{r['robots']} robots, {r['reached']} reached, step {record.steps[-1]}, "
+                          f"{r['contact_pair_steps']} contact pair-steps")
+    return cast("Figure", ax.figure)
+
+
 def plot(
-    result: Results,
+    result: Results | SwarmRecord,
     kind: str = "all",
     *,
     ax: Axes | None = None,
@@ -317,7 +344,9 @@ def plot(
 
     Args:
         result: An ``nsb.Result`` from :func:`nsb.simulate`, or a sequence of
-            them (e.g. one per scheme) to compare on the same axes.
+            them (e.g. one per scheme) to compare on the same axes, or an
+            ``nsb.SwarmRecord`` from :func:`nsb.record` (its one figure,
+            ``"trajectory"``: every robot's path, goal and final disc).
         kind: Which figure: ``"trajectory"`` (the paper's fig. 5a, 6, 7a:
             path with the forbidden circle of radius ``d`` and the detection
             circle of radius ``thr``), ``"velocity"`` (fig. 7b), ``"distance"``
@@ -348,6 +377,8 @@ def plot(
         TypeError: ``result`` is not a Result or a sequence of them.
         ImportError: matplotlib is not installed.
     """
+    if isinstance(result, SwarmRecord):
+        return _swarm(result, kind, ax)
     if kind != "all" and kind not in KINDS:
         raise ValueError(f"kind: unknown figure {kind!r}; expected 'all' or one of {', '.join(KINDS)}")
     runs = _as_list(result)

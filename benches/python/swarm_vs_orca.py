@@ -1,0 +1,275 @@
+"""Swarms side by side in one process: nsb.Swarm, ORCA (RVO2 through pyrvo)
+and a plain vectorised NumPy push-away controller, on RVO2's "Circle".
+
+The classic Circle: 250 agents on a 200 m circle, each to the antipodal
+point, Δt 0.25 s, neighbour distance 15 m, at most 10 neighbours, time
+horizons 10 s, radius 1.5 m, max speed 2 m/s, preferred velocity the unit
+vector to the goal (shortened within one step of it). For scaling, tiled
+copies of it 450 m apart (they never interact: the same work per agent).
+
+Timed: only the stepping calls (``Swarm.step``, ``RVOSimulator.do_step``,
+the NumPy controller's step), so pyrvo's per-agent Python calls (preferred
+velocities in, positions out) are not charged to it. Counted by this script
+in the same way for every contestant, at every state: collisions (pairs
+closer than the sum of radii, 3 m: pair-steps and robots ever touched), the
+closest pair, steps until all arrived (nsb: its own goal tolerance, one step
+of travel; ORCA and NumPy: within the radius of the goal, as RVO2's example)
+and robots never arriving within the step cap.
+
+Needs pyrvo (``pip install pyrvo``; without it ORCA is skipped with a
+message) and scipy for the collision count's k-d tree (without it, all
+pairs: fine for ``--quick`` only). ``make bench`` installs both.
+
+Usage: python benches/python/swarm_vs_orca.py [--quick] [--copies 1 4 16] [--max-steps N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import platform
+import statistics
+import sys
+import time
+
+import numpy as np
+
+import nsb
+
+try:
+    from scipy.spatial import cKDTree
+except ImportError:  # all pairs instead: fine for --quick's small circles
+    cKDTree = None
+
+try:
+    import pyrvo
+except ImportError:  # reported in main()
+    pyrvo = None
+
+DT, NEIGHBOUR_DIST, MAX_NEIGHBOURS, HORIZON = 0.25, 15.0, 10, 10.0
+RADIUS, MAX_SPEED, CIRCLE, SPACING = 1.5, 2.0, 200.0, 450.0
+
+
+def tiled_circles(copies: int, n: int, radius: float, spacing: float):
+    """As nsb_swarm::layout::tiled_circles: copies of the circle swap on a square grid."""
+    side = math.ceil(math.sqrt(copies))
+    starts, goals = [], []
+    for c in range(copies):
+        cx, cy = (c % side) * spacing, (c // side) * spacing
+        for i in range(n):
+            a = math.tau * i / n
+            starts.append([cx + radius * math.cos(a), cy + radius * math.sin(a)])
+            b = a + math.tau / 2
+            goals.append([cx + radius * math.cos(b), cy + radius * math.sin(b)])
+    return np.array(starts), np.array(goals)
+
+
+def preferred(p: np.ndarray, goals: np.ndarray) -> np.ndarray:
+    """RVO2's preferred velocity: the unit vector to the goal, shortened within one step."""
+    to_goal = goals - p
+    dist = np.linalg.norm(to_goal, axis=1, keepdims=True)
+    scale = np.where(dist > 1.0, 1.0 / np.maximum(dist, 1e-300), 1.0)
+    return to_goal * scale
+
+
+class Tally:
+    """Collisions and the closest pair, counted at every state."""
+
+    def __init__(self, n: int) -> None:
+        self.pair_steps = 0
+        self.touched = np.zeros(n, dtype=bool)
+        self.closest = math.inf
+
+    def record(self, p: np.ndarray) -> None:
+        if cKDTree is None:
+            self.record_all_pairs(p)
+            return
+        tree = cKDTree(p)
+        d, _ = tree.query(p, k=2)
+        self.closest = min(self.closest, float(d[:, 1].min()))
+        pairs = tree.query_pairs(np.nextafter(2 * RADIUS, 0.0), output_type="ndarray")
+        self.pair_steps += len(pairs)
+        self.touched[pairs.ravel()] = True
+
+    def record_all_pairs(self, p: np.ndarray) -> None:
+        dist = np.sqrt(((p[:, None, :] - p[None, :, :]) ** 2).sum(axis=2))
+        np.fill_diagonal(dist, math.inf)
+        self.closest = min(self.closest, float(dist.min()))
+        close = dist < 2 * RADIUS
+        self.pair_steps += int(close.sum()) // 2
+        self.touched |= close.any(axis=1)
+
+
+class NsbSwarm:
+    name = "nsb.Swarm"
+
+    def __init__(self, starts, goals, threads):
+        # RVO2's 10 neighbours within 15 m centre to centre: a detection gap of 15 − 2·1.5 m.
+        self.s = nsb.Swarm(
+            starts,
+            goals,
+            radius=RADIUS,
+            max_speed=MAX_SPEED,
+            dt=DT,
+            neighbours=MAX_NEIGHBOURS,
+            detection=NEIGHBOUR_DIST - 2 * RADIUS,
+            threads=threads,
+        )
+
+    def step(self) -> float:
+        t = time.perf_counter()
+        self.s.step()
+        return time.perf_counter() - t
+
+    def positions(self) -> np.ndarray:
+        return self.s.positions
+
+    def arrived(self) -> np.ndarray:
+        return np.array([o == "reached" for o in self.s.outcomes])
+
+
+class Orca:
+    name = "ORCA (pyrvo)"
+
+    def __init__(self, starts, goals, threads):
+        self.sim = pyrvo.RVOSimulator()
+        self.sim.set_time_step(DT)
+        self.sim.set_agent_defaults(
+            NEIGHBOUR_DIST, MAX_NEIGHBOURS, HORIZON, HORIZON, RADIUS, MAX_SPEED
+        )
+        for p in starts:
+            self.sim.add_agent((float(p[0]), float(p[1])))
+        self.goals = goals
+        self.p = starts.copy()
+
+    def step(self) -> float:
+        sim = self.sim
+        for i, v in enumerate(preferred(self.p, self.goals).tolist()):
+            sim.set_agent_pref_velocity(i, (v[0], v[1]))
+        t = time.perf_counter()
+        sim.do_step()
+        elapsed = time.perf_counter() - t
+        self.p = np.array([sim.get_agent_position(i).to_tuple() for i in range(len(self.p))])
+        return elapsed
+
+    def positions(self) -> np.ndarray:
+        return self.p
+
+    def arrived(self) -> np.ndarray:
+        return np.linalg.norm(self.p - self.goals, axis=1) < RADIUS
+
+
+class PushAway:
+    """Plain vectorised NumPy: the preferred velocity plus a push away from
+    every agent within reach, saturated at max speed (all pairs, in chunks)."""
+
+    name = "NumPy push-away"
+    REACH = 2 * RADIUS + 3.0
+
+    def __init__(self, starts, goals, threads):
+        self.p = starts.copy()
+        self.goals = goals
+
+    def step(self) -> float:
+        t = time.perf_counter()
+        p = self.p
+        v = preferred(p, self.goals) * MAX_SPEED
+        push = np.zeros_like(p)
+        for lo in range(0, len(p), 512):
+            d = p[lo : lo + 512, None, :] - p[None, :, :]
+            dist = np.sqrt((d**2).sum(axis=2))
+            w = np.clip((self.REACH - dist) / self.REACH, 0.0, None)
+            w[dist == 0.0] = 0.0
+            push[lo : lo + 512] = (d * (w / np.maximum(dist, 1e-12))[:, :, None]).sum(axis=1)
+        v = v + 2.0 * MAX_SPEED * push
+        speed = np.linalg.norm(v, axis=1, keepdims=True)
+        v *= np.minimum(1.0, MAX_SPEED / np.maximum(speed, 1e-300))
+        self.p = p + v * DT
+        return time.perf_counter() - t
+
+    def positions(self) -> np.ndarray:
+        return self.p
+
+    def arrived(self) -> np.ndarray:
+        return np.linalg.norm(self.p - self.goals, axis=1) < RADIUS
+
+
+def race(kind, copies: int, per_circle: int, circle: float, max_steps: int, threads):
+    starts, goals = tiled_circles(copies, per_circle, circle, SPACING)
+    n = len(starts)
+    c = kind(starts, goals, threads)
+    tally = Tally(n)
+    tally.record(c.positions())
+    seconds, steps, makespan = [], 0, None
+    for k in range(1, max_steps + 1):
+        seconds.append(c.step())
+        steps = k
+        p = c.positions()
+        tally.record(p)
+        if c.arrived().all():
+            makespan = k
+            break
+    total = sum(seconds)
+    return {
+        "contestant": c.name,
+        "robots": n,
+        "rate": n * steps / total,
+        "median_step_us": statistics.median(seconds) * 1e6,
+        "steps": steps,
+        "makespan": makespan,
+        "never": int((~c.arrived()).sum()),
+        "pair_steps": tally.pair_steps,
+        "touched": int(tally.touched.sum()),
+        "closest": tally.closest,
+    }
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="small circles, few steps: checks the script runs")
+    ap.add_argument("--copies", type=int, nargs="+", default=[1, 4, 16], help="tiled copies of the circle")
+    ap.add_argument("--max-steps", type=int, default=6000)
+    ap.add_argument("--numpy-max-robots", type=int, default=1000, help="skip the all-pairs NumPy controller beyond")
+    ap.add_argument("--threads", type=int, default=1, help="nsb.Swarm's threads (default 1: one core)")
+    args = ap.parse_args()
+    per_circle, circle, copies, max_steps = 250, CIRCLE, args.copies, args.max_steps
+    if args.quick:
+        # 40 agents on a 40 m circle (gaps of 3.3 m at the start) cross within the cap.
+        per_circle, circle, copies, max_steps = 40, 40.0, [1, 2], 600
+    kinds = [NsbSwarm, Orca, PushAway]
+    if pyrvo is None:
+        print("pyrvo is not installed (pip install pyrvo): ORCA skipped", file=sys.stderr)
+        kinds.remove(Orca)
+    print(
+        f"Python {platform.python_version()}, NumPy {np.__version__}, nsb {nsb.__version__}, "
+        f"pyrvo {'missing' if pyrvo is None else 'present'}; nsb threads {args.threads}; "
+        f"{per_circle} agents on a {circle:g} m circle, cap {max_steps} steps"
+    )
+    header = (
+        "| robots | contestant | agent-steps/s | median step | all arrived at | never arrived "
+        "| collision pair-steps | robots touched | closest pair |"
+    )
+    print(header)
+    print("|" + " --- |" * 9)
+    for k in copies:
+        rows = []
+        for kind in kinds:
+            if kind is PushAway and k * per_circle > args.numpy_max_robots:
+                continue
+            r = race(kind, k, per_circle, circle, max_steps, args.threads)
+            rows.append(r)
+            print(
+                f"| {r['robots']} | {r['contestant']} | {r['rate'] / 1e6:.3f} M | "
+                f"{r['median_step_us']:.0f} µs | {r['makespan'] or '—'} | {r['never']} | "
+                f"{r['pair_steps']} | {r['touched']} | {r['closest']:.4f} m |",
+                flush=True,
+            )
+        by = {r["contestant"]: r for r in rows}
+        if "ORCA (pyrvo)" in by:
+            ratio = by["nsb.Swarm"]["rate"] / by["ORCA (pyrvo)"]["rate"]
+            print(f"|   | nsb / ORCA agent-steps/s: {ratio:.2f}× | | | | | | | |", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
