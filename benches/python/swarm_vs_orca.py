@@ -7,8 +7,10 @@ horizons 10 s, radius 1.5 m, max speed 2 m/s, preferred velocity the unit
 vector to the goal (shortened within one step of it). For scaling, tiled
 copies of it 450 m apart (they never interact: the same work per agent).
 
-Timed: only the stepping calls (``Swarm.step``, ``RVOSimulator.do_step``,
-the NumPy controller's step), so pyrvo's per-agent Python calls (preferred
+Timed: only the stepping calls (agent-steps per second over the first 500
+steps, when no robot has arrived yet, and over the whole run, in which nsb's
+parked robots cost almost nothing while ORCA's still compute) (``Swarm.step``, ``RVOSimulator.do_step``,
+the NumPy controller's step); pyrvo's per-agent Python calls (preferred
 velocities in, positions out) are not charged to it. Counted by this script
 in the same way for every contestant, at every state: collisions (pairs
 closer than the sum of radii, 3 m: pair-steps and robots ever touched), the
@@ -48,6 +50,7 @@ except ImportError:  # reported in main()
 
 DT, NEIGHBOUR_DIST, MAX_NEIGHBOURS, HORIZON = 0.25, 15.0, 10, 10.0
 RADIUS, MAX_SPEED, CIRCLE, SPACING = 1.5, 2.0, 200.0, 450.0
+BUSY_STEPS = 500
 
 
 def tiled_circles(copies: int, n: int, radius: float, spacing: float):
@@ -210,10 +213,14 @@ def race(kind, copies: int, per_circle: int, circle: float, max_steps: int, thre
             makespan = k
             break
     total = sum(seconds)
+    # While every robot is still running (none can arrive before step 800 on
+    # the 200 m circle): the cost of a step with no parked robots in it.
+    busy = seconds[:BUSY_STEPS]
     return {
         "contestant": c.name,
         "robots": n,
         "rate": n * steps / total,
+        "busy_rate": n * len(busy) / sum(busy),
         "median_step_us": statistics.median(seconds) * 1e6,
         "steps": steps,
         "makespan": makespan,
@@ -246,11 +253,12 @@ def main() -> int:
         f"{per_circle} agents on a {circle:g} m circle, cap {max_steps} steps"
     )
     header = (
-        "| robots | contestant | agent-steps/s | median step | all arrived at | never arrived "
+        f"| robots | contestant | agent-steps/s, first {BUSY_STEPS} steps | agent-steps/s, whole run "
+        "| median step | all arrived at | never arrived "
         "| collision pair-steps | robots touched | closest pair |"
     )
     print(header)
-    print("|" + " --- |" * 9)
+    print("|" + " --- |" * 10)
     for k in copies:
         rows = []
         for kind in kinds:
@@ -259,15 +267,19 @@ def main() -> int:
             r = race(kind, k, per_circle, circle, max_steps, args.threads)
             rows.append(r)
             print(
-                f"| {r['robots']} | {r['contestant']} | {r['rate'] / 1e6:.3f} M | "
+                f"| {r['robots']} | {r['contestant']} | {r['busy_rate'] / 1e6:.3f} M | {r['rate'] / 1e6:.3f} M | "
                 f"{r['median_step_us']:.0f} µs | {r['makespan'] or '—'} | {r['never']} | "
                 f"{r['pair_steps']} | {r['touched']} | {r['closest']:.4f} m |",
                 flush=True,
             )
         by = {r["contestant"]: r for r in rows}
         if "ORCA (pyrvo)" in by:
-            ratio = by["nsb.Swarm"]["rate"] / by["ORCA (pyrvo)"]["rate"]
-            print(f"|   | nsb / ORCA agent-steps/s: {ratio:.2f}× | | | | | | | |", flush=True)
+            nsb_r, orca = by["nsb.Swarm"], by["ORCA (pyrvo)"]
+            print(
+                f"|   | nsb / ORCA | {nsb_r['busy_rate'] / orca['busy_rate']:.2f}× "
+                f"| {nsb_r['rate'] / orca['rate']:.2f}× | | | | | | |",
+                flush=True,
+            )
     return 0
 
 
