@@ -21,6 +21,20 @@ fn rows(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<[f64; 2]>> {
     Ok(view.outer_iter().map(|r| [r[0], r[1]]).collect())
 }
 
+/// A count or an index given as a Python int, refused below `at_least`
+/// with the `NsbError` that names it (rather than pyo3's `OverflowError`).
+fn count(x: i64, what: &str, at_least: i64) -> PyResult<usize> {
+    usize::try_from(x)
+        .ok()
+        .filter(|_| x >= at_least)
+        .ok_or_else(|| {
+            invalid(
+                &format!("Swarm: {what}"),
+                format!("must be ≥ {at_least}, got {x}"),
+            )
+        })
+}
+
 /// A float for every robot, or one each from an `(n,)` array-like.
 enum Values {
     All(f64),
@@ -271,17 +285,6 @@ impl PySwarm {
         let goals = rows(goals, "goals")?;
         let radius = Values::read(radius, "radius")?;
         let max_speed = Values::read(max_speed, "max_speed")?;
-        let count = |x: i64, what: &str, at_least: i64| {
-            usize::try_from(x)
-                .ok()
-                .filter(|_| x >= at_least)
-                .ok_or_else(|| {
-                    invalid(
-                        &format!("Swarm: {what}"),
-                        format!("must be ≥ {at_least}, got {x}"),
-                    )
-                })
-        };
         let defaults = SwarmOptions::default();
         let mut options = SwarmOptions {
             scheme: scheme_from(scheme)?,
@@ -358,7 +361,8 @@ impl PySwarm {
     ///     (pairs in contact summed over every state), most_contacts,
     ///     robots_touched, closest (None, or a dict distance, gap, robots,
     ///     step: the closest pair among those that came within the clearance).
-    fn run<'py>(&mut self, py: Python<'py>, max_steps: usize) -> PyResult<Bound<'py, PyDict>> {
+    fn run<'py>(&mut self, py: Python<'py>, max_steps: i64) -> PyResult<Bound<'py, PyDict>> {
+        let max_steps = count(max_steps, "max_steps", 0)?;
         let report = py.detach(|| {
             let swarm = &mut self.inner;
             match &self.pool {
@@ -380,7 +384,8 @@ impl PySwarm {
     /// Args:
     ///     i: The robot's index.
     ///     goal: The new goal, an array-like of shape (2,).
-    fn set_goal(&mut self, i: usize, goal: &Bound<'_, PyAny>) -> PyResult<()> {
+    fn set_goal(&mut self, i: i64, goal: &Bound<'_, PyAny>) -> PyResult<()> {
+        let i = count(i, "robot", 0)?;
         let g = crate::convert::point(goal, "goal")?;
         self.inner.set_goal(i, [g.x, g.y]).map_err(swarm_err)
     }

@@ -130,6 +130,12 @@ def test_set_goal_keeps_running():
     np.testing.assert_allclose(s.positions[0], [0, 3], atol=0.1 + 1e-9)
     with pytest.raises(nsb.NsbError, match=r"no robot 4; the swarm has 1"):
         s.set_goal(4, (0, 0))
+    with pytest.raises(nsb.NsbError, match=r"Swarm: robot: must be ≥ 0, got -1"):
+        s.set_goal(-1, (0, 0))
+    with pytest.raises(nsb.NsbError, match=r"goal: must be finite"):
+        s.set_goal(0, (math.nan, 0))
+    with pytest.raises(nsb.NsbError, match=r"Swarm: max_steps: must be ≥ 0, got -5"):
+        s.run(-5)
 
 
 def test_obstacle_is_kept_clear():
