@@ -1,14 +1,14 @@
 # One entry point for everything: `make check` is what the README and CI run.
 # Each target can also be run alone (e.g. `make test`).
 
-.PHONY: check setup lint deps test doc crates msrv embedded paper firmware firmware-count
+.PHONY: check setup lint deps test swarm doc crates msrv embedded paper firmware firmware-count
 
 CARGO ?= cargo
 # The declared minimum Rust: `rust-version` of the root Cargo.toml.
 MSRV := $(shell sed -n 's/^rust-version = "\(.*\)"$$/\1/p' Cargo.toml)
 
 ## Everything CI checks, in order (installs what it needs first).
-check: setup lint deps test doc crates msrv embedded firmware bench-test python sdist bench-python-test
+check: setup lint deps test swarm doc crates msrv embedded firmware bench-test python sdist bench-python-test
 
 ## Installs the Rust target and system packages the other targets need (idempotent).
 setup:
@@ -27,6 +27,11 @@ deps:
 ## Unit, integration, property and doc tests of the whole workspace.
 test:
 	$(CARGO) test --workspace
+
+## The swarm tests that need an optimised build: the 500-robot circle swap
+## (every robot arrives, no contact), skipped by the debug `make test`.
+swarm:
+	$(CARGO) test --release -p nsb-swarm --test circle
 
 ## API docs, warnings as errors.
 doc:
