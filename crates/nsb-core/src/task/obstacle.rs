@@ -79,14 +79,7 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
 
     /// An obstacle of any `shape`, with the defaults of [`Obstacle::point`].
     pub fn new(shape: Shape<T, N>, d: T, thr: T) -> Result<Self, Error> {
-        let desired = check(d, Param::Desired)?;
-        let detection = check(thr, Param::Detection)?;
-        if detection <= desired {
-            return Err(Error::DetectionWithinDesired {
-                desired: to_f64(desired),
-                detection: to_f64(detection),
-            });
-        }
+        let (desired, detection) = zones(d, thr)?;
         Ok(Self {
             shape,
             velocity: SVector::zeros(),
@@ -214,6 +207,21 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
     pub fn escape(&self) -> Escape<T> {
         self.escape
     }
+}
+
+/// The desired clearance `d` and the detection distance `thr` of a distance
+/// task, each within its bound and `d < thr` (eq. 16: the detection zone
+/// contains the forbidden zone).
+pub(crate) fn zones<T: Real>(d: T, thr: T) -> Result<(T, T), Error> {
+    let desired = check(d, Param::Desired)?;
+    let detection = check(thr, Param::Detection)?;
+    if detection <= desired {
+        return Err(Error::DetectionWithinDesired {
+            desired: to_f64(desired),
+            detection: to_f64(detection),
+        });
+    }
+    Ok((desired, detection))
 }
 
 impl<T: Real, const N: usize> Task<T, N> for Obstacle<T, N> {

@@ -6,7 +6,8 @@ use crate::activation::{Approach, Rule};
 use crate::error::{Error, Param};
 use crate::limits::check;
 use crate::linalg::Jacobian;
-use crate::real::{Real, lit, norm, to_f64, tolerance};
+use crate::real::{Real, lit, norm, tolerance};
+use crate::task::obstacle::zones;
 use crate::task::team::robot_obstacle::embed;
 use crate::task::team::{block, robot_index};
 use crate::task::{Context, Measure, Task, TaskOutput};
@@ -40,14 +41,7 @@ impl<T: Real, const N: usize> KeepApart<T, N> {
         if i == j {
             return Err(Error::SameRobot { robot: i });
         }
-        let desired = check(d, Param::Desired)?;
-        let detection = check(thr, Param::Detection)?;
-        if detection <= desired {
-            return Err(Error::DetectionWithinDesired {
-                desired: to_f64(desired),
-                detection: to_f64(detection),
-            });
-        }
+        let (desired, detection) = zones(d, thr)?;
         Ok(Self {
             i,
             j,
