@@ -27,6 +27,7 @@ use pyo3::prelude::*;
 fn nsb_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("DEFAULTS", defaults(py)?)?;
     m.add("NsbError", py.get_type::<error::NsbError>())?;
     m.add("ScenarioError", py.get_type::<error::ScenarioError>())?;
     m.add_class::<task::PyGoal>()?;
@@ -40,4 +41,23 @@ fn nsb_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<simulate::PyTaskTrace>()?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     Ok(())
+}
+
+/// nsb-core's defaults (`nsb_core::defaults`) by the keyword names Python
+/// uses, so the tests can hold every signature default to them.
+fn defaults(py: Python<'_>) -> PyResult<Bound<'_, pyo3::types::PyDict>> {
+    use nsb_core::defaults as d;
+    let dict = pyo3::types::PyDict::new(py);
+    for (name, value) in [
+        ("gain", d::GAIN),
+        ("weight", d::WEIGHT),
+        ("dead_band", d::DEAD_BAND),
+        ("cone", d::CONE),
+        ("dt", d::DT),
+        ("duration", d::DURATION),
+        ("goal_tolerance", d::GOAL_TOLERANCE),
+    ] {
+        dict.set_item(name, value)?;
+    }
+    Ok(dict)
 }

@@ -12,6 +12,15 @@ import nsb
 ROOT = Path(__file__).resolve().parents[3]
 PAPER_TOML = ROOT / "scenarios" / "paper.toml"
 
+
+def _is_team(path: Path) -> bool:
+    return any(line.strip() == "[team]" for line in path.read_text().splitlines())
+
+
+# The shipped one-robot scenarios (team scenarios, `[team]`, are read by the
+# command line only so far).
+SINGLE_ROBOT = sorted(p for p in (ROOT / "scenarios").glob("*.toml") if not _is_team(p))
+
 # The paper's parameter table (section IV), plus the two open choices the
 # project made (goal tolerance 0.8 cm, LCS dead-band 0.3 cm/s; see paper.toml).
 START = (0.0, 0.0)

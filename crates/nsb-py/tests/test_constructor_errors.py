@@ -180,3 +180,22 @@ def test_positions_beyond_the_core_range_are_refused_by_step():
     for method in (c.step, c.step_detailed):
         with pytest.raises(nsb.NsbError, match=re.escape(MAGNITUDE)):
             method((1.8e308, 0.0))
+
+
+@pytest.mark.parametrize(
+    ("make", "names"),
+    [
+        (nsb.Goal, ["gain", "weight", "dead_band"]),
+        (nsb.Obstacle, ["gain", "weight", "dead_band"]),
+        (nsb.Obstacle.segment, ["gain", "weight", "dead_band"]),
+        (nsb.Obstacle.polygon, ["gain", "weight", "dead_band"]),
+        (nsb.WallFollow, ["cone", "weight", "dead_band"]),
+    ],
+)
+def test_keyword_defaults_are_the_cores(make, names):
+    """Every default a signature shows is nsb-core's (`nsb_core::defaults`)."""
+    import inspect
+
+    parameters = inspect.signature(make).parameters
+    for name in names:
+        assert parameters[name].default == nsb.DEFAULTS[name], name

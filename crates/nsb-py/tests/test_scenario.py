@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import nsb
-from conftest import PAPER_TOML, ROOT
+from conftest import PAPER_TOML, ROOT, SINGLE_ROBOT
 
 SCHEMES = ["lcs", "msc", "nsb", "nsb-strict"]
 
@@ -115,7 +115,7 @@ def cli_summary_rows(path: Path, out: Path) -> list[dict] | None:
     return json.loads((out / f"{path.stem}-summary.json").read_text())
 
 
-@pytest.mark.parametrize("name", sorted(p.stem for p in (ROOT / "scenarios").glob("*.toml")))
+@pytest.mark.parametrize("name", [p.stem for p in SINGLE_ROBOT])
 def test_summary_is_the_cli_summary_json(name, tmp_path):
     # Every shipped scenario, so that stuck and timed-out runs (None for
     # their times) and several obstacles (min_clearance lists) are covered.

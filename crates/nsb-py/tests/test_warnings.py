@@ -8,7 +8,7 @@ import warnings
 import pytest
 
 import nsb
-from conftest import ROOT
+from conftest import SINGLE_ROBOT
 
 UPSIDE_DOWN = """
 [robot]
@@ -43,5 +43,5 @@ def test_a_scenario_with_a_goal_above_an_obstacle_warns():
 def test_shipped_scenarios_do_not_warn():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        for path in sorted((ROOT / "scenarios").glob("*.toml")):
+        for path in SINGLE_ROBOT:
             nsb.Scenario.from_toml(path)

@@ -21,6 +21,7 @@ Example:
 """
 
 from ._nsb import (
+    DEFAULTS,
     Controller,
     Goal,
     NsbError,
@@ -38,6 +39,7 @@ from ._nsb import (
 from ._plot import plot
 
 __all__ = [
+    "DEFAULTS",
     "Controller",
     "Goal",
     "NsbError",

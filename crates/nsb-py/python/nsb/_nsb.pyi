@@ -17,14 +17,16 @@ __all__ = [
     "TaskStep",
     "TaskTrace",
     "WallFollow",
+    "DEFAULTS",
     "__version__",
     "simulate",
 ]
 
 __version__: str
+DEFAULTS: dict[str, float]
 
 _SchemeName = Literal["lcs", "msc", "nsb", "nsb-strict"]
-_ActivationName = Literal["always", "inside", "geometric", "hysteresis", "smooth"]
+_ActivationName = Literal["always", "inside", "geometric", "hysteresis", "smooth", "damper"]
 _ReferenceName = Literal["lower_priority", "previous"]
 _ShapeName = Literal["circle", "segment", "polygon"]
 _KindName = Literal["goal", "obstacle", "wall_follow"]
