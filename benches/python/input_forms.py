@@ -50,7 +50,7 @@ def forms() -> dict[str, object]:
         "tuple of ints": (1, -2),
         "list of np.float32": list(np.array([1.0, -2.0], dtype=np.float32)),
         "list of np.int64": list(np.array([1, -2])),
-        "array.array('d'), via NumPy": array.array("d", [1.0, -2.0]),
+        "array.array('d')": array.array("d", [1.0, -2.0]),
     }
 
 

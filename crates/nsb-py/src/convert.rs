@@ -14,6 +14,7 @@ use numpy::{
     AllowTypeChange, Element, PyArray1, PyArrayDescrMethods, PyArrayLikeDyn, PyArrayMethods,
     PyUntypedArray, PyUntypedArrayMethods,
 };
+use pyo3::buffer::PyBuffer;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyBytes, PyFloat, PyInt, PyList, PyString, PyTuple, PyType};
@@ -159,7 +160,21 @@ fn pair(obj: &Bound<'_, PyAny>) -> Option<[f64; 2]> {
     if let Ok(array) = obj.cast::<PyUntypedArray>() {
         return array_pair(array);
     }
-    None
+    buffer_pair(obj)
+}
+
+/// The two doubles of a 1-D buffer of format `d` (an `array.array('d')`, a
+/// `memoryview` of one); None for every other object.
+fn buffer_pair(obj: &Bound<'_, PyAny>) -> Option<[f64; 2]> {
+    let buffer = PyBuffer::<f64>::get(obj).ok()?;
+    if buffer.dimensions() != 1 || buffer.item_count() != 2 {
+        return None;
+    }
+    // A copy of the two items: reading the buffer in place is `unsafe` in pyo3.
+    match buffer.to_vec(obj.py()).ok()?.as_slice() {
+        &[x, y] => Some([x, y]),
+        _ => None,
+    }
 }
 
 /// Reads any array-like of real numbers as a float64 array.
