@@ -2,10 +2,13 @@
 //! are named in messages, and the refusal of keys its kind does not read.
 
 use std::ops::Range;
+use std::str::FromStr;
 
 use nsb_core::Param;
+use nsb_core::error::UnknownName;
 
 use super::super::error::ScenarioError;
+use super::super::meta::{name_problem, valid_name};
 use super::super::raw::RawTask;
 use super::super::source::Source;
 
@@ -77,5 +80,51 @@ impl Entry<'_> {
             )),
             None => Ok(()),
         }
+    }
+
+    /// The entry's `kind`, parsed as `K` (the one-robot or the team kinds).
+    pub fn kind<K: FromStr<Err = UnknownName>>(&self) -> Result<K, ScenarioError> {
+        let k = &self.raw.kind;
+        k.get_ref().parse().map_err(|err: UnknownName| {
+            self.src.invalid(
+                Some(k.span()),
+                &self.field("kind"),
+                err.given(k.get_ref()).to_string(),
+            )
+        })
+    }
+
+    /// The entry's name: `name`, else `default`; unique among `earlier`,
+    /// the names of the entries above it.
+    pub fn name<'n>(
+        &self,
+        default: String,
+        earlier: impl IntoIterator<Item = &'n str>,
+    ) -> Result<String, ScenarioError> {
+        let name = match &self.raw.name {
+            None => default,
+            Some(n) if valid_name(n.get_ref()) => n.get_ref().clone(),
+            Some(n) => {
+                return Err(self.src.invalid(
+                    Some(n.span()),
+                    &self.field("name"),
+                    name_problem(n.get_ref()),
+                ));
+            }
+        };
+        if let Some(j) = earlier.into_iter().position(|s| s == name) {
+            let at = self
+                .raw
+                .name
+                .as_ref()
+                .map(|n| n.span())
+                .or(self.span.clone());
+            return Err(self.src.invalid(
+                at,
+                &self.field("name"),
+                format!("task name `{name}` is already used by tasks[{j}]; names must be unique"),
+            ));
+        }
+        Ok(name)
     }
 }

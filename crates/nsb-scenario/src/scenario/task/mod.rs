@@ -12,14 +12,13 @@ mod tests;
 
 use std::ops::Range;
 
-use nsb_core::error::{Number, UnknownName};
+use nsb_core::error::Number;
 use nsb_core::nalgebra::Vector2;
 use nsb_core::task::TaskKind;
 use nsb_core::{Param, Tuning, defaults};
 use toml::Spanned;
 
 use super::error::ScenarioError;
-use super::meta::{name_problem, valid_name};
 use super::raw::RawTask;
 use super::simulation::SimulationPart;
 use super::source::Source;
@@ -92,15 +91,8 @@ pub(super) fn tuning(e: &Entry<'_>) -> Result<Tuning<f64>, ScenarioError> {
 }
 
 fn task(e: &Entry<'_>, earlier: &[TaskSpec]) -> Result<TaskSpec, ScenarioError> {
-    let (src, t) = (e.src, e.raw);
     let tuning = tuning(e)?;
-    let kind: TaskKind = t.kind.get_ref().parse().map_err(|err: UnknownName| {
-        src.invalid(
-            Some(t.kind.span()),
-            &e.field("kind"),
-            err.given(t.kind.get_ref()).to_string(),
-        )
-    })?;
+    let kind: TaskKind = e.kind()?;
     let count = earlier.iter().filter(|s| s.kind() == kind).count();
     let (default_name, task) = match kind {
         TaskKind::Goal => (kind.name().to_owned(), goal::goal(e)?),
@@ -110,30 +102,8 @@ fn task(e: &Entry<'_>, earlier: &[TaskSpec]) -> Result<TaskSpec, ScenarioError> 
             wall_follow::wall_follow(e, earlier)?,
         ),
     };
-    let name = name(e, default_name, earlier)?;
+    let name = e.name(default_name, earlier.iter().map(|s| s.name.as_str()))?;
     Ok(TaskSpec { name, task, tuning })
-}
-
-/// The task's name: `name`, else `default`; unique in the list.
-fn name(e: &Entry<'_>, default: String, earlier: &[TaskSpec]) -> Result<String, ScenarioError> {
-    let name = match &e.raw.name {
-        None => default,
-        Some(n) if valid_name(n.get_ref()) => n.get_ref().clone(),
-        Some(n) => {
-            return Err(e
-                .src
-                .invalid(Some(n.span()), &e.field("name"), name_problem(n.get_ref())));
-        }
-    };
-    if let Some(j) = earlier.iter().position(|s| s.name == name) {
-        let at = e.raw.name.as_ref().map(|n| n.span()).or(e.span.clone());
-        return Err(e.src.invalid(
-            at,
-            &e.field("name"),
-            format!("task name `{name}` is already used by tasks[{j}]; names must be unique"),
-        ));
-    }
-    Ok(name)
 }
 
 /// The index of the one goal task: the run ends when the robot reaches it.

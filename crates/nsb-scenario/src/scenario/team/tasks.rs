@@ -3,12 +3,10 @@
 //! obstacle, one per pair for keep-apart). The obstacle's keys are read by
 //! the one-robot builder, so both formats accept exactly the same obstacles.
 
-use nsb_core::error::UnknownName;
 use nsb_core::task::Builtin;
 use nsb_core::{Param, defaults};
 
 use super::super::error::ScenarioError;
-use super::super::meta::{name_problem, valid_name};
 use super::super::source::Source;
 use super::super::task::entry::Entry;
 use super::super::task::{RawList, entry, obstacle, tuning};
@@ -53,13 +51,13 @@ pub(super) fn tasks(
     let mut members: Vec<TeamMember> = Vec::new();
     for i in 0..list.get_ref().len() {
         let e = entry(src, list, i);
-        let kind = kind(&e)?;
+        let kind: TeamTaskKind = e.kind()?;
         let count = entries.iter().filter(|x| x.kind == kind).count();
         let default = match kind {
             TeamTaskKind::Obstacle | TeamTaskKind::KeepApart => format!("{kind}{}", count + 1),
             _ => kind.name().to_owned(),
         };
-        let name = name(&e, default, &entries)?;
+        let name = e.name(default, entries.iter().map(|s| s.name.as_str()))?;
         let tuning = tuning(&e)?;
         let tasks = entry_tasks(&e, kind, &name, robots)?;
         if members.len() + tasks.len() > MAX_TEAM_TASKS {
@@ -101,39 +99,6 @@ pub(super) fn tasks(
         });
     }
     Ok((entries, members))
-}
-
-fn kind(e: &Entry<'_>) -> Result<TeamTaskKind, ScenarioError> {
-    let k = &e.raw.kind;
-    k.get_ref().parse().map_err(|err: UnknownName| {
-        e.src.invalid(
-            Some(k.span()),
-            &e.field("kind"),
-            err.given(k.get_ref()).to_string(),
-        )
-    })
-}
-
-/// The entry's name: `name`, else `default`; unique among the entries.
-fn name(e: &Entry<'_>, default: String, earlier: &[TeamEntry]) -> Result<String, ScenarioError> {
-    let name = match &e.raw.name {
-        None => default,
-        Some(n) if valid_name(n.get_ref()) => n.get_ref().clone(),
-        Some(n) => {
-            return Err(e
-                .src
-                .invalid(Some(n.span()), &e.field("name"), name_problem(n.get_ref())));
-        }
-    };
-    if let Some(j) = earlier.iter().position(|s| s.name == name) {
-        let at = e.raw.name.as_ref().map(|n| n.span()).or(e.span.clone());
-        return Err(e.src.invalid(
-            at,
-            &e.field("name"),
-            format!("task name `{name}` is already used by tasks[{j}]; names must be unique"),
-        ));
-    }
-    Ok(name)
 }
 
 /// The controller's tasks of one entry, with their names.
