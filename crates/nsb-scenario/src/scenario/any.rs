@@ -3,8 +3,9 @@
 
 use std::path::Path;
 
+use super::read::parse_file;
 use super::team::{TeamScenario, is_team};
-use super::{Limits, Scenario, ScenarioError, read_text};
+use super::{Limits, Scenario, ScenarioError};
 
 /// A validated scenario of either format.
 ///
@@ -26,10 +27,10 @@ pub enum AnyScenario {
 }
 
 impl AnyScenario {
-    /// Reads ([`read_text`]) and validates the file at `path`, within `limits`.
+    /// Reads ([`read_text`](super::read_text)) and validates the file at
+    /// `path`, within `limits`.
     pub fn from_path_with(path: &Path, limits: &Limits) -> Result<AnyScenario, ScenarioError> {
-        let text = read_text(path)?;
-        Self::from_toml_str_with(&text, &path.display().to_string(), limits)
+        parse_file(path, limits, Self::from_toml_str_with)
     }
 
     /// Parses and validates `text` within the default [`Limits`].

@@ -52,6 +52,7 @@ pub use any::AnyScenario;
 pub use error::{ErrorKind, ScenarioError};
 pub use limits::{DEFAULT_MAX_RECORDS, Limits};
 pub use model::{Model, ModelKind, UnicycleSpec};
+use read::parse_file;
 pub use read::{MAX_FILE_BYTES, read_text};
 pub use warning::Warning;
 
@@ -168,8 +169,7 @@ impl Scenario {
     /// Reads ([`read_text`]) and validates the scenario file at `path`,
     /// within `limits`.
     pub fn from_path_with(path: &Path, limits: &Limits) -> Result<Scenario, ScenarioError> {
-        let text = read_text(path)?;
-        Self::from_toml_str_with(&text, &path.display().to_string(), limits)
+        parse_file(path, limits, Self::from_toml_str_with)
     }
 
     /// Parses and validates a scenario within the default [`Limits`];

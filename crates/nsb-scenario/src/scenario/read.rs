@@ -5,6 +5,7 @@ use std::io::Read;
 use std::path::Path;
 
 use super::error::ScenarioError;
+use super::limits::Limits;
 
 /// The largest scenario file read, in bytes: 1 MiB. The shipped scenarios are
 /// 1–4 kB, and 64 tasks with every key and a comment each stay far below it.
@@ -45,4 +46,16 @@ pub fn read_text(path: &Path) -> Result<String, ScenarioError> {
         let text = std::str::from_utf8(&bytes[..valid]).unwrap_or_default();
         ScenarioError::not_utf8(&origin, text, bytes.get(valid).copied().unwrap_or(0))
     })
+}
+
+/// Reads the file at `path` ([`read_text`]) and hands its text to `parse`,
+/// with the path as the origin that messages name: every format's
+/// `from_path_with`.
+pub(crate) fn parse_file<T>(
+    path: &Path,
+    limits: &Limits,
+    parse: impl FnOnce(&str, &str, &Limits) -> Result<T, ScenarioError>,
+) -> Result<T, ScenarioError> {
+    let text = read_text(path)?;
+    parse(&text, &path.display().to_string(), limits)
 }

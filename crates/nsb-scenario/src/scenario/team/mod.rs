@@ -54,7 +54,8 @@ use nsb_core::sim::Settings;
 use nsb_core::task::Obstacle;
 use nsb_core::{Scheme, Tuning};
 
-use super::{Limits, ObstacleInfo, ScenarioError, StallSpec, read_text};
+use super::read::parse_file;
+use super::{Limits, ObstacleInfo, ScenarioError, StallSpec};
 
 pub use kind::TeamTaskKind;
 pub(crate) use raw::is_team;
@@ -180,8 +181,7 @@ impl TeamScenario {
 
     /// Reads and validates the team scenario file at `path`, within `limits`.
     pub fn from_path_with(path: &Path, limits: &Limits) -> Result<TeamScenario, ScenarioError> {
-        let text = read_text(path)?;
-        Self::from_toml_str_with(&text, &path.display().to_string(), limits)
+        parse_file(path, limits, Self::from_toml_str_with)
     }
 
     /// Parses and validates a team scenario within the default [`Limits`];
