@@ -56,17 +56,7 @@ pub(in crate::scenario) fn obstacle(e: &Entry<'_>) -> Result<Builtin<f64, 2>, Sc
         ShapeKind::Segment => segment(e)?,
         ShapeKind::Polygon => polygon(e)?,
     };
-    let d = number(e, "d", &t.d, Param::Desired, "the desired clearance `d`")?;
-    let thr = number(
-        e,
-        "thr",
-        &t.thr,
-        Param::Detection,
-        "the detection distance `thr`",
-    )?;
-    let gain = src.or(&e.field("gain"), &t.gain, Param::Gain, defaults::GAIN)?;
-    let band = src.optional(&e.field("band"), &t.band, Param::Band)?;
-    let rule = rule(e, band)?;
+    let Clearance { d, thr, gain, rule } = clearance(e, "the desired clearance `d`")?;
     let reference = reference(e)?;
     let velocity = match &t.velocity {
         Some(v) => src.point(&e.field("velocity"), v, Param::Velocity)?,
@@ -88,6 +78,36 @@ pub(in crate::scenario) fn obstacle(e: &Entry<'_>) -> Result<Builtin<f64, 2>, Sc
         .with_reference(reference)
         .with_escape(escape);
     Ok(o.into())
+}
+
+/// What an obstacle and a team's keep-apart read alike: the distances
+/// `d < thr` (eq. 16), the gain and the activation rule.
+pub(in crate::scenario) struct Clearance {
+    pub d: f64,
+    pub thr: f64,
+    pub gain: f64,
+    pub rule: Rule<f64>,
+}
+
+/// `d`, `thr`, `gain`, `activation` and `band`; `d_means` names `d` in the
+/// message if it is missing.
+pub(in crate::scenario) fn clearance(
+    e: &Entry<'_>,
+    d_means: &str,
+) -> Result<Clearance, ScenarioError> {
+    let (src, t) = (e.src, e.raw);
+    let d = number(e, "d", &t.d, Param::Desired, d_means)?;
+    let thr = number(
+        e,
+        "thr",
+        &t.thr,
+        Param::Detection,
+        "the detection distance `thr`",
+    )?;
+    let gain = src.or(&e.field("gain"), &t.gain, Param::Gain, defaults::GAIN)?;
+    let band = src.optional(&e.field("band"), &t.band, Param::Band)?;
+    let rule = rule(e, band)?;
+    Ok(Clearance { d, thr, gain, rule })
 }
 
 /// A required number of the obstacle, within the bound of `param`.
@@ -179,10 +199,7 @@ fn polygon(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
 /// The activation rule, `geometric` (the core's default) if not given;
 /// `band` is required by exactly the rules that take one, as the core's
 /// [`RuleKind::rule`](nsb_core::activation::RuleKind::rule) decides.
-pub(in crate::scenario) fn rule(
-    e: &Entry<'_>,
-    band: Option<f64>,
-) -> Result<Rule<f64>, ScenarioError> {
+fn rule(e: &Entry<'_>, band: Option<f64>) -> Result<Rule<f64>, ScenarioError> {
     let src = e.src;
     let kind = match &e.raw.activation {
         None => Rule::<f64>::default().kind(),

@@ -1,12 +1,12 @@
 //! `kind = "keep_apart"`: pairs of robots keep at least `d` apart, every
 //! pair of the team unless `pairs = [[i, j], ...]` names them.
 
-use nsb_core::{Error, Param, defaults};
+use nsb_core::Error;
 use toml::Spanned;
 
 use super::super::error::ScenarioError;
 use super::super::task::entry::Entry;
-use super::super::task::obstacle::rule;
+use super::super::task::obstacle::{Clearance, clearance};
 use super::TeamTask;
 
 /// The keys a keep-apart entry reads besides the name, weight and dead-band.
@@ -18,22 +18,8 @@ pub(super) fn keep_apart(
     name: &str,
     robots: usize,
 ) -> Result<Vec<(String, TeamTask)>, ScenarioError> {
-    let (src, t) = (e.src, e.raw);
-    let number = |key: &str, v: &Option<Spanned<f64>>, param: Param, what: &str| {
-        let raw = src.required(&e.field(key), v, e.span.clone(), what)?;
-        src.number(&e.field(key), raw, param)
-    };
-    let d = number("d", &t.d, Param::Desired, "the least distance `d`")?;
-    let thr = number(
-        "thr",
-        &t.thr,
-        Param::Detection,
-        "the detection distance `thr`",
-    )?;
-    let gain = src.or(&e.field("gain"), &t.gain, Param::Gain, defaults::GAIN)?;
-    let band = src.optional(&e.field("band"), &t.band, Param::Band)?;
-    let rule = rule(e, band)?;
-    let pairs = match &t.pairs {
+    let Clearance { d, thr, gain, rule } = clearance(e, "the least distance `d`")?;
+    let pairs = match &e.raw.pairs {
         Some(list) => given_pairs(e, list, robots)?,
         None => (0..robots)
             .flat_map(|i| (i + 1..robots).map(move |j| (i, j)))
