@@ -9,16 +9,36 @@ use super::style::{COMMAND, DETECTION, FORBIDDEN, scheme_colour, task_colour};
 use nsb_scenario::scenario::Scenario;
 use nsb_scenario::trace::{Row, TaskRow, Trace};
 
-/// The time axis description.
-const TIME: &str = "time t [s]";
+/// The time axis description (of the team's figures too).
+pub(super) const TIME: &str = "time t [s]";
+
+/// The last of the sample times `times` that the time axis can show.
+pub(super) fn last_time(times: impl IntoIterator<Item = f64>) -> f64 {
+    times
+        .into_iter()
+        .filter(|&t| axis::in_limit(t))
+        .fold(0.0, f64::max)
+}
 
 /// The last sample time that the time axis can show.
 fn t_end(traces: &[Trace]) -> f64 {
-    traces
-        .iter()
-        .flat_map(|t| t.samples.iter().map(|r| r.t))
-        .filter(|&t| axis::in_limit(t))
-        .fold(0.0, f64::max)
+    last_time(traces.iter().flat_map(|t| t.samples.iter().map(|r| r.t)))
+}
+
+/// The lines at an obstacle's `d` (forbidden below) and `thr` (detection).
+pub(super) fn clearance_lines(d: f64, thr: f64) -> Vec<HLine> {
+    vec![
+        HLine {
+            label: format!("d = {} cm", axis::short(d)),
+            colour: FORBIDDEN,
+            y: d,
+        },
+        HLine {
+            label: format!("thr = {} cm", axis::short(thr)),
+            colour: DETECTION,
+            y: thr,
+        },
+    ]
 }
 
 /// Task `i`'s row of a sample, if there is one.
@@ -121,18 +141,7 @@ pub(crate) fn distances(scenario: &Scenario, traces: &[Trace]) -> Result<String,
                 ),
                 y_label: "σ [cm]".into(),
                 series,
-                hlines: vec![
-                    HLine {
-                        label: format!("d = {} cm", axis::short(o.d)),
-                        colour: FORBIDDEN,
-                        y: o.d,
-                    },
-                    HLine {
-                        label: format!("thr = {} cm", axis::short(o.thr)),
-                        colour: DETECTION,
-                        y: o.thr,
-                    },
-                ],
+                hlines: clearance_lines(o.d, o.thr),
                 y_range: (fixed <= 10.0 * top).then_some((0.0, fixed)),
             }
         })

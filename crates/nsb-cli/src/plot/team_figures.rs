@@ -7,19 +7,13 @@ use nsb_scenario::team::{TeamRow, TeamScenario, TeamTask, TeamTrace};
 
 use super::axis;
 use super::error::PlotError;
+use super::figures::{TIME, clearance_lines, last_time};
 use super::panels::{HLine, Panel, Series, render};
 use super::style::{DETECTION, FORBIDDEN, scheme_colour};
 
-/// The time axis description.
-const TIME: &str = "time t [s]";
-
 /// The last sample time that the time axis can show.
 fn t_end(traces: &[TeamTrace]) -> f64 {
-    traces
-        .iter()
-        .flat_map(|t| t.samples.iter().map(|r| r.t))
-        .filter(|&t| axis::in_limit(t))
-        .fold(0.0, f64::max)
+    last_time(traces.iter().flat_map(|t| t.samples.iter().map(|r| r.t)))
 }
 
 /// One line per scheme of `f` over the samples.
@@ -123,18 +117,7 @@ pub(crate) fn distances(
             ),
             y_label: "σ [cm]".into(),
             series,
-            hlines: vec![
-                HLine {
-                    label: format!("d = {} cm", axis::short(o.d)),
-                    colour: FORBIDDEN,
-                    y: o.d,
-                },
-                HLine {
-                    label: format!("thr = {} cm", axis::short(o.thr)),
-                    colour: DETECTION,
-                    y: o.thr,
-                },
-            ],
+            hlines: clearance_lines(o.d, o.thr),
             y_range: None,
         });
     }
