@@ -63,14 +63,30 @@ pub(crate) fn obstacle_path(
     j: usize,
     velocity: [f64; 2],
 ) -> Option<Vec<(f64, f64)>> {
+    centre_path(
+        traces.iter().map(|t| &t.samples[..]),
+        |r| &r.obstacles,
+        j,
+        velocity,
+    )
+}
+
+/// The path of obstacle `j`'s centre over the longest of `runs` (each a
+/// run's samples, whose obstacle centres `centres` gives), if it moves at
+/// `velocity`: what both the one-robot and the team figures draw.
+pub(crate) fn centre_path<'a, R: 'a>(
+    runs: impl Iterator<Item = &'a [R]>,
+    centres: impl Fn(&R) -> &Vec<[f64; 2]>,
+    j: usize,
+    velocity: [f64; 2],
+) -> Option<Vec<(f64, f64)>> {
     if velocity == [0.0, 0.0] {
         return None;
     }
-    let longest = traces.iter().max_by_key(|t| t.samples.len())?;
+    let longest = runs.max_by_key(|samples| samples.len())?;
     let path: Vec<(f64, f64)> = longest
-        .samples
         .iter()
-        .filter_map(|r| r.obstacles.get(j).map(|c| (c[0], c[1])))
+        .filter_map(|r| centres(r).get(j).map(|c| (c[0], c[1])))
         .collect();
     (path.len() > 1).then_some(path)
 }

@@ -10,9 +10,9 @@ use nsb_scenario::scenario::ObstacleInfo;
 use nsb_scenario::team::{TeamScenario, TeamTrace};
 
 use super::error::PlotError;
-use super::framing::{REACH, beyond_limit, zone_near};
+use super::framing::{REACH, beyond_limit, centre_path, zone_near};
 use super::style::{FONT, TITLE, WIDTH, scheme_colour};
-use super::trajectory::{circle, equal_axes, nothing, obstacle, quietest_corner};
+use super::trajectory::{circle, equal_axes, legend, nothing, obstacle, run_path};
 use super::window::Window;
 use super::{Figure, team_figures};
 
@@ -56,16 +56,12 @@ pub fn render_team(
 
 /// The path of obstacle entry `j`'s centre over the longest run, if it moves.
 fn obstacle_path(traces: &[TeamTrace], j: usize, o: &ObstacleInfo) -> Option<Vec<(f64, f64)>> {
-    if o.velocity == [0.0, 0.0] {
-        return None;
-    }
-    let longest = traces.iter().max_by_key(|t| t.samples.len())?;
-    let path: Vec<(f64, f64)> = longest
-        .samples
-        .iter()
-        .filter_map(|r| r.obstacles.get(j).map(|c| (c[0], c[1])))
-        .collect();
-    (path.len() > 1).then_some(path)
+    centre_path(
+        traces.iter().map(|t| &t.samples[..]),
+        |r| &r.obstacles,
+        j,
+        o.velocity,
+    )
 }
 
 /// Where each robot is when the team has arrived: the goal plus its offset
@@ -167,7 +163,12 @@ where
     for t in traces {
         let colour = scheme_colour(t.scheme);
         let robots = t.final_positions.len();
-        let mut labelled = false;
+        let outcome = if t.summary.reached_goal {
+            String::new()
+        } else {
+            format!(" ({}; ○ = end)", t.summary.outcome.replace('_', " "))
+        };
+        let mut label = Some(format!("{}{outcome}", t.summary.scheme));
         for i in 0..robots {
             let mut path: Vec<(f64, f64)> = t
                 .samples
@@ -175,21 +176,7 @@ where
                 .filter_map(|r| r.positions.get(i).map(|p| (p[0], p[1])))
                 .collect();
             path.push((t.final_positions[i][0], t.final_positions[i][1]));
-            for run in window.clip(&path) {
-                let anno = chart.draw_series(LineSeries::new(run, colour.stroke_width(2)))?;
-                if !labelled {
-                    let outcome = if t.summary.reached_goal {
-                        String::new()
-                    } else {
-                        format!(" ({}; ○ = end)", t.summary.outcome.replace('_', " "))
-                    };
-                    anno.label(format!("{}{outcome}", t.summary.scheme))
-                        .legend(move |(x, y)| {
-                            PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2))
-                        });
-                    labelled = true;
-                }
-            }
+            run_path(&mut chart, &window, &path, colour, &mut label)?;
         }
         let n = robots.max(1) as f64;
         let mut barycenter: Vec<(f64, f64)> = t
@@ -257,12 +244,5 @@ where
     }
     let mut drawn = run_points(scenario, traces);
     drawn.push((g[0], g[1]));
-    chart
-        .configure_series_labels()
-        .position(quietest_corner(&window, &drawn))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font((FONT, 13))
-        .draw()?;
-    Ok(())
+    legend(&mut chart, &window, &drawn)
 }

@@ -200,17 +200,8 @@ where
             } else {
                 " (goal not reached; ○ = end)"
             };
-            let mut labelled = false;
-            for run in window.clip(&path) {
-                let anno = chart.draw_series(LineSeries::new(run, colour.stroke_width(2)))?;
-                if !labelled {
-                    anno.label(format!("{}{outcome}", t.summary.scheme))
-                        .legend(move |(x, y)| {
-                            PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2))
-                        });
-                    labelled = true;
-                }
-            }
+            let mut label = Some(format!("{}{outcome}", t.summary.scheme));
+            run_path(&mut chart, &window, &path, colour, &mut label)?;
         }
 
         // Where the runs that missed the goal ended (they may overlap on the path).
@@ -253,14 +244,50 @@ where
         }
         drawn.push((scenario.goal()[0], scenario.goal()[1]));
         drawn.push((scenario.start()[0], scenario.start()[1]));
-        chart
-            .configure_series_labels()
-            .position(quietest_corner(&window, &drawn))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font((FONT, 13))
-            .draw()?;
+        legend(&mut chart, &window, &drawn)?;
     }
+    Ok(())
+}
+
+/// Draws the parts of `path` inside `window` in `colour`; the first part
+/// drawn takes `label`, if it is still there, into the legend.
+pub(crate) fn run_path<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    window: &Window,
+    path: &[(f64, f64)],
+    colour: RGBColor,
+    label: &mut Option<String>,
+) -> Result<(), PlotError>
+where
+    DB::ErrorType: 'static,
+{
+    for run in window.clip(path) {
+        let anno = chart.draw_series(LineSeries::new(run, colour.stroke_width(2)))?;
+        if let Some(label) = label.take() {
+            anno.label(label).legend(move |(x, y)| {
+                PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2))
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The legend, in the corner of `window` where it hides the fewest of `drawn`.
+pub(crate) fn legend<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart<'a, DB>,
+    window: &Window,
+    drawn: &[(f64, f64)],
+) -> Result<(), PlotError>
+where
+    DB::ErrorType: 'static,
+{
+    chart
+        .configure_series_labels()
+        .position(quietest_corner(window, drawn))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font((FONT, 13))
+        .draw()?;
     Ok(())
 }
 
