@@ -93,11 +93,7 @@ pub(crate) fn centre_path<'a, R: 'a>(
 
 /// The points of obstacle `o`'s detection zone inside `reach` (over its
 /// path, if it moves), with the points where the zone's outline leaves it.
-pub(crate) fn zone_near(
-    o: &ObstacleInfo,
-    path: Option<&[(f64, f64)]>,
-    reach: &Window,
-) -> Vec<(f64, f64)> {
+fn zone_near(o: &ObstacleInfo, path: Option<&[(f64, f64)]>, reach: &Window) -> Vec<(f64, f64)> {
     let zone = outline(&o.shape, o.thr);
     let mut pts: Vec<(f64, f64)> = reach.clip(&zone).into_iter().flatten().collect();
     if let Some(path @ [start, ..]) = path {
@@ -111,21 +107,37 @@ pub(crate) fn zone_near(
 
 /// The overall view: the runs, and the goal and detection zones near them.
 pub(crate) fn overall(scenario: &Scenario, traces: &[Trace]) -> Framing {
-    let Some(runs) = Window::around(run_points(scenario, traces)) else {
-        return Framing::Nothing(beyond_limit());
-    };
+    let g = scenario.goal();
+    let zones: Vec<_> = scenario
+        .obstacles()
+        .into_iter()
+        .enumerate()
+        .map(|(j, o)| {
+            let path = obstacle_path(traces, j, o.velocity);
+            (o, path)
+        })
+        .collect();
+    let window = view(run_points(scenario, traces), [(g[0], g[1])], &zones);
+    Framing::or_nothing(window, beyond_limit)
+}
+
+/// The view of a trajectory figure: the box around `runs` (what the runs
+/// drew), with the `targets` and the parts of the obstacles' detection
+/// zones (over their centres' paths) within reach of it, padded; `None` if
+/// it cannot be drawn. The team's figure chooses its view this way too.
+pub(crate) fn view(
+    runs: Vec<(f64, f64)>,
+    targets: impl IntoIterator<Item = (f64, f64)>,
+    zones: &[(ObstacleInfo, Option<Vec<(f64, f64)>>)],
+) -> Option<Window> {
+    let runs = Window::around(runs)?;
     let reach = runs.grown(runs.size().max(REACH));
     let mut pts = vec![(runs.x.0, runs.y.0), (runs.x.1, runs.y.1)];
-    let g = scenario.goal();
-    if reach.contains((g[0], g[1])) {
-        pts.push((g[0], g[1]));
-    }
-    for (j, o) in scenario.obstacles().iter().enumerate() {
-        let path = obstacle_path(traces, j, o.velocity);
+    pts.extend(targets.into_iter().filter(|&p| reach.contains(p)));
+    for (o, path) in zones {
         pts.extend(zone_near(o, path.as_deref(), &reach));
     }
-    let window = Window::around(pts).and_then(|w| w.padded(0.04, 0.5));
-    Framing::or_nothing(window, beyond_limit)
+    Window::around(pts).and_then(|w| w.padded(0.04, 0.5))
 }
 
 /// The zoom on obstacle `index`: the part of the runs inside its detection

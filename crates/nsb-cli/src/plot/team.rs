@@ -10,7 +10,7 @@ use nsb_scenario::scenario::ObstacleInfo;
 use nsb_scenario::team::{TeamScenario, TeamTrace};
 
 use super::error::PlotError;
-use super::framing::{REACH, beyond_limit, centre_path, zone_near};
+use super::framing::{beyond_limit, centre_path, view};
 use super::style::{FONT, TITLE, WIDTH, scheme_colour};
 use super::trajectory::{circle, equal_axes, legend, nothing, obstacle, run_path};
 use super::window::Window;
@@ -89,21 +89,18 @@ fn run_points(scenario: &TeamScenario, traces: &[TeamTrace]) -> Vec<(f64, f64)> 
 /// The view: the runs, and the goal, the robots' places there and the
 /// detection zones near them (as the one-robot figure chooses its view).
 fn window(scenario: &TeamScenario, traces: &[TeamTrace]) -> Option<Window> {
-    let runs = Window::around(run_points(scenario, traces))?;
-    let reach = runs.grown(runs.size().max(REACH));
-    let mut pts = vec![(runs.x.0, runs.y.0), (runs.x.1, runs.y.1)];
     let g = scenario.goal();
-    pts.extend(
-        places(scenario)
-            .into_iter()
-            .chain([(g[0], g[1])])
-            .filter(|&p| reach.contains(p)),
-    );
-    for (j, o) in scenario.obstacles().iter().enumerate() {
-        let path = obstacle_path(traces, j, o);
-        pts.extend(zone_near(o, path.as_deref(), &reach));
-    }
-    Window::around(pts).and_then(|w| w.padded(0.04, 0.5))
+    let zones: Vec<_> = scenario
+        .obstacles()
+        .into_iter()
+        .enumerate()
+        .map(|(j, o)| {
+            let path = obstacle_path(traces, j, &o);
+            (o, path)
+        })
+        .collect();
+    let targets = places(scenario).into_iter().chain([(g[0], g[1])]);
+    view(run_points(scenario, traces), targets, &zones)
 }
 
 /// The trajectories of every robot under every scheme.
