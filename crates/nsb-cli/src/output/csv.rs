@@ -41,8 +41,9 @@ fn moving(o: &Obstacle<f64, 2>) -> bool {
 }
 
 /// Appends `x` in shortest round-trip form; non-finite values (which a valid
-/// scenario never produces) become an empty cell rather than `NaN`.
-fn cell(out: &mut String, x: f64) {
+/// scenario never produces) become an empty cell rather than `NaN`. The
+/// team's CSV writes its cells so too.
+pub(crate) fn cell(out: &mut String, x: f64) {
     out.push(',');
     if x.is_finite() {
         let _ = write!(out, "{x}");

@@ -133,16 +133,18 @@ pub(crate) fn layout(schemes: &[&str], rows: &[(String, Vec<String>)]) -> String
     out
 }
 
+/// A results-CSV cell: empty for `None` (JSON's `null`) and for anything not
+/// finite; the team's table writes its cells so too.
+pub(crate) fn optional(x: Option<f64>) -> String {
+    x.filter(|x| x.is_finite())
+        .map(|x| x.to_string())
+        .unwrap_or_default()
+}
+
 /// The table as CSV: one row per scheme, columns named like the JSON fields,
 /// `min_clearance` split into `min_clearance_<obstacle>`; empty cells for
 /// `null` (and for a value that is not finite).
 pub fn render_csv(scenario: &Scenario, summaries: &[RunSummary]) -> String {
-    // Empty cells for `null` and for anything not finite.
-    let opt = |x: Option<f64>| {
-        x.filter(|x| x.is_finite())
-            .map(|x| x.to_string())
-            .unwrap_or_default()
-    };
     let mut out = String::from("scheme,reached_goal,time_to_goal,path_length");
     for o in scenario.obstacles() {
         let _ = write!(out, ",min_clearance_{}", o.name);
@@ -156,19 +158,19 @@ pub fn render_csv(scenario: &Scenario, summaries: &[RunSummary]) -> String {
             "{},{},{},{}",
             s.scheme,
             s.reached_goal,
-            opt(s.time_to_goal),
-            opt(Some(s.path_length))
+            optional(s.time_to_goal),
+            optional(Some(s.path_length))
         );
         for &c in &s.min_clearance {
-            let _ = write!(out, ",{}", opt(Some(c)));
+            let _ = write!(out, ",{}", optional(Some(c)));
         }
         let _ = writeln!(
             out,
             ",{},{},{},{},{},{}",
-            opt(Some(s.time_in_forbidden)),
+            optional(Some(s.time_in_forbidden)),
             s.forbidden_entries,
-            opt(s.first_detection_time),
-            opt(s.first_forbidden_time),
+            optional(s.first_detection_time),
+            optional(s.first_forbidden_time),
             s.steps,
             s.outcome
         );

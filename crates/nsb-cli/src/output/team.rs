@@ -8,13 +8,8 @@ use std::fmt::Write;
 
 use nsb_scenario::team::{TeamScenario, TeamSummary, TeamTask, TeamTrace};
 
-/// Appends `,x` in shortest round-trip form, or `,` if `x` is not finite.
-fn cell(out: &mut String, x: f64) {
-    out.push(',');
-    if x.is_finite() {
-        let _ = write!(out, "{x}");
-    }
-}
+use super::csv::cell;
+use super::table::optional;
 
 /// Whether a task gets a `_sigma` column: the barycenter's and the
 /// formation's values are the `barycenter_error` and `formation_error` columns.
@@ -185,11 +180,6 @@ pub fn render_table(scenario: &TeamScenario, traces: &[TeamTrace]) -> String {
 /// fields, `min_clearance` split into `min_clearance_<obstacle>_r<i>`;
 /// empty cells for `null` and for values that are not finite.
 pub fn render_csv(scenario: &TeamScenario, summaries: &[TeamSummary]) -> String {
-    let opt = |x: Option<f64>| {
-        x.filter(|x| x.is_finite())
-            .map(|x| x.to_string())
-            .unwrap_or_default()
-    };
     let mut out = String::from("scheme,reached_goal,time_to_goal,outcome,steps");
     for o in scenario.obstacles() {
         for i in 0..scenario.robots() {
@@ -206,23 +196,23 @@ pub fn render_csv(scenario: &TeamScenario, summaries: &[TeamSummary]) -> String 
             "{},{},{},{},{}",
             s.scheme,
             s.reached_goal,
-            opt(s.time_to_goal),
+            optional(s.time_to_goal),
             s.outcome,
             s.steps
         );
         for c in s.min_clearance.iter().flatten() {
-            let _ = write!(out, ",{}", opt(Some(*c)));
+            let _ = write!(out, ",{}", optional(Some(*c)));
         }
         let _ = writeln!(
             out,
             ",{},{},{},{},{},{},{}",
-            opt(Some(s.min_robot_distance)),
+            optional(Some(s.min_robot_distance)),
             s.collisions.map(|c| c.to_string()).unwrap_or_default(),
-            opt(Some(s.time_in_forbidden)),
+            optional(Some(s.time_in_forbidden)),
             s.forbidden_entries,
-            opt(s.max_formation_error),
-            opt(s.final_formation_error),
-            opt(Some(s.final_barycenter_error))
+            optional(s.max_formation_error),
+            optional(s.final_formation_error),
+            optional(Some(s.final_barycenter_error))
         );
     }
     out
