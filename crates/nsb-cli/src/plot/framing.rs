@@ -108,34 +108,32 @@ fn zone_near(o: &ObstacleInfo, path: Option<&[(f64, f64)]>, reach: &Window) -> V
 /// The overall view: the runs, and the goal and detection zones near them.
 pub(crate) fn overall(scenario: &Scenario, traces: &[Trace]) -> Framing {
     let g = scenario.goal();
-    let zones: Vec<_> = scenario
-        .obstacles()
-        .into_iter()
-        .enumerate()
-        .map(|(j, o)| {
-            let path = obstacle_path(traces, j, o.velocity);
-            (o, path)
-        })
-        .collect();
-    let window = view(run_points(scenario, traces), [(g[0], g[1])], &zones);
+    let window = view(
+        run_points(scenario, traces),
+        [(g[0], g[1])],
+        scenario.obstacles(),
+        |j, o| obstacle_path(traces, j, o.velocity),
+    );
     Framing::or_nothing(window, beyond_limit)
 }
 
 /// The view of a trajectory figure: the box around `runs` (what the runs
 /// drew), with the `targets` and the parts of the obstacles' detection
-/// zones (over their centres' paths) within reach of it, padded; `None` if
-/// it cannot be drawn. The team's figure chooses its view this way too.
+/// zones (over their centres' paths, `path(j, o)`) within reach of it,
+/// padded; `None` if it cannot be drawn. The team's figure chooses its view
+/// this way too.
 pub(crate) fn view(
     runs: Vec<(f64, f64)>,
     targets: impl IntoIterator<Item = (f64, f64)>,
-    zones: &[(ObstacleInfo, Option<Vec<(f64, f64)>>)],
+    obstacles: Vec<ObstacleInfo>,
+    path: impl Fn(usize, &ObstacleInfo) -> Option<Vec<(f64, f64)>>,
 ) -> Option<Window> {
     let runs = Window::around(runs)?;
     let reach = runs.grown(runs.size().max(REACH));
     let mut pts = vec![(runs.x.0, runs.y.0), (runs.x.1, runs.y.1)];
     pts.extend(targets.into_iter().filter(|&p| reach.contains(p)));
-    for (o, path) in zones {
-        pts.extend(zone_near(o, path.as_deref(), &reach));
+    for (j, o) in obstacles.iter().enumerate() {
+        pts.extend(zone_near(o, path(j, o).as_deref(), &reach));
     }
     Window::around(pts).and_then(|w| w.padded(0.04, 0.5))
 }

@@ -90,17 +90,12 @@ fn run_points(scenario: &TeamScenario, traces: &[TeamTrace]) -> Vec<(f64, f64)> 
 /// detection zones near them (as the one-robot figure chooses its view).
 fn window(scenario: &TeamScenario, traces: &[TeamTrace]) -> Option<Window> {
     let g = scenario.goal();
-    let zones: Vec<_> = scenario
-        .obstacles()
-        .into_iter()
-        .enumerate()
-        .map(|(j, o)| {
-            let path = obstacle_path(traces, j, &o);
-            (o, path)
-        })
-        .collect();
-    let targets = places(scenario).into_iter().chain([(g[0], g[1])]);
-    view(run_points(scenario, traces), targets, &zones)
+    view(
+        run_points(scenario, traces),
+        places(scenario).into_iter().chain([(g[0], g[1])]),
+        scenario.obstacles(),
+        |j, o| obstacle_path(traces, j, o),
+    )
 }
 
 /// The trajectories of every robot under every scheme.
