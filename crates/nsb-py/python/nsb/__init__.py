@@ -23,6 +23,7 @@ Example:
 """
 
 from ._nsb import (
+    DEFAULTS,
     Controller,
     Goal,
     NsbError,
@@ -42,6 +43,7 @@ from ._plot import plot
 from ._swarm import SwarmRecord, record
 
 __all__ = [
+    "DEFAULTS",
     "Controller",
     "Goal",
     "NsbError",

@@ -18,20 +18,21 @@ __all__ = [
     "TaskStep",
     "TaskTrace",
     "WallFollow",
+    "DEFAULTS",
     "__version__",
     "simulate",
 ]
 
 __version__: str
+DEFAULTS: dict[str, float]
 
 _SchemeName = Literal["lcs", "msc", "nsb", "nsb-strict"]
-_ActivationName = Literal["always", "inside", "geometric", "hysteresis", "smooth"]
+_ActivationName = Literal["always", "inside", "geometric", "hysteresis", "smooth", "damper"]
 _ReferenceName = Literal["lower_priority", "previous"]
 _ShapeName = Literal["circle", "segment", "polygon"]
 _KindName = Literal["goal", "obstacle", "wall_follow"]
 _OutcomeName = Literal["reached", "stuck", "timed_out"]
 _RobotOutcomeName = Literal["running", "reached", "stuck", "timed_out", "diverged"]
-_SwarmActivationName = Literal["always", "inside", "geometric", "hysteresis", "smooth", "damper"]
 
 class NsbError(ValueError): ...
 class ScenarioError(NsbError): ...
@@ -328,7 +329,7 @@ class Swarm:
         neighbours: int | None = None,
         clearance: float | None = None,
         detection: float | None = None,
-        activation: _SwarmActivationName = "damper",
+        activation: _ActivationName = "damper",
         band: float | None = None,
         gain: float | None = None,
         escape: float | None = None,
