@@ -1,14 +1,14 @@
 # One entry point for everything: `make check` is what the README and CI run.
 # Each target can also be run alone (e.g. `make test`).
 
-.PHONY: check setup lint deps test doc crates msrv embedded paper firmware firmware-count
+.PHONY: check setup lint deps test fuzz doc crates msrv embedded paper firmware firmware-count
 
 CARGO ?= cargo
 # The declared minimum Rust: `rust-version` of the root Cargo.toml.
 MSRV := $(shell sed -n 's/^rust-version = "\(.*\)"$$/\1/p' Cargo.toml)
 
 ## Everything CI checks, in order (installs what it needs first).
-check: setup lint deps test doc crates msrv embedded firmware bench-test python sdist bench-python-test
+check: setup lint deps test fuzz doc crates msrv embedded firmware bench-test python sdist bench-python-test
 
 ## Installs the Rust target and system packages the other targets need (idempotent).
 setup:
@@ -27,6 +27,15 @@ deps:
 ## Unit, integration, property and doc tests of the whole workspace.
 test:
 	$(CARGO) test --workspace
+
+## The mutation fuzz (crates/nsb-cli/tests/mutation): every shipped scenario
+## with each number set to nan, ±inf, ±1e308, 1e-300, 0, -1, ±1e9, 1e-9, a
+## string and a table, each line deleted or duplicated, and cut short; each
+## case is `nsb run` (release) plus `nsb check`, and must end in exit 0 with
+## finite outputs or exit 2 with a located message and nothing written.
+## Prints the case counts per kind.
+fuzz:
+	$(CARGO) test --release -p nsb-cli --test mutation -- --nocapture
 
 ## API docs, warnings as errors.
 doc:

@@ -11,6 +11,10 @@ use assert_cmd::Command;
 use nsb_scenario::scenario::Scenario;
 use nsb_scenario::trace::{Row, Trace, simulate};
 
+#[path = "common/svg.rs"]
+mod svg;
+use svg::texts;
+
 fn scenario(name: &str) -> String {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../scenarios")
@@ -98,50 +102,10 @@ fn svg<'a>(svgs: &'a [(String, String)], kind: &str) -> &'a str {
         .1
 }
 
-/// The texts of `svg` (tick labels, legend, notes), trimmed.
-fn texts(svg: &str) -> Vec<&str> {
-    svg.split("<text")
-        .skip(1)
-        .filter_map(|t| {
-            let body = &t[t.find('>')? + 1..];
-            Some(body[..body.find("</text>")?].trim())
-        })
-        .collect()
-}
-
-/// Every number of every geometric attribute parses as a finite number
-/// within a few canvases of the origin (the canvas is 960 px wide).
+/// [`svg::check_on_canvas`], as an assertion.
 fn assert_on_canvas(name: &str, svg: &str) {
-    assert!(
-        svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"),
-        "{name}"
-    );
-    assert!(!svg.contains("NaN"), "{name}: NaN");
-    let attrs = [
-        "x", "y", "x1", "y1", "x2", "y2", "cx", "cy", "r", "width", "height", "points",
-    ];
-    let mut count = 0;
-    for attr in attrs {
-        let key = format!(" {attr}=\"");
-        for (i, _) in svg.match_indices(&key) {
-            let rest = &svg[i + key.len()..];
-            let value = &rest[..rest.find('"').unwrap()];
-            for token in value.split([' ', ',']).filter(|t| !t.is_empty()) {
-                let v: f64 = token
-                    .parse()
-                    .unwrap_or_else(|_| panic!("{name}: {attr}={value:?}"));
-                assert!(v.is_finite() && v.abs() <= 1e4, "{name}: {attr}={v}");
-                count += 1;
-            }
-        }
-    }
-    assert!(count > 0, "{name}: no coordinates");
-    for t in texts(svg) {
-        assert!(
-            t.chars().count() < 200,
-            "{name}: a text of {} chars",
-            t.len()
-        );
+    if let Err(e) = svg::check_on_canvas(name, svg) {
+        panic!("{e}");
     }
 }
 
