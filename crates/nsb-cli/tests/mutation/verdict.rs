@@ -34,6 +34,13 @@ const FIGURES: [&str; 7] = [
     "activation",
     "wheels",
 ];
+/// The figures `nsb run` may write for a team (`[team]`) scenario.
+const TEAM_FIGURES: [&str; 4] = [
+    "trajectory",
+    "formation-error",
+    "barycenter-error",
+    "distance",
+];
 const OUTCOMES: [&str; 4] = ["reached", "stuck", "timed_out", "diverged"];
 
 /// Judges a run of `file` into `out` (which did not exist before) that
@@ -127,7 +134,15 @@ fn ran(stdout: &str, stderr: &str, out: &Path) -> Result<Vec<String>, String> {
     };
     let scenario = json.trim_end_matches("-summary.json").to_owned();
     let text = fs::read_to_string(out.join(json)).map_err(|e| e.to_string())?;
-    let outcomes = summary(&text).map_err(|e| format!("{json}: {e}"))?;
+    // A team's summary has its own documented fields (docs: "Outputs of
+    // `nsb run` on a team").
+    let team = text.contains("\"final_barycenter_error\"");
+    let outcomes = if team {
+        team_summary(&text)
+    } else {
+        summary(&text)
+    }
+    .map_err(|e| format!("{json}: {e}"))?;
     let schemes: Vec<String> = outcomes.iter().map(|(s, _)| s.clone()).collect();
 
     let mut obstacles = false;
@@ -139,11 +154,19 @@ fn ran(stdout: &str, stderr: &str, out: &Path) -> Result<Vec<String>, String> {
         obstacles |= header.iter().any(|c| c.ends_with("_theta"));
         unicycle |= header.contains(&"heading");
     }
+    let (all_figures, mut required): (&[&str], Vec<&str>) = if team {
+        (
+            &TEAM_FIGURES,
+            vec!["trajectory", "barycenter-error", "distance"],
+        )
+    } else {
+        (&FIGURES, vec!["trajectory", "velocity"])
+    };
     let mut figures = Vec::new();
     for n in &names {
         let known = n == json
             || schemes.iter().any(|s| *n == format!("{scenario}-{s}.csv"))
-            || FIGURES.iter().any(|f| {
+            || all_figures.iter().any(|f| {
                 let ok = *n == format!("{scenario}-{f}.svg");
                 if ok {
                     figures.push(*f);
@@ -154,7 +177,6 @@ fn ran(stdout: &str, stderr: &str, out: &Path) -> Result<Vec<String>, String> {
             return Err(format!("an unexpected file {n:?} in the output"));
         }
     }
-    let mut required = vec!["trajectory", "velocity"];
     if obstacles {
         required.extend(["distance", "angles", "activation"]);
     }
@@ -232,6 +254,74 @@ fn summary(text: &str) -> Result<Vec<(String, String)>, String> {
     Ok(all)
 }
 
+/// [`summary`] for a team: the fields of the docs' team table.
+fn team_summary(text: &str) -> Result<Vec<(String, String)>, String> {
+    let value: Value = serde_json::from_str(text).map_err(|e| e.to_string())?;
+    let runs = value.as_array().ok_or("not an array")?;
+    if runs.is_empty() {
+        return Err("no run".into());
+    }
+    let finite = |v: &Value| v.as_f64().is_some_and(f64::is_finite);
+    let mut all = Vec::new();
+    for run in runs {
+        let o = run.as_object().ok_or("a run that is not an object")?;
+        let number = |k: &str| o.get(k).is_some_and(finite);
+        let nullable = |k: &str| o.get(k).is_some_and(|v| v.is_null() || finite(v));
+        let count = |k: &str| o.get(k).and_then(Value::as_u64).is_some();
+        let text = |k: &str| o.get(k).and_then(Value::as_str);
+        let clearances = o
+            .get("min_clearance")
+            .and_then(Value::as_array)
+            .is_some_and(|a| {
+                a.iter()
+                    .all(|r| r.as_array().is_some_and(|r| r.iter().all(finite)))
+            });
+        let fields = [
+            ("scheme", text("scheme").is_some()),
+            (
+                "reached_goal",
+                o.get("reached_goal").is_some_and(Value::is_boolean),
+            ),
+            ("time_to_goal", nullable("time_to_goal")),
+            (
+                "outcome",
+                text("outcome").is_some_and(|s| OUTCOMES.contains(&s)),
+            ),
+            ("steps", count("steps")),
+            ("min_clearance", clearances),
+            ("min_robot_distance", number("min_robot_distance")),
+            (
+                "collisions",
+                o.get("collisions")
+                    .is_some_and(|v| v.is_null() || v.is_u64()),
+            ),
+            ("time_in_forbidden", number("time_in_forbidden")),
+            ("forbidden_entries", count("forbidden_entries")),
+            ("max_formation_error", nullable("max_formation_error")),
+            ("final_formation_error", nullable("final_formation_error")),
+            ("final_barycenter_error", nullable("final_barycenter_error")),
+        ];
+        if let Some((k, _)) = fields.iter().find(|(_, ok)| !ok) {
+            return Err(format!("`{k}` missing or not as documented in {run}"));
+        }
+        if o.len() != fields.len() {
+            return Err(format!("undocumented fields in {run}"));
+        }
+        let outcome = text("outcome").unwrap_or_default();
+        let reached = o["reached_goal"].as_bool() == Some(true);
+        if reached != (outcome == "reached") || reached != o["time_to_goal"].is_number() {
+            return Err(format!(
+                "reached_goal, outcome and time_to_goal disagree in {run}"
+            ));
+        }
+        all.push((
+            text("scheme").unwrap_or_default().to_owned(),
+            outcome.to_owned(),
+        ));
+    }
+    Ok(all)
+}
+
 /// Checks a run's CSV: a header, at least one row, every row as wide as the
 /// header, every cell a finite number except the documented empty `theta`
 /// (zero reference velocity). Returns the header's columns.
@@ -250,8 +340,11 @@ fn csv(text: &str) -> Result<Vec<&str>, String> {
             ));
         }
         for (cell, column) in cells.iter().zip(&header) {
+            // Empty where documented: θ at a zero reference velocity, a
+            // team's formation error without a formation.
             let ok = cell.parse::<f64>().is_ok_and(f64::is_finite)
-                || (cell.is_empty() && column.ends_with("_theta"));
+                || (cell.is_empty()
+                    && (column.ends_with("_theta") || *column == "formation_error"));
             if !ok {
                 return Err(format!("row {}: {column} = {cell:?}", i + 1));
             }
@@ -288,6 +381,35 @@ mod tests {
             assert!(summary(&RUN.replace(from, to)).is_err(), "{to}");
         }
         assert!(summary("[]").is_err());
+    }
+
+    #[test]
+    fn a_team_summary_as_documented_passes_and_any_departure_fails() {
+        let run = r#"[{"scheme": "nsb", "reached_goal": true, "time_to_goal": 42.45,
+            "outcome": "reached", "steps": 849, "min_clearance": [[6.0, 7.0]],
+            "min_robot_distance": 17.5, "collisions": null, "time_in_forbidden": 0.0,
+            "forbidden_entries": 0, "max_formation_error": 5.7,
+            "final_formation_error": 0.0, "final_barycenter_error": 0.77}]"#;
+        assert_eq!(
+            team_summary(run).unwrap(),
+            [("nsb".into(), "reached".into())]
+        );
+        for (from, to) in [
+            (
+                "\"min_robot_distance\": 17.5",
+                "\"min_robot_distance\": null",
+            ),
+            ("[[6.0, 7.0]]", "[[6.0, null]]"),
+            ("\"collisions\": null", "\"collisions\": -1"),
+            ("\"outcome\": \"reached\"", "\"outcome\": \"stuck\""),
+            ("\"steps\": 849", "\"steps\": 849, \"extra\": 1"),
+        ] {
+            assert!(team_summary(&run.replace(from, to)).is_err(), "{to}");
+        }
+        // A team CSV may leave the formation error empty, nothing else.
+        let head = "t,x0,formation_error\n";
+        assert!(csv(&format!("{head}0,1.5,\n")).is_ok());
+        assert!(csv(&format!("{head}0,,0.1\n")).is_err());
     }
 
     #[test]
