@@ -5,7 +5,7 @@
 use std::fs;
 use std::path::Path;
 
-use serde_json::Value;
+use serde_json::{Map, Value};
 
 use crate::svg;
 
@@ -194,9 +194,14 @@ fn ran(stdout: &str, stderr: &str, out: &Path) -> Result<Vec<String>, String> {
     Ok(outcomes.into_iter().map(|(_, o)| o).collect())
 }
 
-/// Checks the summary JSON against its documented fields and types; returns
-/// each run's scheme and outcome.
-fn summary(text: &str) -> Result<Vec<(String, String)>, String> {
+/// Checks a summary JSON: an array of runs, each with exactly the fields
+/// `fields` lists for it (each with whether it is as documented), and
+/// `reached_goal`, `outcome` and `time_to_goal` agreeing; returns each run's
+/// scheme and outcome.
+fn runs(
+    text: &str,
+    fields: impl Fn(&Map<String, Value>) -> Vec<(&'static str, bool)>,
+) -> Result<Vec<(String, String)>, String> {
     let value: Value = serde_json::from_str(text).map_err(|e| e.to_string())?;
     let runs = value.as_array().ok_or("not an array")?;
     if runs.is_empty() {
@@ -205,70 +210,79 @@ fn summary(text: &str) -> Result<Vec<(String, String)>, String> {
     let mut all = Vec::new();
     for run in runs {
         let o = run.as_object().ok_or("a run that is not an object")?;
-        let number = |k: &str| o.get(k).and_then(Value::as_f64).filter(|x| x.is_finite());
-        let count = |k: &str| o.get(k).and_then(Value::as_u64);
-        let text = |k: &str| o.get(k).and_then(Value::as_str);
-        let nullable = |k: &str| o.get(k).is_some_and(|v| v.is_null() || v.is_number());
-        let fields = [
-            ("scheme", text("scheme").is_some()),
-            (
-                "reached_goal",
-                o.get("reached_goal").is_some_and(Value::is_boolean),
-            ),
-            ("time_to_goal", nullable("time_to_goal")),
-            ("path_length", number("path_length").is_some()),
-            (
-                "min_clearance",
-                o.get("min_clearance")
-                    .and_then(Value::as_array)
-                    .is_some_and(|a| a.iter().all(|v| v.as_f64().is_some_and(f64::is_finite))),
-            ),
-            ("time_in_forbidden", number("time_in_forbidden").is_some()),
-            ("forbidden_entries", count("forbidden_entries").is_some()),
-            ("first_detection_time", nullable("first_detection_time")),
-            ("first_forbidden_time", nullable("first_forbidden_time")),
-            ("steps", count("steps").is_some()),
-            (
-                "outcome",
-                text("outcome").is_some_and(|s| OUTCOMES.contains(&s)),
-            ),
-        ];
+        let fields = fields(o);
         if let Some((k, _)) = fields.iter().find(|(_, ok)| !ok) {
             return Err(format!("`{k}` missing or not as documented in {run}"));
         }
         if o.len() != fields.len() {
             return Err(format!("undocumented fields in {run}"));
         }
-        let outcome = text("outcome").unwrap_or_default();
+        let text = |k: &str| o.get(k).and_then(Value::as_str).unwrap_or_default();
         let reached = o["reached_goal"].as_bool() == Some(true);
-        if reached != (outcome == "reached") || reached != o["time_to_goal"].is_number() {
+        if reached != (text("outcome") == "reached") || reached != o["time_to_goal"].is_number() {
             return Err(format!(
                 "reached_goal, outcome and time_to_goal disagree in {run}"
             ));
         }
-        all.push((
-            text("scheme").unwrap_or_default().to_owned(),
-            outcome.to_owned(),
-        ));
+        all.push((text("scheme").to_owned(), text("outcome").to_owned()));
     }
     Ok(all)
 }
 
+fn finite(v: &Value) -> bool {
+    v.as_f64().is_some_and(f64::is_finite)
+}
+
+/// The fields every summary has (one robot or a team), checked.
+fn common(o: &Map<String, Value>) -> Vec<(&'static str, bool)> {
+    let count = |k: &str| o.get(k).and_then(Value::as_u64).is_some();
+    let nullable = |k: &str| o.get(k).is_some_and(|v| v.is_null() || finite(v));
+    let text = |k: &str| o.get(k).and_then(Value::as_str);
+    vec![
+        ("scheme", text("scheme").is_some()),
+        (
+            "reached_goal",
+            o.get("reached_goal").is_some_and(Value::is_boolean),
+        ),
+        ("time_to_goal", nullable("time_to_goal")),
+        (
+            "outcome",
+            text("outcome").is_some_and(|s| OUTCOMES.contains(&s)),
+        ),
+        ("steps", count("steps")),
+        (
+            "time_in_forbidden",
+            o.get("time_in_forbidden").is_some_and(finite),
+        ),
+        ("forbidden_entries", count("forbidden_entries")),
+    ]
+}
+
+/// Checks the summary JSON against its documented fields and types; returns
+/// each run's scheme and outcome.
+fn summary(text: &str) -> Result<Vec<(String, String)>, String> {
+    runs(text, |o| {
+        let nullable = |k: &str| o.get(k).is_some_and(|v| v.is_null() || finite(v));
+        let mut fields = common(o);
+        fields.extend([
+            ("path_length", o.get("path_length").is_some_and(finite)),
+            (
+                "min_clearance",
+                o.get("min_clearance")
+                    .and_then(Value::as_array)
+                    .is_some_and(|a| a.iter().all(finite)),
+            ),
+            ("first_detection_time", nullable("first_detection_time")),
+            ("first_forbidden_time", nullable("first_forbidden_time")),
+        ]);
+        fields
+    })
+}
+
 /// [`summary`] for a team: the fields of the docs' team table.
 fn team_summary(text: &str) -> Result<Vec<(String, String)>, String> {
-    let value: Value = serde_json::from_str(text).map_err(|e| e.to_string())?;
-    let runs = value.as_array().ok_or("not an array")?;
-    if runs.is_empty() {
-        return Err("no run".into());
-    }
-    let finite = |v: &Value| v.as_f64().is_some_and(f64::is_finite);
-    let mut all = Vec::new();
-    for run in runs {
-        let o = run.as_object().ok_or("a run that is not an object")?;
-        let number = |k: &str| o.get(k).is_some_and(finite);
+    runs(text, |o| {
         let nullable = |k: &str| o.get(k).is_some_and(|v| v.is_null() || finite(v));
-        let count = |k: &str| o.get(k).and_then(Value::as_u64).is_some();
-        let text = |k: &str| o.get(k).and_then(Value::as_str);
         let clearances = o
             .get("min_clearance")
             .and_then(Value::as_array)
@@ -276,50 +290,24 @@ fn team_summary(text: &str) -> Result<Vec<(String, String)>, String> {
                 a.iter()
                     .all(|r| r.as_array().is_some_and(|r| r.iter().all(finite)))
             });
-        let fields = [
-            ("scheme", text("scheme").is_some()),
-            (
-                "reached_goal",
-                o.get("reached_goal").is_some_and(Value::is_boolean),
-            ),
-            ("time_to_goal", nullable("time_to_goal")),
-            (
-                "outcome",
-                text("outcome").is_some_and(|s| OUTCOMES.contains(&s)),
-            ),
-            ("steps", count("steps")),
+        let mut fields = common(o);
+        fields.extend([
             ("min_clearance", clearances),
-            ("min_robot_distance", number("min_robot_distance")),
+            (
+                "min_robot_distance",
+                o.get("min_robot_distance").is_some_and(finite),
+            ),
             (
                 "collisions",
                 o.get("collisions")
                     .is_some_and(|v| v.is_null() || v.is_u64()),
             ),
-            ("time_in_forbidden", number("time_in_forbidden")),
-            ("forbidden_entries", count("forbidden_entries")),
             ("max_formation_error", nullable("max_formation_error")),
             ("final_formation_error", nullable("final_formation_error")),
             ("final_barycenter_error", nullable("final_barycenter_error")),
-        ];
-        if let Some((k, _)) = fields.iter().find(|(_, ok)| !ok) {
-            return Err(format!("`{k}` missing or not as documented in {run}"));
-        }
-        if o.len() != fields.len() {
-            return Err(format!("undocumented fields in {run}"));
-        }
-        let outcome = text("outcome").unwrap_or_default();
-        let reached = o["reached_goal"].as_bool() == Some(true);
-        if reached != (outcome == "reached") || reached != o["time_to_goal"].is_number() {
-            return Err(format!(
-                "reached_goal, outcome and time_to_goal disagree in {run}"
-            ));
-        }
-        all.push((
-            text("scheme").unwrap_or_default().to_owned(),
-            outcome.to_owned(),
-        ));
-    }
-    Ok(all)
+        ]);
+        fields
+    })
 }
 
 /// Checks a run's CSV: a header, at least one row, every row as wide as the
