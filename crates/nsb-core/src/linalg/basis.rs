@@ -20,10 +20,6 @@ impl<T: Real, const N: usize> Basis<T, N> {
         }
     }
 
-    pub(crate) fn is_empty(&self) -> bool {
-        self.rank == 0
-    }
-
     /// Adds `w` (already restricted, with nothing to orthogonalise against)
     /// unless it is negligible next to `scale`, the length of the row it came from.
     pub(crate) fn push_single(&mut self, w: SVector<T, N>, scale: T) {

@@ -231,7 +231,13 @@ impl<T: Real, const N: usize> Jacobian<T, N> {
             Form::Identity => v * (T::one() - a),
             Form::Barycenter => v - spread_means(v) * a,
             Form::Formation => v * (T::one() - a) + spread_means(v) * a,
-            _ => self.basis(|row| row).remove(v, a),
+            // The distance tasks' case, every step: one unit vector, no basis
+            // array (`N` vectors zeroed) to build.
+            Form::Row(row) => match unit(&row) {
+                Some(q) => v - q * (q.dot(v) * a),
+                None => *v,
+            },
+            Form::Rows { .. } => self.basis(|row| row).remove(v, a),
         }
     }
 
@@ -294,13 +300,10 @@ impl<T: Real, const N: usize> Jacobian<T, N> {
             }
             // J_f is a symmetric projector: J_f (J_f + μ²I)⁻¹ = J_f / (1 + μ²).
             Form::Formation => (y - spread_means(y)) / (T::one() + mu2),
-            Form::Row(a) => {
-                let basis = self.basis(|row| row);
-                if basis.is_empty() {
-                    return SVector::zeros();
-                }
-                a * (y[0] / (a.norm_squared() + mu2))
-            }
+            Form::Row(a) => match unit(&a) {
+                Some(_) => a * (y[0] / (a.norm_squared() + mu2)),
+                None => SVector::zeros(),
+            },
             Form::Rows { .. } => {
                 let rows = self.padded();
                 let mut y_used = *y;
@@ -348,6 +351,13 @@ pub(crate) fn spread_means<T: Real, const N: usize>(v: &SVector<T, N>) -> SVecto
 fn barycenter_projector<T: Real, const N: usize>() -> SMatrix<T, N, N> {
     let share = T::one() / robots::<T, N>();
     SMatrix::from_fn(|i, j| if i % 2 == j % 2 { share } else { T::zero() })
+}
+
+/// `a / ‖a‖`, or `None` for a row too short to count: the one-row case of
+/// [`Basis`], with the same arithmetic.
+fn unit<T: Real, const N: usize>(a: &SVector<T, N>) -> Option<SVector<T, N>> {
+    let length = norm(a);
+    (!negligible(length, length)).then(|| a / length)
 }
 
 /// Whether a vector is too short to count, relative to `scale` (the rank
