@@ -50,8 +50,9 @@ const WHOLE_TEXT: &str = "toml";
 impl ScenarioError {
     /// An error of `kind` at `field`, located by the byte `span` of `text`;
     /// without a span (something missing from the whole file) at line 1,
-    /// column 1.
-    pub(crate) fn new(
+    /// column 1. Public for formats built on scenario files (nsb-sweep's
+    /// `[sweep]` section), so that their messages read the same.
+    pub fn new(
         kind: ErrorKind,
         origin: &str,
         text: &str,
@@ -118,7 +119,7 @@ impl ScenarioError {
     }
 
     /// A TOML syntax or type error, with the field path recovered from its span.
-    pub(crate) fn toml(origin: &str, text: &str, err: &toml::de::Error) -> Self {
+    pub fn toml(origin: &str, text: &str, err: &toml::de::Error) -> Self {
         let span = err.span();
         let field = span
             .as_ref()

@@ -1,0 +1,14 @@
+#![doc = include_str!("../README.md")]
+#![deny(missing_docs)]
+
+mod compose;
+mod run;
+pub mod spec;
+mod split;
+mod stats;
+mod world;
+
+pub use run::{Control, Results, RunRow, run_one};
+pub use spec::{MAX_RUNS, SweepSpec};
+pub use stats::{GroupSummary, quantile, wilson95};
+pub use world::{Circle, World};
