@@ -1,4 +1,5 @@
-//! The `nsb` command line: `nsb run` and `nsb check`.
+//! The `nsb` command line: `nsb run`, `nsb check` and `nsb sweep`
+//! (`crate::sweep`).
 //!
 //! Exit codes: 0 success; 1 a run-time failure (an output file or directory
 //! could not be written, a plot could not be drawn); 2 bad input (a usage
@@ -26,9 +27,10 @@ Examples:
   nsb run scenarios/paper.toml --scheme nsb    # one scheme only
   nsb run scenarios/field.toml --out results --format json
   nsb check scenarios/chatter.toml             # validate only
+  nsb sweep scenarios/sweep-paper.toml         # LCS, MSC, NSB over 10 000 random worlds
 
 Exit codes: 0 ok, 1 run-time error (cannot write output), 2 bad input (usage, invalid scenario).
-The scenario format is documented in docs/scenario-format.md.";
+The scenario format is documented in docs/scenario-format.md, sweeps in docs/sweep-format.md.";
 
 const RUN_EXAMPLES: &str = "\
 Examples:
@@ -76,6 +78,9 @@ pub enum Command {
         #[arg(long, value_name = "N", default_value_t = DEFAULT_MAX_RECORDS)]
         max_records: u64,
     },
+    /// Run a scenario over many random worlds and a parameter grid: runs.csv, summary, SVG.
+    #[command(after_help = crate::sweep::command::EXAMPLES)]
+    Sweep(crate::sweep::command::SweepArgs),
 }
 
 /// Options of `nsb run`.
@@ -165,6 +170,9 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Command::Check { file, max_records } => check(&file, max_records),
         Command::Run(args) => run(&args),
+        Command::Sweep(args) => {
+            crate::sweep::command::run(&args).map_err(|(code, message)| Failure { code, message })
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

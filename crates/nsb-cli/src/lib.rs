@@ -8,3 +8,4 @@ mod console;
 pub mod output;
 #[cfg(feature = "plot")]
 pub mod plot;
+pub mod sweep;

@@ -20,7 +20,7 @@ mod error;
 mod figures;
 mod framing;
 mod panels;
-mod style;
+pub(crate) mod style;
 mod team;
 mod team_figures;
 mod trajectory;
