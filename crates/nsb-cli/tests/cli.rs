@@ -18,6 +18,11 @@ fn shipped() -> Vec<PathBuf> {
         .unwrap()
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        // Sweep files (docs/sweep-format.md) are `nsb sweep`'s: tests/sweep.rs.
+        .filter(|p| {
+            !p.file_name()
+                .is_some_and(|n| n.to_string_lossy().starts_with("sweep-"))
+        })
         .collect();
     v.sort();
     v

@@ -189,7 +189,7 @@ fn ctrl_c_keeps_the_complete_worlds() {
     // Far more worlds than run before the signal arrives.
     let file = sweep_file(dir.path(), 300_000, "");
     let out = dir.path().join("out");
-    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("nsb"))
+    let child = std::process::Command::new(assert_cmd::cargo::cargo_bin("nsb"))
         .arg("sweep")
         .arg(&file)
         .args(["--force", "--no-plots", "--jobs", "2", "--out"])
@@ -360,7 +360,7 @@ fn bad_grids_and_run_counts_are_refused() {
         &["bad.toml:16:15: robot.speed_limit: `speed_limit` = -5 is out of range"],
     );
     refuses(
-        &PAPER.split("[sweep]").next().unwrap().to_owned(),
+        PAPER.split("[sweep]").next().unwrap(),
         &[],
         &["bad.toml:1:1: sweep: missing: a sweep file needs a [sweep] table"],
     );

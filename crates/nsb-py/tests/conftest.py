@@ -19,7 +19,10 @@ def _is_team(path: Path) -> bool:
 
 # The shipped one-robot scenarios (team scenarios, `[team]`, are read by the
 # command line only so far).
-SINGLE_ROBOT = sorted(p for p in (ROOT / "scenarios").glob("*.toml") if not _is_team(p))
+# Sweep files (`sweep-*.toml`, docs/sweep-format.md) are nsb.sweep's.
+SINGLE_ROBOT = sorted(
+    p for p in (ROOT / "scenarios").glob("*.toml") if not _is_team(p) and not p.name.startswith("sweep-")
+)
 
 # The paper's parameter table (section IV), plus the two open choices the
 # project made (goal tolerance 0.8 cm, LCS dead-band 0.3 cm/s; see paper.toml).

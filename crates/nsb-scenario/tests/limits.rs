@@ -26,7 +26,11 @@ fn the_default_limit_passes_every_shipped_scenario() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
     for entry in std::fs::read_dir(dir).unwrap() {
         let path = entry.unwrap().path();
-        if path.extension().is_some_and(|e| e == "toml") {
+        // Sweep files (sweep-*.toml) are nsb-sweep's, tested there.
+        let sweep = path
+            .file_name()
+            .is_some_and(|n| n.to_string_lossy().starts_with("sweep-"));
+        if path.extension().is_some_and(|e| e == "toml") && !sweep {
             // One-robot and team scenarios alike.
             AnyScenario::from_path_with(&path, &Limits::default())
                 .unwrap_or_else(|e| panic!("{e}"));

@@ -52,7 +52,11 @@ fn no_shipped_scenario_has_a_warning() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
     for entry in std::fs::read_dir(dir).unwrap() {
         let path = entry.unwrap().path();
-        if path.extension().is_some_and(|e| e == "toml") {
+        // Sweep files (sweep-*.toml) are nsb-sweep's, tested there.
+        let sweep = path
+            .file_name()
+            .is_some_and(|n| n.to_string_lossy().starts_with("sweep-"));
+        if path.extension().is_some_and(|e| e == "toml") && !sweep {
             // Team scenarios have none to give: no team task has full rank.
             let AnyScenario::Robot(s) =
                 AnyScenario::from_path_with(&path, &Limits::default()).unwrap()
