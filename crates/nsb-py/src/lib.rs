@@ -9,7 +9,8 @@
 //! The modules depend one way: [`error`] ← [`convert`] ← [`task`] ←
 //! [`scenario`] ← {[`controller`], [`simulate`]}, and [`scheme`] parses the
 //! scheme names of the last two; [`swarm`] wraps the swarm engine
-//! (`nsb-swarm`) on [`convert`] and [`task`].
+//! (`nsb-swarm`) on [`convert`] and [`task`]; [`sweep`] runs Monte-Carlo
+//! sweeps (`nsb-sweep`) for `nsb.sweep` (`python/nsb/_sweep.py`).
 #![deny(missing_docs)]
 
 pub mod controller;
@@ -19,6 +20,7 @@ pub mod scenario;
 pub mod scheme;
 pub mod simulate;
 pub mod swarm;
+pub mod sweep;
 pub mod task;
 
 use pyo3::prelude::*;
@@ -43,6 +45,10 @@ fn nsb_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<simulate::PyTaskTrace>()?;
     m.add_class::<swarm::PySwarm>()?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::_sweep_read, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::_sweep_info, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::_sweep_run, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::_sweep_summary, m)?)?;
     Ok(())
 }
 

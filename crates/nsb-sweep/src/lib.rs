@@ -2,6 +2,7 @@
 #![deny(missing_docs)]
 
 mod compose;
+mod reuse;
 mod run;
 pub mod spec;
 mod split;
@@ -10,5 +11,5 @@ mod world;
 
 pub use run::{Control, Results, RunRow, run_one};
 pub use spec::{MAX_RUNS, SweepSpec};
-pub use stats::{GroupSummary, quantile, wilson95};
+pub use stats::{GroupSummary, Record, quantile, wilson95};
 pub use world::{Circle, World};

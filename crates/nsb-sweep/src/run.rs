@@ -8,11 +8,13 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use nsb_core::Scheme;
 use nsb_core::sim::Simulation;
 use nsb_scenario::robot::PlanarRobot;
-use nsb_scenario::scenario::{Scenario, ScenarioError};
+use nsb_scenario::scenario::{PlanarController, Scenario, ScenarioError};
 use nsb_scenario::summary::RunSummary;
 use rayon::prelude::*;
 
+use crate::reuse::{self, Prototypes, Setup};
 use crate::spec::SweepSpec;
+use crate::world::World;
 
 /// One run's row: where it sits in the sweep and the single-run summary
 /// (`nsb run --format json`'s fields), plus the activation switches.
@@ -100,7 +102,18 @@ pub struct Results {
 /// ```
 pub fn run_one(scenario: &Scenario, scheme: Scheme) -> (RunSummary, usize) {
     let robot = PlanarRobot::for_scenario(scenario);
-    let mut sim = Simulation::new(scenario.controller(scheme), robot, scenario.settings());
+    run_with(scenario, scheme, scenario.controller(scheme), robot)
+}
+
+/// [`run_one`] with the controller and robot given: those of `scenario`, or
+/// of another world of the same shape (see `reuse`).
+fn run_with(
+    scenario: &Scenario,
+    scheme: Scheme,
+    controller: PlanarController,
+    robot: PlanarRobot,
+) -> (RunSummary, usize) {
+    let mut sim = Simulation::new(controller, robot, scenario.settings());
     let slots: Vec<usize> = scenario.obstacles().iter().map(|o| o.task).collect();
     let mut on = vec![false; slots.len()];
     let mut switches = 0;
@@ -143,11 +156,12 @@ impl SweepSpec {
             .build()
             .map_err(|e| self.sweep_error(format!("cannot start {jobs:?} threads: {e}")))?;
         let per_world: Vec<Option<Result<Vec<RunRow>, ScenarioError>>> = pool.install(|| {
+            let prototypes = Prototypes::new(self);
             worlds
                 .clone()
                 .into_par_iter()
                 .with_max_len(1)
-                .map(|k| (!control.cancelled()).then(|| self.run_world(k, control)))
+                .map(|k| (!control.cancelled()).then(|| self.run_world(k, &prototypes, control)))
                 .collect()
         });
         let mut results = Results {
@@ -168,10 +182,32 @@ impl SweepSpec {
     }
 
     /// Every run of world `k`.
-    fn run_world(&self, k: usize, control: &Control) -> Result<Vec<RunRow>, ScenarioError> {
+    fn run_world(
+        &self,
+        k: usize,
+        prototypes: &Prototypes,
+        control: &Control,
+    ) -> Result<Vec<RunRow>, ScenarioError> {
         let world = self.world(k)?;
         let mut rows = Vec::with_capacity(self.points() * self.base.schemes().len());
         for p in 0..self.points() {
+            if let Some(proto) = prototypes.for_world(self, &world, p) {
+                let setups: Option<Vec<Setup>> = proto
+                    .schemes()
+                    .iter()
+                    .map(|&scheme| reuse::setup(self, proto, &world, scheme))
+                    .collect();
+                if let Some(setups) = setups {
+                    for (s, (setup, &scheme)) in setups.into_iter().zip(proto.schemes()).enumerate()
+                    {
+                        let (summary, switches) =
+                            run_with(proto, scheme, setup.controller, setup.robot);
+                        rows.push(self.row(&world, p, s, scheme, summary, switches));
+                        control.done.fetch_add(1, Ordering::Relaxed);
+                    }
+                    continue;
+                }
+            }
             let scenario: Scenario = self.scenario(&world, p).map_err(|e| {
                 self.sweep_error(format!(
                     "world {k}, grid point {p}: {}: {} (`nsb sweep --export {k}` writes it)",
@@ -181,19 +217,31 @@ impl SweepSpec {
             })?;
             for (s, &scheme) in scenario.schemes().iter().enumerate() {
                 let (summary, switches) = run_one(&scenario, scheme);
-                rows.push(RunRow {
-                    run: self.run_index(k, p, s),
-                    world: k,
-                    point: p,
-                    scheme,
-                    obstacles: summary.min_clearance.len(),
-                    redraws: world.redraws,
-                    summary,
-                    switches,
-                });
+                rows.push(self.row(&world, p, s, scheme, summary, switches));
                 control.done.fetch_add(1, Ordering::Relaxed);
             }
         }
         Ok(rows)
+    }
+
+    fn row(
+        &self,
+        world: &World,
+        p: usize,
+        s: usize,
+        scheme: Scheme,
+        summary: RunSummary,
+        switches: usize,
+    ) -> RunRow {
+        RunRow {
+            run: self.run_index(world.index, p, s),
+            world: world.index,
+            point: p,
+            scheme,
+            obstacles: summary.min_clearance.len(),
+            redraws: world.redraws,
+            summary,
+            switches,
+        }
     }
 }

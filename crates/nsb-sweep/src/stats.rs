@@ -2,6 +2,8 @@
 //! success rate and its Wilson 95 % interval, the other outcomes' rates,
 //! and the distributions of time to goal and clearance.
 
+use nsb_core::Scheme;
+use nsb_core::sim::Outcome;
 use serde::Serialize;
 
 use crate::run::RunRow;
@@ -88,16 +90,66 @@ fn sorted(mut v: Vec<f64>) -> Vec<f64> {
     v
 }
 
+/// What the summary reads of one run: a [`RunRow`] (see [`Record::of`]),
+/// or the same columns coming back from elsewhere (Python's chunks of worlds).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Record {
+    /// The grid point.
+    pub point: usize,
+    /// The scheme.
+    pub scheme: Scheme,
+    /// Whether the run reached the goal.
+    pub reached: bool,
+    /// How it ended: `reached`, `stuck`, `timed_out` or `diverged`.
+    pub outcome: Outcome,
+    /// Its time to goal, s.
+    pub time_to_goal: Option<f64>,
+    /// Its smallest clearance to any obstacle, cm.
+    pub min_clearance: Option<f64>,
+    /// Whether it entered a forbidden zone.
+    pub entered_forbidden: bool,
+    /// Its time in a forbidden zone, s.
+    pub time_in_forbidden: f64,
+    /// Its activation switches.
+    pub switches: usize,
+}
+
+impl Record {
+    /// The record of `row`.
+    pub fn of(row: &RunRow) -> Self {
+        let s = &row.summary;
+        Self {
+            point: row.point,
+            scheme: row.scheme,
+            reached: s.reached_goal,
+            outcome: s.outcome.parse().unwrap_or(Outcome::Running),
+            time_to_goal: s.time_to_goal,
+            min_clearance: row.min_clearance(),
+            entered_forbidden: s.forbidden_entries > 0,
+            time_in_forbidden: s.time_in_forbidden,
+            switches: row.switches,
+        }
+    }
+}
+
 impl SweepSpec {
     /// The summary of `rows` (any subset of the sweep's runs, e.g. those
-    /// of an interrupted sweep): a row per grid point and scheme that has runs,
-    /// points in order, schemes in the file's order.
+    /// of an interrupted sweep): see [`SweepSpec::summarize_records`].
     pub fn summarize(&self, rows: &[RunRow]) -> Vec<GroupSummary> {
+        let records: Vec<Record> = rows.iter().map(Record::of).collect();
+        self.summarize_records(&records)
+    }
+
+    /// A row per grid point and scheme that has runs, points in order,
+    /// schemes in the file's order.
+    pub fn summarize_records(&self, rows: &[Record]) -> Vec<GroupSummary> {
         let schemes = self.base.schemes();
-        let mut groups: Vec<Vec<&RunRow>> = vec![Vec::new(); self.points() * schemes.len()];
+        let mut groups: Vec<Vec<&Record>> = vec![Vec::new(); self.points() * schemes.len()];
         for r in rows {
             let s = schemes.iter().position(|&k| k == r.scheme).unwrap_or(0);
-            groups[r.point * schemes.len() + s].push(r);
+            if let Some(g) = groups.get_mut(r.point * schemes.len() + s) {
+                g.push(r);
+            }
         }
         groups
             .iter()
@@ -106,14 +158,14 @@ impl SweepSpec {
             .map(|(i, g)| {
                 let point = i / schemes.len();
                 let n = g.len();
-                let rate = |f: &dyn Fn(&RunRow) -> bool| {
+                let rate = |f: &dyn Fn(&Record) -> bool| {
                     g.iter().filter(|r| f(r)).count() as f64 / n as f64
                 };
                 let mean =
-                    |f: &dyn Fn(&RunRow) -> f64| g.iter().map(|r| f(r)).sum::<f64>() / n as f64;
-                let reached = g.iter().filter(|r| r.summary.reached_goal).count();
-                let times = sorted(g.iter().filter_map(|r| r.summary.time_to_goal).collect());
-                let clearances = sorted(g.iter().filter_map(|r| r.min_clearance()).collect());
+                    |f: &dyn Fn(&Record) -> f64| g.iter().map(|r| f(r)).sum::<f64>() / n as f64;
+                let reached = g.iter().filter(|r| r.reached).count();
+                let times = sorted(g.iter().filter_map(|r| r.time_to_goal).collect());
+                let clearances = sorted(g.iter().filter_map(|r| r.min_clearance).collect());
                 GroupSummary {
                     point,
                     values: self
@@ -127,14 +179,14 @@ impl SweepSpec {
                     reached,
                     success_rate: reached as f64 / n as f64,
                     success_ci95: wilson95(reached, n),
-                    stuck_rate: rate(&|r| r.summary.outcome == "stuck"),
-                    timed_out_rate: rate(&|r| r.summary.outcome == "timed_out"),
-                    diverged_rate: rate(&|r| r.summary.outcome == "diverged"),
+                    stuck_rate: rate(&|r| r.outcome == Outcome::Stuck),
+                    timed_out_rate: rate(&|r| r.outcome == Outcome::TimedOut),
+                    diverged_rate: rate(&|r| r.outcome == Outcome::Diverged),
                     time_to_goal_median: quantile(&times, 0.5),
                     time_to_goal_p90: quantile(&times, 0.9),
                     min_clearance_median: quantile(&clearances, 0.5),
-                    forbidden_rate: rate(&|r| r.summary.forbidden_entries > 0),
-                    time_in_forbidden_mean: mean(&|r| r.summary.time_in_forbidden),
+                    forbidden_rate: rate(&|r| r.entered_forbidden),
+                    time_in_forbidden_mean: mean(&|r| r.time_in_forbidden),
                     switches_mean: mean(&|r| r.switches as f64),
                 }
             })

@@ -61,9 +61,21 @@ fn a_world_depends_only_on_the_seed_and_its_index() {
 
 #[test]
 fn each_row_is_what_a_single_run_of_its_world_gives() {
-    let spec = paper(4);
-    let rows = spec.run(0..4, None, &Control::new()).unwrap().rows;
-    for k in 0..4 {
+    // Ten worlds of 1 to 3 obstacles: the first of each count is read from
+    // its TOML, the others reuse its controller (`reuse.rs`); all must be
+    // the runs of their own exported scenario.
+    let spec = paper(10);
+    let rows = spec.run(0..10, None, &Control::new()).unwrap().rows;
+    let counts: Vec<usize> = (0..10)
+        .map(|k| spec.world(k).unwrap().obstacles.len())
+        .collect();
+    for n in 1..=3 {
+        assert!(
+            counts.iter().filter(|&&c| c == n).count() >= 2,
+            "{counts:?}"
+        );
+    }
+    for k in 0..10 {
         let text = spec.scenario_text(&spec.world(k).unwrap(), 0);
         let single = Scenario::from_toml_str(&text, "exported.toml").unwrap();
         assert_eq!(
