@@ -68,6 +68,7 @@ crates:
 	$(CLIPPY_ALONE) -p nsb-cli --all-targets -- -D warnings
 	$(CLIPPY_ALONE) -p nsb-cli --no-default-features -- -D warnings
 	$(CLIPPY_ALONE) -p nsb-cli --no-default-features --features plot -- -D warnings
+	$(CLIPPY_ALONE) -p nsb-sweep --all-targets -- -D warnings
 	$(CLIPPY_ALONE) -p nsb-py --all-targets -- -D warnings
 	$(CLIPPY_ALONE) -p nsb --all-targets -- -D warnings
 	$(CLIPPY_ALONE) -p nsb-firmware-report --all-targets -- -D warnings
@@ -125,7 +126,15 @@ python:
 sdist:
 	bash scripts/check-sdist.sh
 
-.PHONY: bench bench-test bench-python-test
+.PHONY: bench bench-test bench-python-test bench-sweep
+
+## The sweep's speed (BENCHMARKS.md, not part of `check`): runs/s of the
+## headline sweep (scenarios/sweep-paper.toml, 10 000 worlds) on 1 and 2
+## threads and the share of time in simulation steps; then the same sweep
+## from Python locally and on a Dask LocalCluster of 2 workers.
+bench-sweep:
+	$(CARGO) run --release -q -p nsb-sweep --example throughput
+	.venv/bin/python benches/python/sweep_dask.py
 
 ## Benchmarks (not part of `check`): criterion, Python vs NumPy, CLI process;
 ## rewrites the core/Python/CLI section of BENCHMARKS.md and benches/growth.svg.

@@ -10,6 +10,8 @@ NumPy interface:
 - :class:`Scenario`: the TOML scenario files of the ``nsb`` command line;
 - :func:`simulate`: one closed-loop run as NumPy arrays (:class:`Result`);
 - :class:`Swarm`: thousands of robots, one NSB stack each, stepped in Rust;
+- :func:`sweep`: Monte-Carlo sweeps over random worlds and parameter grids,
+  on every core or a Dask cluster (``pip install nsb[dask]``);
 - :func:`plot`: the paper's figures with matplotlib (``pip install nsb[plot]``),
   and a swarm's paths from :func:`record`.
 
@@ -41,6 +43,7 @@ from ._nsb import (
 )
 from ._plot import plot
 from ._swarm import SwarmRecord, record
+from ._sweep import SweepResult, sweep
 
 __all__ = [
     "DEFAULTS",
@@ -54,6 +57,7 @@ __all__ = [
     "Step",
     "Swarm",
     "SwarmRecord",
+    "SweepResult",
     "TaskStep",
     "TaskTrace",
     "WallFollow",
@@ -61,4 +65,5 @@ __all__ = [
     "plot",
     "record",
     "simulate",
+    "sweep",
 ]

@@ -21,6 +21,10 @@ __all__ = [
     "DEFAULTS",
     "__version__",
     "simulate",
+    "_sweep_read",
+    "_sweep_info",
+    "_sweep_run",
+    "_sweep_summary",
 ]
 
 __version__: str
@@ -314,6 +318,27 @@ class Result:
     def __len__(self) -> int: ...
 
 def simulate(scenario: Scenario, scheme: _SchemeName = "nsb") -> Result: ...
+
+# `nsb.sweep`'s Rust side (python/nsb/_sweep.py).
+def _sweep_read(path: str | os.PathLike[str]) -> str: ...
+def _sweep_info(text: str, origin: str, force: bool = False) -> dict[str, Any]: ...
+def _sweep_run(
+    text: str, origin: str, start: int, stop: int, jobs: int | None = None, force: bool = False
+) -> dict[str, Any]: ...
+def _sweep_summary(
+    text: str,
+    origin: str,
+    point: Sequence[int],
+    scheme: Sequence[str],
+    reached_goal: Sequence[bool],
+    outcome: Sequence[str],
+    time_to_goal: Sequence[float],
+    min_clearance: Sequence[float],
+    forbidden_entries: Sequence[int],
+    time_in_forbidden: Sequence[float],
+    switches: Sequence[int],
+    force: bool = False,
+) -> list[dict[str, Any]]: ...
 
 @final
 class Swarm:
