@@ -85,10 +85,18 @@ fn ecdf(spec: &SweepSpec, rows: &[RunRow]) -> Result<String, PlotError> {
             let mut times: Vec<f64> = of.iter().filter_map(|r| r.summary.time_to_goal).collect();
             times.sort_by(f64::total_cmp);
             let n = of.len().max(1) as f64;
+            // One riser per distinct time (times are multiples of Δt), so a
+            // figure of a million runs stays a few thousand points.
             let mut points = vec![(0.0, 0.0)];
-            for (i, &t) in times.iter().enumerate() {
+            let mut i = 0;
+            while i < times.len() {
+                let t = times[i];
+                let before = i;
+                while i < times.len() && times[i] == t {
+                    i += 1;
+                }
+                points.push((t, before as f64 / n));
                 points.push((t, i as f64 / n));
-                points.push((t, (i + 1) as f64 / n));
             }
             points.push((duration, times.len() as f64 / n));
             let c = scheme_colour(scheme);
@@ -97,7 +105,7 @@ fn ecdf(spec: &SweepSpec, rows: &[RunRow]) -> Result<String, PlotError> {
                 .label(format!(
                     "{} ({:.1} % reached)",
                     scheme.name(),
-                    100.0 * times.len() as f64 / n
+                    100.0 * (times.len() as f64 / n)
                 ))
                 .legend(legend(c));
         }
