@@ -27,12 +27,42 @@ pub(crate) struct Prototypes {
     scenarios: Vec<Option<Scenario>>,
 }
 
-/// A world's run set up without reading its TOML.
-pub(crate) struct Setup {
-    /// The controller with the world's positions, for the scheme asked.
-    pub controller: PlanarController,
+/// A world's positions, checked, ready to be written into the prototype's
+/// controller for each scheme.
+pub(crate) struct Placed {
+    /// The drawn obstacles' shapes and velocities, in task order.
+    obstacles: Vec<(Shape<f64, 2>, Option<Vector2<f64>>)>,
+    /// The goal task's index in the controller, and the drawn goal.
+    goal: Option<(usize, Vector2<f64>)>,
     /// The robot at the world's start.
     pub robot: PlanarRobot,
+}
+
+impl Placed {
+    /// Writes the world into `controller` (the prototype's, for any scheme).
+    pub(crate) fn apply(&self, controller: &mut PlanarController) -> bool {
+        let slots = controller.slots_mut();
+        for (slot, (shape, velocity)) in slots.iter_mut().zip(&self.obstacles) {
+            let Builtin::Obstacle(o) = &mut slot.task else {
+                return false;
+            };
+            o.set_shape(*shape);
+            if let Some(v) = velocity
+                && o.set_velocity(*v).is_err()
+            {
+                return false;
+            }
+        }
+        if let Some((i, goal)) = self.goal {
+            let Some(Builtin::Goal(g)) = slots.get_mut(i).map(|s| &mut s.task) else {
+                return false;
+            };
+            if g.set_target(goal).is_err() {
+                return false;
+            }
+        }
+        true
+    }
 }
 
 impl Prototypes {
@@ -80,42 +110,28 @@ impl Prototypes {
     }
 }
 
-/// The run of `world` under the prototype's controller for `scheme`, or
-/// `None` where the reader would refuse the world or build it otherwise.
-pub(crate) fn setup(
-    spec: &SweepSpec,
-    proto: &Scenario,
-    world: &World,
-    scheme: nsb_core::Scheme,
-) -> Option<Setup> {
-    let mut controller = proto.controller(scheme);
+/// `world`'s positions for the prototype's controller, or `None` where the
+/// reader would refuse the world or build it otherwise.
+pub(crate) fn place(spec: &SweepSpec, proto: &Scenario, world: &World) -> Option<Placed> {
     let drawn = world.obstacles.len();
-    let slots = controller.slots_mut();
-    for (slot, c) in slots.iter_mut().zip(&world.obstacles) {
-        let Builtin::Obstacle(o) = &mut slot.task else {
-            return None;
-        };
-        o.set_shape(Shape::circle(Vector2::from(c.centre), c.radius).ok()?);
-        if let Some(v) = c.velocity {
-            o.set_velocity(Vector2::from(v)).ok()?;
-        }
-    }
-    if let Some(goal) = world.goal {
-        let Builtin::Goal(g) = &mut slots.get_mut(drawn + spec.goal_task)?.task else {
-            return None;
-        };
-        g.set_target(Vector2::from(goal)).ok()?;
-    }
+    let obstacles = world
+        .obstacles
+        .iter()
+        .map(|c| {
+            let shape = Shape::circle(Vector2::from(c.centre), c.radius).ok()?;
+            Some((shape, c.velocity.map(Vector2::from)))
+        })
+        .collect::<Option<Vec<_>>>()?;
     let start = Vector2::from(world.start.unwrap_or(proto.start()));
     let goal = Vector2::from(world.goal.unwrap_or(proto.goal()));
     // The reader's checks of where start and goal are (nsb-scenario's
     // `task::check`): where one fails, the full path gives its message.
-    for slot in slots.iter() {
-        if let Builtin::Obstacle(o) = &slot.task {
-            let near = |p: &Vector2<f64>| o.shape().nearest(p).clearance;
-            if near(&goal) < o.desired() || near(&start) <= 0.0 {
-                return None;
-            }
+    for (i, t) in proto.tasks().iter().enumerate() {
+        let Some(o) = t.obstacle() else { continue };
+        let shape = obstacles.get(i).map_or(o.shape(), |(s, _)| s);
+        let near = |p: &Vector2<f64>| shape.nearest(p).clearance;
+        if near(&goal) < o.desired() || near(&start) <= 0.0 {
+            return None;
         }
     }
     if (goal - start).norm() < proto.goal_tolerance() {
@@ -125,5 +141,9 @@ pub(crate) fn setup(
         Some(_) => PlanarRobot::Holonomic(Holonomic::new(start).ok()?),
         None => PlanarRobot::for_scenario(proto),
     };
-    Some(Setup { controller, robot })
+    Some(Placed {
+        obstacles,
+        goal: world.goal.map(|_| (drawn + spec.goal_task, goal)),
+        robot,
+    })
 }

@@ -12,7 +12,7 @@ use nsb_scenario::scenario::{PlanarController, Scenario, ScenarioError};
 use nsb_scenario::summary::RunSummary;
 use rayon::prelude::*;
 
-use crate::reuse::{self, Prototypes, Setup};
+use crate::reuse::{self, Prototypes};
 use crate::spec::SweepSpec;
 use crate::world::World;
 
@@ -107,6 +107,7 @@ pub fn run_one(scenario: &Scenario, scheme: Scheme) -> (RunSummary, usize) {
 
 /// [`run_one`] with the controller and robot given: those of `scenario`, or
 /// of another world of the same shape (see `reuse`).
+#[inline(always)]
 fn run_with(
     scenario: &Scenario,
     scheme: Scheme,
@@ -191,20 +192,23 @@ impl SweepSpec {
         let world = self.world(k)?;
         let mut rows = Vec::with_capacity(self.points() * self.base.schemes().len());
         for p in 0..self.points() {
-            if let Some(proto) = prototypes.for_world(self, &world, p) {
-                let setups: Option<Vec<Setup>> = proto
-                    .schemes()
-                    .iter()
-                    .map(|&scheme| reuse::setup(self, proto, &world, scheme))
-                    .collect();
-                if let Some(setups) = setups {
-                    for (s, (setup, &scheme)) in setups.into_iter().zip(proto.schemes()).enumerate()
-                    {
-                        let (summary, switches) =
-                            run_with(proto, scheme, setup.controller, setup.robot);
-                        rows.push(self.row(&world, p, s, scheme, summary, switches));
-                        control.done.fetch_add(1, Ordering::Relaxed);
+            if let Some(proto) = prototypes.for_world(self, &world, p)
+                && let Some(placed) = reuse::place(self, proto, &world)
+            {
+                let mut point = Vec::with_capacity(proto.schemes().len());
+                for (s, &scheme) in proto.schemes().iter().enumerate() {
+                    let mut controller = proto.controller(scheme);
+                    if !placed.apply(&mut controller) {
+                        break;
                     }
+                    let (summary, switches) = run_with(proto, scheme, controller, placed.robot);
+                    point.push(self.row(&world, p, s, scheme, summary, switches));
+                }
+                if point.len() == proto.schemes().len() {
+                    control
+                        .done
+                        .fetch_add(point.len() as u64, Ordering::Relaxed);
+                    rows.extend(point);
                     continue;
                 }
             }
