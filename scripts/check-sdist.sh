@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The Python module's source distribution: `maturin sdist`, then its file list
-# (every tracked source of nsb-core, nsb-scenario and nsb-py, the Python
+# (every tracked source of nsb-core, nsb-scenario, nsb-sweep and nsb-py, the Python
 # package, Cargo.lock; nothing of nsb-cli), then `pip wheel` of it: a PEP 517
 # build from the unpacked sdist alone, with cargo. Its target directory is its
 # own and kept between runs for the registry crates (compiled once, about a
@@ -20,7 +20,7 @@ prefix="$(basename "$sdist" .tar.gz)/"
 
 listed="$(tar -tzf "$sdist" | sed "s|^$prefix||")"
 missing=0
-for f in $(git ls-files crates/nsb-core crates/nsb-scenario crates/nsb-py \
+for f in $(git ls-files crates/nsb-core crates/nsb-scenario crates/nsb-sweep crates/nsb-py \
   | grep -E '^crates/[^/]+/(src/|python/|Cargo\.toml$|README\.md$|pyproject\.toml$)') \
   Cargo.toml Cargo.lock; do
   # maturin puts pyproject.toml and the Python package at the sdist's root.
@@ -42,7 +42,7 @@ echo "check-sdist: $sdist has the sources ($(wc -l <<<"$listed") files)"
 
 # Not under $out, which is emptied above.
 cache="$PWD/target/dist/sdist-target"
-cargo clean --quiet --target-dir "$cache" --profile wheel -p nsb-core -p nsb-scenario -p nsb-py
+cargo clean --quiet --target-dir "$cache" --profile wheel -p nsb-core -p nsb-scenario -p nsb-sweep -p nsb-py
 CARGO_TARGET_DIR="$cache" .venv/bin/python -m pip wheel --quiet \
   --no-deps --no-cache-dir --disable-pip-version-check -w "$out" "$sdist"
 ls "$out"/nsb-*.whl >/dev/null
