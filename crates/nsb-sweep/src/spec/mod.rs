@@ -1,7 +1,7 @@
 //! The sweep file: a base scenario plus a `[sweep]` section (format:
 //! `docs/sweep-format.md`), read and validated into a [`SweepSpec`].
 //!
-//! The file is split before anything reads it ([`crate::split`]): the base
+//! The file is split before anything reads it (`split.rs`): the base
 //! scenario goes to nsb-scenario's reader unchanged, the `[sweep]` tables to
 //! this module; both see the file's own lines and columns, so every error
 //! is `file:line:col: field: problem` of the file.
