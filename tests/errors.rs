@@ -261,7 +261,7 @@ fn errors_that_are_not_about_one_value() {
 
 #[test]
 fn a_polygon_names_its_bad_vertex() {
-    use nsb::task::shape::PolygonError;
+    use nsb::task::OutlineError;
     let square = |x: f64| {
         [
             V::new(0.0, 0.0),
@@ -272,22 +272,28 @@ fn a_polygon_names_its_bad_vertex() {
     };
     for bad in [f64::NAN, 2e9] {
         let err = Polygon::new(&square(bad)).unwrap_err();
-        let PolygonError::Vertex { index, error } = err else {
+        let OutlineError::Vertex { index, error } = err else {
             panic!("{err:?}");
         };
         assert_eq!(index, 2);
         assert_eq!(error.param(), Some(Param::Position));
         assert!(err.to_string().starts_with("vertex 2: `position`"), "{err}");
     }
-    // Within range, a concave polygon is still found out (its cross products
-    // cannot overflow at these magnitudes).
-    let concave = [
+    // Within range, a self-intersecting polygon is still found out (its
+    // cross products cannot overflow at these magnitudes).
+    let bowtie = [
         V::new(0.0, 0.0),
         V::new(1e9, 0.0),
-        V::new(1e8, 1e8),
         V::new(0.0, 1e9),
+        V::new(1e9, 1e9),
     ];
-    assert_eq!(Polygon::new(&concave), Err(PolygonError::NotConvex));
+    assert_eq!(
+        Polygon::<f64, 2>::new(&bowtie),
+        Err(OutlineError::SelfIntersecting {
+            first: 1,
+            second: 3
+        })
+    );
 }
 
 #[test]
@@ -316,7 +322,7 @@ fn names_round_trip_and_unknown_names_list_the_choices() {
     );
     assert_eq!(
         "box".parse::<ShapeKind>().unwrap_err().to_string(),
-        "unknown obstacle shape; expected one of circle, segment, polygon"
+        "unknown obstacle shape; expected one of circle, segment, polygon, polyline"
     );
     // Every rule's kind is the kind that builds it.
     for kind in RuleKind::ALL {

@@ -79,7 +79,8 @@ fn clearance(o: &Obstacle<f64, 2>, p: Vector2<f64>) -> f64 {
 }
 
 fn shapes() -> Vec<Obstacle<f64, 2>> {
-    let square = Polygon::new(&[v(0.0, 0.0), v(4.0, 0.0), v(4.0, 3.0), v(0.0, 3.0)]).unwrap();
+    let square =
+        Polygon::<f64, 2>::new(&[v(0.0, 0.0), v(4.0, 0.0), v(4.0, 3.0), v(0.0, 3.0)]).unwrap();
     let triangle = Polygon::new(&[v(10.0, 0.0), v(8.0, 5.0), v(6.0, 0.5)]).unwrap();
     vec![
         Obstacle::circle(v(1.0, 2.0), 1.5, 1.0, 2.0).unwrap(),
@@ -126,7 +127,8 @@ fn jacobian_is_the_gradient_of_the_clearance() {
 
 #[test]
 fn closest_points_of_a_box() {
-    let square = Polygon::new(&[v(0.0, 0.0), v(4.0, 0.0), v(4.0, 3.0), v(0.0, 3.0)]).unwrap();
+    let square =
+        Polygon::<f64, 2>::new(&[v(0.0, 0.0), v(4.0, 0.0), v(4.0, 3.0), v(0.0, 3.0)]).unwrap();
     let s = Shape::Polygon(square);
     // Beside an edge, at a corner, and inside (nearest edge: the bottom one).
     let n = s.nearest(&v(2.0, -2.0));
@@ -140,18 +142,22 @@ fn closest_points_of_a_box() {
     assert_relative_eq!(n.clearance, -0.5);
     assert_relative_eq!(n.normal.unwrap(), v(0.0, -1.0));
     assert_relative_eq!(n.point, v(2.0, 0.0));
-    // Non-convex or degenerate vertex lists are refused.
-    assert!(Polygon::new(&[v(0.0, 0.0), v(2.0, 0.0), v(1.0, 0.2), v(1.0, 2.0)]).is_err());
-    assert!(Polygon::new(&[v(0.0, 0.0), v(1.0, 0.0), v(2.0, 0.0)]).is_err());
+    // Concave is fine; self-intersecting or degenerate vertex lists are refused.
+    let concave = [v(0.0, 0.0), v(2.0, 0.0), v(1.0, 0.2), v(1.0, 2.0)];
+    assert!(Polygon::<f64, 2>::new(&concave).is_ok());
+    let bowtie = [v(0.0, 0.0), v(2.0, 0.0), v(0.0, 2.0), v(2.0, 2.0)];
+    assert!(Polygon::<f64, 2>::new(&bowtie).is_err());
+    assert!(Polygon::<f64, 2>::new(&[v(0.0, 0.0), v(1.0, 0.0), v(2.0, 0.0)]).is_err());
     assert!(Polygon::<f64, 2>::new(&[v(0.0, 0.0), v(1.0, 0.0)]).is_err());
-    assert!(Polygon::new(&[v(0.0, 0.0), v(1.0, f64::NAN), v(2.0, 1.0)]).is_err());
+    assert!(Polygon::<f64, 2>::new(&[v(0.0, 0.0), v(1.0, f64::NAN), v(2.0, 1.0)]).is_err());
 }
 
 #[test]
 fn normal_turns_smoothly_around_a_corner() {
     // Walk around the box's corner at a constant distance: r̂ must rotate
     // continuously, never jump from one edge's normal to the other's.
-    let square = Polygon::new(&[v(0.0, 0.0), v(4.0, 0.0), v(4.0, 3.0), v(0.0, 3.0)]).unwrap();
+    let square =
+        Polygon::<f64, 2>::new(&[v(0.0, 0.0), v(4.0, 0.0), v(4.0, 3.0), v(0.0, 3.0)]).unwrap();
     let s = Shape::Polygon(square);
     let mut last = s.nearest(&v(5.0, 1.0)).normal.unwrap();
     for k in 0..=200 {

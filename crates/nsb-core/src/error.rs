@@ -66,6 +66,16 @@ pub enum Param {
     MinDisplacement,
     /// A team's desired spread (a squared length).
     Spread,
+    /// A range scan's first beam angle (rad, in the sensor's frame).
+    AngleMin,
+    /// A range scan's angle between consecutive beams (rad, not 0).
+    AngleIncrement,
+    /// A range scan's least valid range.
+    RangeMin,
+    /// A range scan's maximum range: returns at or beyond it are no hit.
+    RangeMax,
+    /// The distance between consecutive scan points that starts a new cluster.
+    Gap,
 }
 
 impl Param {
@@ -105,6 +115,11 @@ impl Param {
             Param::StallWindow => "stall_window",
             Param::MinDisplacement => "stall_min_displacement",
             Param::Spread => "spread",
+            Param::AngleMin => "angle_min",
+            Param::AngleIncrement => "angle_increment",
+            Param::RangeMin => "range_min",
+            Param::RangeMax => "range_max",
+            Param::Gap => "gap",
         }
     }
 
@@ -119,8 +134,15 @@ impl Param {
     /// ```
     pub fn bound(self) -> Bound {
         match self {
-            Param::Position | Param::Velocity | Param::State | Param::Heading => Bound::Magnitude,
-            Param::Radius | Param::Weight | Param::DeadBand | Param::Spread => Bound::NonNegative,
+            Param::Position
+            | Param::Velocity
+            | Param::State
+            | Param::Heading
+            | Param::AngleMin
+            | Param::AngleIncrement => Bound::Magnitude,
+            Param::Radius | Param::Weight | Param::DeadBand | Param::Spread | Param::RangeMin => {
+                Bound::NonNegative
+            }
             Param::Cone => Bound::Angle,
             Param::StallWindow => Bound::Count,
             _ => Bound::Positive,

@@ -14,6 +14,7 @@ pub mod paper;
 pub mod prelude;
 pub mod real;
 pub mod robot;
+pub mod scan;
 pub mod sim;
 pub mod task;
 

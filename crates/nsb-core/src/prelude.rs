@@ -9,5 +9,6 @@ pub use crate::real::Real;
 pub use crate::robot::{Holonomic, Robot, Unicycle};
 pub use crate::sim::{Outcome, Sample, Settings, Simulation, Stall, Summary};
 pub use crate::task::{
-    Builtin, Context, Escape, Goal, Measure, Obstacle, Polygon, Shape, Task, TaskOutput, WallFollow,
+    Builtin, Context, Escape, Goal, Measure, Obstacle, Polygon, Polyline, Shape, Task, TaskOutput,
+    WallFollow,
 };

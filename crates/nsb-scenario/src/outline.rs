@@ -54,7 +54,9 @@ fn corners(shape: &Shape<f64, 2>) -> Vec<(f64, f64)> {
     match shape {
         Shape::Circle { centre, .. } => vec![(centre.x, centre.y)],
         Shape::Segment { a, b } => vec![(a.x, a.y), (b.x, b.y)],
-        Shape::Polygon(p) => p.vertices().iter().map(|v| (v.x, v.y)).collect(),
+        Shape::Polygon(_) | Shape::Polyline(_) => {
+            shape.outline().iter().map(|v| (v.x, v.y)).collect()
+        }
     }
 }
 

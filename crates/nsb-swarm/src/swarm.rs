@@ -414,10 +414,11 @@ fn check_shape(shape: &Shape<f64, 2>) -> Result<(), nsb_core::Error> {
             check_vector(*a, Param::Position)?;
             check_vector(*b, Param::Position).map(|_| ())
         }
-        Shape::Polygon(p) => p
-            .vertices()
+        Shape::Polygon(_) | Shape::Polyline(_) => shape
+            .outline()
             .iter()
-            .try_for_each(|v| check_vector(*v, Param::Position).map(|_| ())),
+            .try_for_each(|v| check_vector(*v, Param::Position).map(|_| ()))
+            .and_then(|()| check(shape.radius(), Param::Radius).map(|_| ())),
     }
 }
 

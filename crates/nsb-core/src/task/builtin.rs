@@ -4,6 +4,7 @@ use nalgebra::SVector;
 
 use crate::names::names;
 use crate::real::Real;
+use crate::task::outline::DEFAULT_VERTICES;
 use crate::task::{Context, Goal, Obstacle, Task, TaskOutput, WallFollow};
 
 /// Which kind of [`Builtin`] task: what a scenario's `kind = "..."` names.
@@ -47,16 +48,16 @@ names!(TaskKind, "task kind", [
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 #[non_exhaustive]
-pub enum Builtin<T: Real, const N: usize> {
+pub enum Builtin<T: Real, const N: usize, const V: usize = DEFAULT_VERTICES> {
     /// Move to goal, eq. (19)–(22).
     Goal(Goal<T, N>),
     /// Obstacle avoidance, eq. (10)–(15).
-    Obstacle(Obstacle<T, N>),
+    Obstacle(Obstacle<T, N, V>),
     /// Wall following around an obstacle (a local-minimum remedy).
-    WallFollow(WallFollow<T, N>),
+    WallFollow(WallFollow<T, N, V>),
 }
 
-impl<T: Real, const N: usize> Builtin<T, N> {
+impl<T: Real, const N: usize, const V: usize> Builtin<T, N, V> {
     /// The task's kind.
     pub fn kind(&self) -> TaskKind {
         match self {
@@ -67,7 +68,7 @@ impl<T: Real, const N: usize> Builtin<T, N> {
     }
 }
 
-impl<T: Real, const N: usize> Task<T, N> for Builtin<T, N> {
+impl<T: Real, const N: usize, const V: usize> Task<T, N> for Builtin<T, N, V> {
     #[inline]
     fn evaluate(&mut self, ctx: &Context<T, N>) -> TaskOutput<T, N> {
         match self {
@@ -114,20 +115,20 @@ impl<T: Real, const N: usize> Task<T, N> for Builtin<T, N> {
     }
 }
 
-impl<T: Real, const N: usize> From<Goal<T, N>> for Builtin<T, N> {
+impl<T: Real, const N: usize, const V: usize> From<Goal<T, N>> for Builtin<T, N, V> {
     fn from(g: Goal<T, N>) -> Self {
         Builtin::Goal(g)
     }
 }
 
-impl<T: Real, const N: usize> From<WallFollow<T, N>> for Builtin<T, N> {
-    fn from(w: WallFollow<T, N>) -> Self {
+impl<T: Real, const N: usize, const V: usize> From<WallFollow<T, N, V>> for Builtin<T, N, V> {
+    fn from(w: WallFollow<T, N, V>) -> Self {
         Builtin::WallFollow(w)
     }
 }
 
-impl<T: Real, const N: usize> From<Obstacle<T, N>> for Builtin<T, N> {
-    fn from(o: Obstacle<T, N>) -> Self {
+impl<T: Real, const N: usize, const V: usize> From<Obstacle<T, N, V>> for Builtin<T, N, V> {
+    fn from(o: Obstacle<T, N, V>) -> Self {
         Builtin::Obstacle(o)
     }
 }

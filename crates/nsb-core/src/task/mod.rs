@@ -2,13 +2,14 @@
 //! and the CLIK velocity `v_i = J_i† (σ̇_{i,d} + Λ_i σ̃_i)` each task proposes.
 //!
 //! Built-in tasks: [`Goal`] (eq. 19–22) and [`Obstacle`] (eq. 10–15: point,
-//! circle, segment or convex polygon). Write your own by implementing [`Task`]; combine several kinds in
+//! circle, segment, polygon or polyline, inflated by a radius). Write your own by implementing [`Task`]; combine several kinds in
 //! one controller with an enum, as [`Builtin`] does.
 
 mod builtin;
 pub mod escape;
 mod goal;
 mod obstacle;
+pub mod outline;
 pub mod shape;
 pub mod team;
 mod wall_follow;
@@ -17,7 +18,8 @@ pub use builtin::{Builtin, TaskKind};
 pub use escape::Escape;
 pub use goal::Goal;
 pub use obstacle::Obstacle;
-pub use shape::{Polygon, Shape, ShapeKind};
+pub use outline::{DEFAULT_VERTICES, OutlineError, Polygon, Polyline};
+pub use shape::{Shape, ShapeKind};
 pub use wall_follow::WallFollow;
 
 use nalgebra::SVector;

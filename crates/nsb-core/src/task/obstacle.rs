@@ -1,4 +1,4 @@
-//! Obstacle avoidance, eq. (10)–(15), for points, circles, segments and convex polygons.
+//! Obstacle avoidance, eq. (10)–(15), for points, circles, segments, polygons and polylines.
 
 use nalgebra::SVector;
 
@@ -8,7 +8,8 @@ use crate::limits::{check, check_vector};
 use crate::linalg::Jacobian;
 use crate::real::{Real, norm, to_f64, tolerance};
 use crate::task::escape::Escape;
-use crate::task::shape::{Polygon, Shape};
+use crate::task::outline::{DEFAULT_VERTICES, Polygon, Polyline};
+use crate::task::shape::Shape;
 use crate::task::{Context, Measure, Task, TaskOutput};
 
 /// Keep a clearance `d` from an obstacle [`Shape`] (a point in the paper).
@@ -40,8 +41,8 @@ use crate::task::{Context, Measure, Task, TaskOutput};
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct Obstacle<T: Real, const N: usize> {
-    shape: Shape<T, N>,
+pub struct Obstacle<T: Real, const N: usize, const V: usize = DEFAULT_VERTICES> {
+    shape: Shape<T, N, V>,
     velocity: SVector<T, N>,
     desired: T,
     detection: T,
@@ -55,7 +56,8 @@ pub struct Obstacle<T: Real, const N: usize> {
 }
 
 impl<T: Real, const N: usize> Obstacle<T, N> {
-    /// A point obstacle at `centre` with desired clearance `d` and detection
+    /// A point obstacle at `centre` (default capacity: see
+    /// [`outline`](crate::task::outline)) with desired clearance `d` and detection
     /// distance `thr` (`0 < d < thr`), gain [`defaults::GAIN`](crate::defaults::GAIN), the paper's geometric rule and
     /// the lower-priority reference velocity.
     pub fn point(centre: SVector<T, N>, d: T, thr: T) -> Result<Self, Error> {
@@ -64,21 +66,48 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
 
     /// A circular obstacle of `radius ≥ 0`; `d` and `thr` are measured from its surface.
     pub fn circle(centre: SVector<T, N>, radius: T, d: T, thr: T) -> Result<Self, Error> {
-        Self::new(Shape::circle(centre, radius)?, d, thr)
+        Self::new(Shape::new_circle(centre, radius)?, d, thr)
     }
 
     /// A wall from `a` to `b`.
     pub fn segment(a: SVector<T, N>, b: SVector<T, N>, d: T, thr: T) -> Result<Self, Error> {
-        Self::new(Shape::segment(a, b)?, d, thr)
+        Self::new(Shape::new_segment(a, b)?, d, thr)
     }
+}
 
-    /// A convex polygon (a box).
-    pub fn polygon(polygon: Polygon<T, N>, d: T, thr: T) -> Result<Self, Error> {
+impl<T: Real, const N: usize, const V: usize> Obstacle<T, N, V> {
+    /// A simple polygon, convex or concave (a box, an L-shaped room).
+    pub fn polygon(polygon: Polygon<T, N, V>, d: T, thr: T) -> Result<Self, Error> {
         Self::new(Shape::Polygon(polygon), d, thr)
     }
 
+    /// A polyline (an open chain of walls).
+    pub fn polyline(polyline: Polyline<T, N, V>, d: T, thr: T) -> Result<Self, Error> {
+        Self::new(Shape::Polyline(polyline), d, thr)
+    }
+
+    /// Inflates the shape by `radius ≥ 0` (see [`Shape::inflated`]): give
+    /// the robot's own radius here and `d`, `thr` stay clearances between
+    /// the two surfaces, for every shape.
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::prelude::*;
+    /// use nsb_core::nalgebra::Vector2;
+    /// let square = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)].map(|(x, y)| Vector2::new(x, y));
+    /// let o = Obstacle::<f64, 2>::polygon(Polygon::new(&square).unwrap(), 0.1, 0.5).unwrap()
+    ///     .inflated(0.2).unwrap();
+    /// assert_eq!(o.radius(), 0.2);
+    /// let out = o.clone().evaluate(&Context::at(Vector2::new(1.5, 0.5)));
+    /// assert!((out.approach().unwrap().clearance - 0.3).abs() < 1e-12);
+    /// ```
+    pub fn inflated(mut self, radius: T) -> Result<Self, Error> {
+        self.shape = self.shape.inflated(radius)?;
+        Ok(self)
+    }
+
     /// An obstacle of any `shape`, with the defaults of [`Obstacle::point`].
-    pub fn new(shape: Shape<T, N>, d: T, thr: T) -> Result<Self, Error> {
+    pub fn new(shape: Shape<T, N, V>, d: T, thr: T) -> Result<Self, Error> {
         let (desired, detection) = zones(d, thr)?;
         Ok(Self {
             shape,
@@ -144,7 +173,7 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
     /// o.set_shape(Shape::circle(Vector2::new(3.0, 4.0), 0.5).unwrap());
     /// assert_eq!((o.centre(), o.radius()), (Vector2::new(3.0, 4.0), 0.5));
     /// ```
-    pub fn set_shape(&mut self, shape: Shape<T, N>) {
+    pub fn set_shape(&mut self, shape: Shape<T, N, V>) {
         self.shape = shape;
     }
 
@@ -156,7 +185,7 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
     }
 
     /// The shape.
-    pub fn shape(&self) -> &Shape<T, N> {
+    pub fn shape(&self) -> &Shape<T, N, V> {
         &self.shape
     }
 
@@ -170,12 +199,9 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
         self.velocity
     }
 
-    /// The radius `R` of a circle (0 for other shapes).
+    /// The radius `R` of a circle, an outline's inflation radius, 0 for a segment.
     pub fn radius(&self) -> T {
-        match self.shape {
-            Shape::Circle { radius, .. } => radius,
-            _ => T::zero(),
-        }
+        self.shape.radius()
     }
 
     /// The desired clearance `d`.
@@ -224,7 +250,7 @@ pub(crate) fn zones<T: Real>(d: T, thr: T) -> Result<(T, T), Error> {
     Ok((desired, detection))
 }
 
-impl<T: Real, const N: usize> Task<T, N> for Obstacle<T, N> {
+impl<T: Real, const N: usize, const V: usize> Task<T, N> for Obstacle<T, N, V> {
     fn evaluate(&mut self, ctx: &Context<T, N>) -> TaskOutput<T, N> {
         let v_ref = ctx.reference(self.reference);
         let near = self.shape.nearest(&ctx.position);

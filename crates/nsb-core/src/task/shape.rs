@@ -7,141 +7,31 @@ use crate::error::{Error, Param};
 use crate::limits::{check, check_vector};
 use crate::names::names;
 use crate::real::{Real, norm, tolerance};
-
-/// The most vertices a [`Polygon`] holds (fixed, so no allocation).
-pub const MAX_VERTICES: usize = 8;
+use crate::task::outline::{
+    DEFAULT_VERTICES, OutlineError, Polygon, Polyline, nearest_on_polygon, nearest_on_polyline,
+};
 
 /// The closest point of a shape to the robot, and what the distance task needs from it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Nearest<T: Real, const N: usize> {
     /// σ1: the signed distance from the robot to the shape's surface
-    /// (negative inside a polygon or circle).
+    /// (negative inside a polygon or circle, or within an inflation radius).
     pub clearance: T,
     /// The outward unit normal r̂ at the robot, the gradient of σ1 (eq. 13);
     /// `None` where it is undefined (the robot exactly on a point obstacle, a
-    /// segment, or the centre of a circle).
+    /// segment, a polyline, or the centre of a circle).
     pub normal: Option<SVector<T, N>>,
     /// The point of the shape's surface nearest the robot.
     pub point: SVector<T, N>,
     /// The distance from the robot to the shape's reference point and the
     /// shape's radius around it, which define `rng` in eq. (18): the centre
-    /// and radius of a circle, the nearest point and 0 otherwise.
+    /// and radius of a circle; the nearest point of the outline and its
+    /// inflation radius otherwise.
     pub reach: (T, T),
 }
 
-/// A convex polygon in the plane of the first two coordinates (extruded along
-/// any further axes), vertices counter-clockwise.
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct Polygon<T: Real, const N: usize> {
-    vertices: [SVector<T, N>; MAX_VERTICES],
-    len: usize,
-}
-
-/// The problem with a polygon's vertices.
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[non_exhaustive]
-pub enum PolygonError {
-    /// Fewer than 3 or more than [`MAX_VERTICES`] vertices.
-    VertexCount(usize),
-    /// A vertex is not finite or out of range (see [`crate::limits`]).
-    Vertex {
-        /// The vertex's index in the list given.
-        index: usize,
-        /// What is wrong with it.
-        error: Error,
-    },
-    /// The vertices do not form a strictly convex polygon (or repeat a point).
-    NotConvex,
-}
-
-impl core::fmt::Display for PolygonError {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        match self {
-            PolygonError::VertexCount(n) => {
-                write!(f, "a polygon needs 3 to {MAX_VERTICES} vertices, got {n}")
-            }
-            PolygonError::Vertex { index, error } => write!(f, "vertex {index}: {error}"),
-            PolygonError::NotConvex => {
-                f.write_str("polygon vertices must form a strictly convex polygon, listed in order")
-            }
-        }
-    }
-}
-
-impl core::error::Error for PolygonError {}
-
-fn cross<T: Real, const N: usize>(o: &SVector<T, N>, a: &SVector<T, N>, b: &SVector<T, N>) -> T {
-    (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-}
-
-impl<T: Real, const N: usize> Polygon<T, N> {
-    /// A convex polygon from its vertices in order (either orientation; stored
-    /// counter-clockwise). Needs `N ≥ 2`.
-    ///
-    /// # Example
-    /// ```
-    /// use nsb_core::task::shape::Polygon;
-    /// use nsb_core::nalgebra::Vector2;
-    /// let square = [Vector2::new(0.0, 0.0), Vector2::new(0.0, 1.0),
-    ///               Vector2::new(1.0, 1.0), Vector2::new(1.0, 0.0)]; // clockwise
-    /// let p = Polygon::new(&square).unwrap();
-    /// assert_eq!(p.vertices().len(), 4);
-    /// ```
-    pub fn new(vertices: &[SVector<T, N>]) -> Result<Self, PolygonError> {
-        let n = vertices.len();
-        if !(3..=MAX_VERTICES).contains(&n) || N < 2 {
-            return Err(PolygonError::VertexCount(n));
-        }
-        for (index, v) in vertices.iter().enumerate() {
-            check_vector(*v, Param::Position)
-                .map_err(|error| PolygonError::Vertex { index, error })?;
-        }
-        let mut stored = [SVector::zeros(); MAX_VERTICES];
-        stored[..n].copy_from_slice(vertices);
-        let turn = |i: usize| cross(&stored[i], &stored[(i + 1) % n], &stored[(i + 2) % n]);
-        let sign = turn(0);
-        if sign == T::zero() {
-            return Err(PolygonError::NotConvex);
-        }
-        // Strict convexity: every turn has the sign of the first, and the
-        // boundary winds once (the angles add up to one turn, checked by
-        // requiring every vertex to be strictly inside the other edges' half-planes).
-        for i in 0..n {
-            if turn(i) * sign <= T::zero() {
-                return Err(PolygonError::NotConvex);
-            }
-            for j in 0..n {
-                if j != i && j != (i + 1) % n {
-                    let side = cross(&stored[i], &stored[(i + 1) % n], &stored[j]);
-                    if side * sign <= T::zero() {
-                        return Err(PolygonError::NotConvex);
-                    }
-                }
-            }
-        }
-        if sign < T::zero() {
-            stored[..n].reverse();
-        }
-        Ok(Self {
-            vertices: stored,
-            len: n,
-        })
-    }
-
-    /// The vertices, counter-clockwise.
-    pub fn vertices(&self) -> &[SVector<T, N>] {
-        &self.vertices[..self.len]
-    }
-
-    fn edges(&self) -> impl Iterator<Item = (SVector<T, N>, SVector<T, N>)> + '_ {
-        let v = self.vertices();
-        (0..v.len()).map(move |i| (v[i], v[(i + 1) % v.len()]))
-    }
-}
-
 /// The closest point to `p` on the segment `[a, b]`.
-fn closest_on_segment<T: Real, const N: usize>(
+pub(crate) fn closest_on_segment<T: Real, const N: usize>(
     p: &SVector<T, N>,
     a: &SVector<T, N>,
     b: &SVector<T, N>,
@@ -155,11 +45,12 @@ fn closest_on_segment<T: Real, const N: usize>(
     a + ab * t
 }
 
-/// What an obstacle task keeps its distance from.
+/// What an obstacle task keeps its distance from; `V` is the vertex capacity
+/// of its outlines (see [`outline`](crate::task::outline) for the memory it costs).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
-pub enum Shape<T: Real, const N: usize> {
+pub enum Shape<T: Real, const N: usize, const V: usize = DEFAULT_VERTICES> {
     /// A disc of `radius ≥ 0` (0: the paper's point obstacle).
     Circle {
         /// The centre `p_o`.
@@ -167,15 +58,17 @@ pub enum Shape<T: Real, const N: usize> {
         /// The radius `R`.
         radius: T,
     },
-    /// A line segment (a wall).
+    /// A line segment (a wall); inflated, it becomes a two-point [`Polyline`].
     Segment {
         /// One end.
         a: SVector<T, N>,
         /// The other end.
         b: SVector<T, N>,
     },
-    /// A convex polygon (a box).
-    Polygon(Polygon<T, N>),
+    /// A simple polygon, convex or concave (a box, a room's furniture).
+    Polygon(Polygon<T, N, V>),
+    /// An open chain of segments (a wall with corners).
+    Polyline(Polyline<T, N, V>),
 }
 
 /// Which kind of [`Shape`], without its geometry: what `shape = "..."` names.
@@ -184,7 +77,7 @@ pub enum Shape<T: Real, const N: usize> {
 /// ```
 /// use nsb_core::task::ShapeKind;
 /// assert_eq!("segment".parse::<ShapeKind>(), Ok(ShapeKind::Segment));
-/// assert_eq!(ShapeKind::ALL.len(), 3);
+/// assert_eq!(ShapeKind::ALL.len(), 4);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum ShapeKind {
@@ -194,25 +87,24 @@ pub enum ShapeKind {
     Segment,
     /// [`Shape::Polygon`].
     Polygon,
+    /// [`Shape::Polyline`].
+    Polyline,
 }
 
 names!(ShapeKind, "obstacle shape", [
     Circle => "circle",
     Segment => "segment",
     Polygon => "polygon",
+    Polyline => "polyline",
 ]);
 
 impl<T: Real, const N: usize> Shape<T, N> {
-    /// A circle, checking the centre and the radius `≥ 0` against their bounds.
+    /// A circle ([`Shape::new_circle`] with the default capacity).
     pub fn circle(centre: SVector<T, N>, radius: T) -> Result<Self, Error> {
-        Ok(Shape::Circle {
-            centre: check_vector(centre, Param::Position)?,
-            radius: check(radius, Param::Radius)?,
-        })
+        Self::new_circle(centre, radius)
     }
 
-    /// A segment from `a` to `b`, two distinct points within bounds (a
-    /// segment of no length is a point: use a circle of radius 0).
+    /// A segment ([`Shape::new_segment`] with the default capacity).
     ///
     /// # Example
     /// ```
@@ -222,6 +114,22 @@ impl<T: Real, const N: usize> Shape<T, N> {
     /// assert_eq!(Shape::segment(p, p), Err(Error::CoincidentEnds));
     /// ```
     pub fn segment(a: SVector<T, N>, b: SVector<T, N>) -> Result<Self, Error> {
+        Self::new_segment(a, b)
+    }
+}
+
+impl<T: Real, const N: usize, const V: usize> Shape<T, N, V> {
+    /// A circle, checking the centre and the radius `≥ 0` against their bounds.
+    pub fn new_circle(centre: SVector<T, N>, radius: T) -> Result<Self, Error> {
+        Ok(Shape::Circle {
+            centre: check_vector(centre, Param::Position)?,
+            radius: check(radius, Param::Radius)?,
+        })
+    }
+
+    /// A segment from `a` to `b`, two distinct points within bounds (a
+    /// segment of no length is a point: use a circle of radius 0).
+    pub fn new_segment(a: SVector<T, N>, b: SVector<T, N>) -> Result<Self, Error> {
         let (a, b) = (
             check_vector(a, Param::Position)?,
             check_vector(b, Param::Position)?,
@@ -232,13 +140,78 @@ impl<T: Real, const N: usize> Shape<T, N> {
         Ok(Shape::Segment { a, b })
     }
 
+    /// The same shape inflated by `radius ≥ 0` more: a circle's radius
+    /// grows, an outline's radius grows, a segment becomes a two-point
+    /// [`Polyline`] of that radius (a capsule). Inflating by the robot's own
+    /// radius lets `d` and `thr` stay clearances between the two surfaces.
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::task::Shape;
+    /// use nsb_core::nalgebra::Vector2;
+    /// let wall = Shape::segment(Vector2::new(0.0, 0.0), Vector2::new(4.0, 0.0)).unwrap();
+    /// let fat = wall.inflated(0.5).unwrap();
+    /// assert_eq!(fat.radius(), 0.5);
+    /// assert_eq!(fat.nearest(&Vector2::new(2.0, 3.0)).clearance, 2.5);
+    /// ```
+    pub fn inflated(self, radius: T) -> Result<Self, Error> {
+        let radius = check(radius, Param::Radius)?;
+        let grown = check(self.radius() + radius, Param::Radius)?;
+        Ok(match self {
+            Shape::Circle { centre, .. } => Shape::Circle {
+                centre,
+                radius: grown,
+            },
+            Shape::Segment { .. } if radius == T::zero() => self,
+            Shape::Segment { a, b } => Shape::Polyline(
+                Polyline::from_vertices(&[a, b])
+                    .map_err(|_| Error::CapacityExceeded { capacity: V })?
+                    .with_radius(grown)?,
+            ),
+            Shape::Polygon(p) => Shape::Polygon(p.with_radius(grown)?),
+            Shape::Polyline(l) => Shape::Polyline(l.with_radius(grown)?),
+        })
+    }
+
+    /// The radius the shape is inflated by: a circle's radius, an outline's
+    /// inflation, 0 for a segment.
+    pub fn radius(&self) -> T {
+        match self {
+            Shape::Circle { radius, .. } => *radius,
+            Shape::Segment { .. } => T::zero(),
+            Shape::Polygon(p) => p.radius(),
+            Shape::Polyline(l) => l.radius(),
+        }
+    }
+
     /// The shape's kind (its name in scenario files and Python).
     pub fn kind(&self) -> ShapeKind {
         match self {
             Shape::Circle { .. } => ShapeKind::Circle,
             Shape::Segment { .. } => ShapeKind::Segment,
             Shape::Polygon(_) => ShapeKind::Polygon,
+            Shape::Polyline(_) => ShapeKind::Polyline,
         }
+    }
+
+    /// The vertices of a polygon or polyline; empty for a circle or a segment.
+    pub fn outline(&self) -> &[SVector<T, N>] {
+        match self {
+            Shape::Circle { .. } | Shape::Segment { .. } => &[],
+            Shape::Polygon(p) => p.vertices(),
+            Shape::Polyline(l) => l.vertices(),
+        }
+    }
+
+    /// The same shape with vertex capacity `W` (refused if its outline has
+    /// more than `W` vertices).
+    pub fn to_capacity<const W: usize>(self) -> Result<Shape<T, N, W>, OutlineError> {
+        Ok(match self {
+            Shape::Circle { centre, radius } => Shape::Circle { centre, radius },
+            Shape::Segment { a, b } => Shape::Segment { a, b },
+            Shape::Polygon(p) => Shape::Polygon(p.to_capacity()?),
+            Shape::Polyline(l) => Shape::Polyline(l.to_capacity()?),
+        })
     }
 
     /// The closest point of the shape to `p`, with σ1 and its gradient.
@@ -247,8 +220,12 @@ impl<T: Real, const N: usize> Shape<T, N> {
     /// the unit vector from the closest point to the robot; that point moves
     /// continuously along the boundary (also around a polygon's corners), so
     /// r̂ never jumps between edges and the task does not chatter there.
+    /// Around a concave polygon or a polyline the nearest point can jump
+    /// between edges where two are equally near (in a U's notch, on its
+    /// axis): r̂ is then either edge's, consistently the first edge listed.
     /// Inside a polygon, σ1 is minus the distance to the nearest edge and r̂
-    /// that edge's outward normal.
+    /// points to it (that edge's outward normal). An inflation radius `r`
+    /// subtracts `r` from σ1 and leaves r̂ as it is.
     // Always inlined (LLVM declines otherwise): the circle case is a few
     // instructions and most of its result is unused by the caller; measured
     // with callgrind, about 12 % fewer instructions per paper-scenario step.
@@ -272,16 +249,18 @@ impl<T: Real, const N: usize> Shape<T, N> {
             Shape::Segment { a, b } => outside(p, closest_on_segment(p, a, b)),
             // Out of line: keeps the circle (the common case) small enough to inline.
             Shape::Polygon(poly) => nearest_on_polygon(poly, p),
+            Shape::Polyline(line) => nearest_on_polyline(line, p),
         }
     }
 
-    /// A representative point: a circle's centre, a segment's midpoint, a polygon's vertex mean.
+    /// A representative point: a circle's centre, a segment's midpoint, an
+    /// outline's vertex mean.
     pub fn centre(&self) -> SVector<T, N> {
         match self {
             Shape::Circle { centre, .. } => *centre,
             Shape::Segment { a, b } => (a + b) * crate::real::lit::<T>(0.5),
-            Shape::Polygon(poly) => {
-                let v = poly.vertices();
+            Shape::Polygon(_) | Shape::Polyline(_) => {
+                let v = self.outline();
                 let sum = v.iter().fold(SVector::zeros(), |s, x| s + x);
                 sum / nalgebra::convert::<f64, T>(v.len() as f64)
             }
@@ -296,16 +275,16 @@ impl<T: Real, const N: usize> Shape<T, N> {
                 *a += delta;
                 *b += delta;
             }
-            Shape::Polygon(poly) => {
-                for v in &mut poly.vertices[..poly.len] {
-                    *v += delta;
-                }
-            }
+            Shape::Polygon(poly) => poly.translate(delta),
+            Shape::Polyline(line) => line.translate(delta),
         }
     }
 }
 
-fn outside<T: Real, const N: usize>(p: &SVector<T, N>, c: SVector<T, N>) -> Nearest<T, N> {
+pub(crate) fn outside<T: Real, const N: usize>(
+    p: &SVector<T, N>,
+    c: SVector<T, N>,
+) -> Nearest<T, N> {
     let offset = p - c;
     let distance = norm(&offset);
     Nearest {
@@ -313,55 +292,5 @@ fn outside<T: Real, const N: usize>(p: &SVector<T, N>, c: SVector<T, N>) -> Near
         normal: (distance > tolerance::<T>()).then(|| offset / distance),
         point: c,
         reach: (distance, T::zero()),
-    }
-}
-
-/// [`Shape::nearest`] for a convex polygon: the closest boundary point outside,
-/// the nearest edge's outward normal inside.
-fn nearest_on_polygon<T: Real, const N: usize>(
-    poly: &Polygon<T, N>,
-    p: &SVector<T, N>,
-) -> Nearest<T, N> {
-    let mut best = poly.vertices()[0];
-    let mut best_d2 = T::max_value().unwrap_or(T::one() / T::default_epsilon());
-    let mut inside = true;
-    let mut inner = (best_d2, SVector::<T, N>::zeros(), best);
-    for (a, b) in poly.edges() {
-        let c = closest_on_segment(p, &a, &b);
-        let d2 = (p - c).norm_squared();
-        if d2 < best_d2 {
-            best_d2 = d2;
-            best = c;
-        }
-        let side = cross(&a, &b, p);
-        if side <= T::zero() {
-            inside = false;
-        }
-        // Distance to the edge's line and its outward normal, for the inside case.
-        let mut n = SVector::<T, N>::zeros();
-        n[0] = b[1] - a[1];
-        n[1] = a[0] - b[0];
-        let len = norm(&n);
-        if len > T::zero() {
-            let depth = side / len;
-            if depth < inner.0 {
-                inner = (depth, n / len, c);
-            }
-        }
-    }
-    if inside {
-        let (depth, normal, _) = inner;
-        let mut on_edge = *p + normal * depth;
-        for i in 2..N {
-            on_edge[i] = p[i];
-        }
-        Nearest {
-            clearance: -depth,
-            normal: Some(normal),
-            point: on_edge,
-            reach: (-depth, T::zero()),
-        }
-    } else {
-        outside(p, best)
     }
 }

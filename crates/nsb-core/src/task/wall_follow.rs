@@ -6,6 +6,7 @@ use crate::error::{Error, Param};
 use crate::limits::{check, check_vector};
 use crate::linalg::{Jacobian, planar_tangent};
 use crate::real::{Real, norm, tolerance};
+use crate::task::outline::DEFAULT_VERTICES;
 use crate::task::shape::Shape;
 use crate::task::{Context, Measure, Task, TaskOutput};
 
@@ -38,8 +39,8 @@ use crate::task::{Context, Measure, Task, TaskOutput};
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct WallFollow<T: Real, const N: usize> {
-    shape: Shape<T, N>,
+pub struct WallFollow<T: Real, const N: usize, const V: usize = DEFAULT_VERTICES> {
+    shape: Shape<T, N, V>,
     velocity: SVector<T, N>,
     engage: T,
     speed: T,
@@ -48,11 +49,11 @@ pub struct WallFollow<T: Real, const N: usize> {
     side: Option<T>,
 }
 
-impl<T: Real, const N: usize> WallFollow<T, N> {
+impl<T: Real, const N: usize, const V: usize> WallFollow<T, N, V> {
     /// Follow `shape` within `engage > 0` of its surface at `speed > 0`,
     /// engaging when the goal velocity is within `cone ∈ (0, π/2]` rad of
     /// pointing straight into the obstacle.
-    pub fn new(shape: Shape<T, N>, engage: T, speed: T, cone: T) -> Result<Self, Error> {
+    pub fn new(shape: Shape<T, N, V>, engage: T, speed: T, cone: T) -> Result<Self, Error> {
         let cone = check(cone, Param::Cone)?;
         Ok(Self {
             shape,
@@ -72,7 +73,7 @@ impl<T: Real, const N: usize> WallFollow<T, N> {
     }
 
     /// The followed shape.
-    pub fn shape(&self) -> &Shape<T, N> {
+    pub fn shape(&self) -> &Shape<T, N, V> {
         &self.shape
     }
 
@@ -102,7 +103,7 @@ impl<T: Real, const N: usize> WallFollow<T, N> {
     }
 }
 
-impl<T: Real, const N: usize> Task<T, N> for WallFollow<T, N> {
+impl<T: Real, const N: usize, const V: usize> Task<T, N> for WallFollow<T, N, V> {
     fn evaluate(&mut self, ctx: &Context<T, N>) -> TaskOutput<T, N> {
         let near = self.shape.nearest(&ctx.position);
         let v = ctx.lower;

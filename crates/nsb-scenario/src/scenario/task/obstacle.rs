@@ -4,7 +4,9 @@
 use nsb_core::activation::{ReferenceVelocity, Rule};
 use nsb_core::error::UnknownName;
 use nsb_core::nalgebra::Vector2;
-use nsb_core::task::{Builtin, Escape, Obstacle, Polygon, Shape, ShapeKind};
+use nsb_core::task::{
+    Builtin, Escape, Obstacle, OutlineError, Polygon, Polyline, Shape, ShapeKind,
+};
 use nsb_core::{Error, Param, defaults};
 use toml::Spanned;
 
@@ -38,7 +40,7 @@ pub(crate) fn shape_keys(kind: ShapeKind) -> &'static [&'static str] {
     match kind {
         ShapeKind::Circle => &["centre", "radius"],
         ShapeKind::Segment => &["a", "b"],
-        ShapeKind::Polygon => &["vertices"],
+        ShapeKind::Polygon | ShapeKind::Polyline => &["vertices"],
     }
 }
 
@@ -54,7 +56,7 @@ pub(in crate::scenario) fn obstacle(e: &Entry<'_>) -> Result<Builtin<f64, 2>, Sc
     let shape = match kind {
         ShapeKind::Circle => circle(e)?,
         ShapeKind::Segment => segment(e)?,
-        ShapeKind::Polygon => polygon(e)?,
+        ShapeKind::Polygon | ShapeKind::Polyline => outline(e, kind)?,
     };
     let Clearance { d, thr, gain, rule } = clearance(e, "the desired clearance `d`")?;
     let reference = reference(e)?;
@@ -170,13 +172,14 @@ fn segment(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
     Shape::segment(Vector2::from(a), Vector2::from(b)).map_err(|err| e.core("b", err))
 }
 
-fn polygon(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
+/// `vertices` of a polygon or polyline.
+fn outline(e: &Entry<'_>, kind: ShapeKind) -> Result<Shape<f64, 2>, ScenarioError> {
     let src = e.src;
     let v_raw = src.required(
         &e.field("vertices"),
         &e.raw.vertices,
         e.span.clone(),
-        "the polygon's vertices [[x, y], ...] in order",
+        &format!("the {}'s vertices [[x, y], ...] in order", kind.name()),
     )?;
     let mut vertices = Vec::with_capacity(v_raw.get_ref().len());
     for (j, v) in v_raw.get_ref().iter().enumerate() {
@@ -186,14 +189,17 @@ fn polygon(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
             Param::Position,
         )?));
     }
-    let polygon = Polygon::new(&vertices).map_err(|err| {
+    let invalid = |err: OutlineError| {
         src.invalid(
             Some(v_raw.span()),
             &e.field("vertices"),
-            format!("{err} (got {} vertices)", vertices.len()),
+            format!("a {} {err} (got {} vertices)", kind.name(), vertices.len()),
         )
-    })?;
-    Ok(Shape::Polygon(polygon))
+    };
+    Ok(match kind {
+        ShapeKind::Polyline => Shape::Polyline(Polyline::new(&vertices).map_err(invalid)?),
+        _ => Shape::Polygon(Polygon::new(&vertices).map_err(invalid)?),
+    })
 }
 
 /// The activation rule, `geometric` (the core's default) if not given;

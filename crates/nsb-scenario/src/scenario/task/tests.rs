@@ -43,6 +43,11 @@ fn kinds() -> Vec<Kind> {
                 "kind = \"obstacle\"\nshape = \"polygon\"\n\
                  vertices = [[18.0, -12.0], [22.0, -12.0], [22.0, -8.0], [18.0, -8.0]]\nd = 2.0\nthr = 3.0",
             ),
+            ShapeKind::Polyline => (
+                "polyline",
+                "kind = \"obstacle\"\nshape = \"polyline\"\n\
+                 vertices = [[18.0, -12.0], [22.0, -12.0], [22.0, -8.0]]\nd = 2.0\nthr = 3.0",
+            ),
         };
         let allowed = obstacle::KEYS
             .iter()
