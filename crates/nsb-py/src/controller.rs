@@ -3,7 +3,6 @@
 
 use nsb_core::Slot;
 use nsb_core::nalgebra::Vector2;
-use nsb_core::task::Builtin;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
@@ -30,7 +29,7 @@ pub struct Contribution {
 
 impl Contribution {
     /// Reads a slot's latest output, evaluated at `position`.
-    pub fn of(slot: &Slot<f64, Builtin<f64, 2>, 2>, position: &Vector2<f64>) -> Self {
+    pub fn of(slot: &Slot<f64, nsb_scenario::PlanarTask, 2>, position: &Vector2<f64>) -> Self {
         Self {
             kind: slot.task.kind().name(),
             row: TaskRow::from_output(&slot.task, slot.output(), position),

@@ -109,7 +109,9 @@ fn model_from(
     }
 }
 
-/// The static obstacles' shapes, from a sequence of `nsb.Obstacle`.
+/// The static obstacles' shapes, from a sequence of `nsb.Obstacle`; an
+/// outline longer than the swarm's capacity goes in as polylines (the same
+/// distance outside: see `Shape::pieces`).
 fn obstacle_shapes(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<nsb_core::task::Shape<f64, 2>>> {
     let Some(obj) = obj.filter(|o| !o.is_none()) else {
         return Ok(Vec::new());
@@ -118,15 +120,15 @@ fn obstacle_shapes(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<nsb_core::tas
     let iter = obj
         .try_iter()
         .map_err(|_| wrong_type("obstacles", expected, obj))?;
-    iter.enumerate()
-        .map(|(i, item)| {
-            let item = item?;
-            let o = item
-                .cast::<PyObstacle>()
-                .map_err(|_| wrong_type(&format!("obstacles[{i}]"), "an nsb.Obstacle", &item))?;
-            Ok(*o.get().inner.shape())
-        })
-        .collect()
+    let mut shapes = Vec::new();
+    for (i, item) in iter.enumerate() {
+        let item = item?;
+        let o = item
+            .cast::<PyObstacle>()
+            .map_err(|_| wrong_type(&format!("obstacles[{i}]"), "an nsb.Obstacle", &item))?;
+        shapes.extend(o.get().inner.shape().pieces());
+    }
+    Ok(shapes)
 }
 
 /// The report as a new dict (see `Swarm.run`).

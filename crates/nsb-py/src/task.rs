@@ -167,7 +167,7 @@ fn tuning_repr(t: &Tuning<f64>) -> String {
 #[pyclass(name = "Obstacle", module = "nsb", frozen, eq)]
 #[derive(Clone, PartialEq)]
 pub struct PyObstacle {
-    pub(crate) inner: Obstacle<f64, 2>,
+    pub(crate) inner: nsb_scenario::PlanarObstacle,
     pub(crate) tuning: Tuning<f64>,
 }
 
@@ -191,7 +191,7 @@ impl PyObstacle {
         #[pyo3(from_py_with = real)] dead_band: f64,
     ) -> PyResult<Self> {
         let centre = point(centre, "Obstacle: centre")?;
-        let shape = Shape::circle(centre, radius).map_err(|e| core("Obstacle", e))?;
+        let shape = Shape::new_circle(centre, radius).map_err(|e| core("Obstacle", e))?;
         let common = Common {
             gain,
             activation,
@@ -226,7 +226,7 @@ impl PyObstacle {
     ) -> PyResult<Self> {
         let a = point(a, "Obstacle.segment: a")?;
         let b = point(b, "Obstacle.segment: b")?;
-        let shape = Shape::segment(a, b).map_err(|e| core("Obstacle.segment", e))?;
+        let shape = Shape::new_segment(a, b).map_err(|e| core("Obstacle.segment", e))?;
         let common = Common {
             gain,
             activation,
@@ -259,7 +259,7 @@ impl PyObstacle {
         #[pyo3(from_py_with = real)] dead_band: f64,
     ) -> PyResult<Self> {
         let vertices = points(vertices, "Obstacle.polygon: vertices")?;
-        let polygon = Polygon::new(&vertices).map_err(|e| {
+        let polygon = Polygon::from_vertices(&vertices).map_err(|e| {
             invalid(
                 "Obstacle.polygon: vertices",
                 format!("{e} (got {} vertices)", vertices.len()),
@@ -443,7 +443,7 @@ struct Common<'a, 'py> {
 }
 
 impl Common<'_, '_> {
-    fn build(self, shape: Shape<f64, 2>, d: f64, thr: f64) -> PyResult<PyObstacle> {
+    fn build(self, shape: nsb_scenario::PlanarShape, d: f64, thr: f64) -> PyResult<PyObstacle> {
         let velocity =
             optional_point(self.velocity, "Obstacle: velocity")?.unwrap_or_else(Vector2::zeros);
         let rule = rule_from("Obstacle", self.activation, self.band)?;
@@ -503,7 +503,7 @@ fn escape_from(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Escape<f64>> {
     Ok(escape)
 }
 
-fn shape_points(shape: &Shape<f64, 2>) -> Vec<[f64; 2]> {
+fn shape_points(shape: &nsb_scenario::PlanarShape) -> Vec<[f64; 2]> {
     match shape {
         Shape::Circle { centre, .. } => vec![[centre.x, centre.y]],
         Shape::Segment { a, b } => vec![[a.x, a.y], [b.x, b.y]],
@@ -543,7 +543,7 @@ fn rows(py: Python<'_>, points: Vec<[f64; 2]>) -> PyResult<Bound<'_, PyArray2<f6
 #[pyclass(name = "WallFollow", module = "nsb", frozen, eq)]
 #[derive(Clone, PartialEq)]
 pub struct PyWallFollow {
-    pub(crate) inner: WallFollow<f64, 2>,
+    pub(crate) inner: nsb_scenario::PlanarWallFollow,
     pub(crate) tuning: Tuning<f64>,
 }
 
@@ -636,7 +636,7 @@ impl PyWallFollow {
 pub fn extract_task(
     obj: &Bound<'_, PyAny>,
     index: usize,
-) -> PyResult<(Builtin<f64, 2>, Tuning<f64>)> {
+) -> PyResult<(nsb_scenario::PlanarTask, Tuning<f64>)> {
     if let Ok(g) = obj.cast::<PyGoal>() {
         let g = g.get();
         return Ok((g.inner.into(), g.tuning));
@@ -659,7 +659,7 @@ pub fn extract_task(
 /// The Python value of a task held by a controller.
 pub fn task_object(
     py: Python<'_>,
-    task: &Builtin<f64, 2>,
+    task: &nsb_scenario::PlanarTask,
     tuning: Tuning<f64>,
 ) -> PyResult<Py<PyAny>> {
     Ok(match task {

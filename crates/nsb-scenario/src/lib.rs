@@ -8,6 +8,9 @@ pub mod summary;
 pub mod team;
 pub mod trace;
 
-pub use scenario::{MAX_TASKS, PlanarController, Scenario, ScenarioError};
+pub use scenario::{
+    MAX_TASKS, MAX_VERTICES, PlanarController, PlanarObstacle, PlanarShape, PlanarTask,
+    PlanarWallFollow, Scenario, ScenarioError,
+};
 pub use summary::RunSummary;
 pub use trace::{Row, TaskRow, Trace, simulate};

@@ -50,7 +50,7 @@ fn hull(mut points: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
 }
 
 /// The corners of a shape (a circle's centre).
-fn corners(shape: &Shape<f64, 2>) -> Vec<(f64, f64)> {
+fn corners(shape: &crate::PlanarShape) -> Vec<(f64, f64)> {
     match shape {
         Shape::Circle { centre, .. } => vec![(centre.x, centre.y)],
         Shape::Segment { a, b } => vec![(a.x, a.y), (b.x, b.y)],
@@ -68,12 +68,12 @@ fn corners(shape: &Shape<f64, 2>) -> Vec<(f64, f64)> {
 /// use nsb_scenario::outline::outline;
 /// use nsb_core::task::Shape;
 /// use nsb_core::nalgebra::Vector2;
-/// let wall = Shape::segment(Vector2::new(0.0, 0.0), Vector2::new(10.0, 0.0)).unwrap();
+/// let wall = Shape::new_segment(Vector2::new(0.0, 0.0), Vector2::new(10.0, 0.0)).unwrap();
 /// let zone = outline(&wall, 3.0); // a stadium 16 × 6
 /// assert!(zone.iter().all(|&(x, y)| x >= -3.0 - 1e-9 && x <= 13.0 + 1e-9 && y.abs() <= 3.0 + 1e-9));
 /// assert_eq!(zone.first(), zone.last());
 /// ```
-pub fn outline(shape: &Shape<f64, 2>, offset: f64) -> Vec<(f64, f64)> {
+pub fn outline(shape: &crate::PlanarShape, offset: f64) -> Vec<(f64, f64)> {
     if let Shape::Circle { centre, radius } = shape {
         return circle_points((centre.x, centre.y), radius + offset);
     }
@@ -107,7 +107,7 @@ mod tests {
 
     #[test]
     fn offset_outline_of_a_segment_is_at_the_offset_distance() {
-        let s = Shape::segment(Vector2::new(0.0, 0.0), Vector2::new(10.0, 0.0)).unwrap();
+        let s = Shape::new_segment(Vector2::new(0.0, 0.0), Vector2::new(10.0, 0.0)).unwrap();
         let o = outline(&s, 2.0);
         for &(x, y) in &o {
             let d = s.nearest(&Vector2::new(x, y)).clearance;
@@ -127,7 +127,7 @@ mod tests {
             Vector2::new(1.0, 1.0),
             Vector2::new(0.0, 1.0),
         ];
-        let p = Shape::Polygon(nsb_core::task::Polygon::new(&sq).unwrap());
+        let p = Shape::Polygon(nsb_core::task::Polygon::from_vertices(&sq).unwrap());
         let o = outline(&p, 0.0);
         assert_eq!(o.len(), 5);
         assert_eq!(o[0], o[4]);

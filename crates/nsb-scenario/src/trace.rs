@@ -38,7 +38,7 @@ impl TaskRow {
     /// when `out` was computed (a simulation step moves a moving goal or
     /// shape on by one step).
     pub fn from_output(
-        task: &Builtin<f64, 2>,
+        task: &crate::PlanarTask,
         out: &TaskOutput<f64, 2>,
         position: &Vector2<f64>,
     ) -> Self {
@@ -133,7 +133,7 @@ pub fn simulate(scenario: &Scenario, scheme: Scheme) -> Trace {
     let mut samples = Vec::new();
     // The tasks as they were at the sample time: a step advances a moving goal
     // and moving shapes, and σ is measured to where they were when sampled.
-    let mut sampled: Vec<Builtin<f64, 2>> = Vec::new();
+    let mut sampled: Vec<crate::PlanarTask> = Vec::new();
     loop {
         // The state at the sample time, before the step moves robot and obstacles.
         sampled.clear();

@@ -7,7 +7,6 @@
 use std::fmt::Write;
 
 use nsb_core::nalgebra::Vector2;
-use nsb_core::task::Obstacle;
 
 use nsb_scenario::scenario::{Model, Scenario};
 use nsb_scenario::trace::Trace;
@@ -36,7 +35,7 @@ pub fn header(scenario: &Scenario) -> String {
 }
 
 /// Whether an obstacle moves (and so gets centre columns).
-fn moving(o: &Obstacle<f64, 2>) -> bool {
+fn moving(o: &nsb_scenario::PlanarObstacle) -> bool {
     o.velocity() != Vector2::zeros()
 }
 

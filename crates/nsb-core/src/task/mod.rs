@@ -18,7 +18,7 @@ pub use builtin::{Builtin, TaskKind};
 pub use escape::Escape;
 pub use goal::Goal;
 pub use obstacle::Obstacle;
-pub use outline::{DEFAULT_VERTICES, OutlineError, Polygon, Polyline};
+pub use outline::{DEFAULT_VERTICES, OutlineError, Pieces, Polygon, Polyline};
 pub use shape::{Shape, ShapeKind};
 pub use wall_follow::WallFollow;
 

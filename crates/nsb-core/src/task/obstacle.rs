@@ -8,7 +8,7 @@ use crate::limits::{check, check_vector};
 use crate::linalg::Jacobian;
 use crate::real::{Real, norm, to_f64, tolerance};
 use crate::task::escape::Escape;
-use crate::task::outline::{DEFAULT_VERTICES, Polygon, Polyline};
+use crate::task::outline::{DEFAULT_VERTICES, OutlineError, Polygon, Polyline};
 use crate::task::shape::Shape;
 use crate::task::{Context, Measure, Task, TaskOutput};
 
@@ -182,6 +182,23 @@ impl<T: Real, const N: usize, const V: usize> Obstacle<T, N, V> {
         let delta = check_vector(centre, Param::Position)? - self.shape.centre();
         self.shape.translate(&delta);
         Ok(())
+    }
+
+    /// The same obstacle with vertex capacity `W` (refused if its outline
+    /// has more than `W` vertices); its state is kept.
+    pub fn to_capacity<const W: usize>(self) -> Result<Obstacle<T, N, W>, OutlineError> {
+        Ok(Obstacle {
+            shape: self.shape.to_capacity()?,
+            velocity: self.velocity,
+            desired: self.desired,
+            detection: self.detection,
+            gain: self.gain,
+            rule: self.rule,
+            reference: self.reference,
+            escape: self.escape,
+            was_active: self.was_active,
+            escape_side: self.escape_side,
+        })
     }
 
     /// The shape.

@@ -313,3 +313,77 @@ impl<T: Real, const N: usize, const V: usize> Polyline<T, N, V> {
         self.0.translate(delta);
     }
 }
+
+/// The pieces of [`Shape::pieces`](crate::task::Shape::pieces): the shape
+/// itself if it fits capacity `W`, else its outline cut into polylines.
+#[derive(Clone, Debug)]
+pub struct Pieces<T: Real, const N: usize, const V: usize, const W: usize> {
+    whole: Option<crate::task::Shape<T, N, W>>,
+    outline: Vertices<T, N, V>,
+    edges: usize,
+    next: usize,
+}
+
+impl<T: Real, const N: usize, const V: usize, const W: usize> Pieces<T, N, V, W> {
+    pub(crate) fn new(shape: crate::task::Shape<T, N, V>) -> Self {
+        use crate::task::Shape;
+        let (outline, edges) = match shape {
+            Shape::Polygon(p) => (p.0, p.0.len as usize),
+            Shape::Polyline(l) => (l.0, l.0.len as usize - 1),
+            _ => (Vertices::empty(), 0),
+        };
+        match shape.to_capacity::<W>() {
+            Ok(whole) => Self {
+                whole: Some(whole),
+                outline,
+                edges: 0,
+                next: 0,
+            },
+            Err(_) => Self {
+                whole: None,
+                outline,
+                edges,
+                next: 0,
+            },
+        }
+    }
+}
+
+impl<T: Real, const N: usize, const V: usize> Vertices<T, N, V> {
+    fn empty() -> Self {
+        Self {
+            points: [SVector::zeros(); V],
+            radius: T::zero(),
+            len: 0,
+        }
+    }
+}
+
+impl<T: Real, const N: usize, const V: usize, const W: usize> Iterator for Pieces<T, N, V, W> {
+    type Item = crate::task::Shape<T, N, W>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        if let Some(whole) = self.whole.take() {
+            return Some(whole);
+        }
+        // Each piece takes up to W − 1 edges (W vertices), sharing its end
+        // vertex with the next piece's start.
+        let per = W.checked_sub(1).filter(|&k| k > 0)?;
+        if self.next >= self.edges {
+            return None;
+        }
+        let end = (self.next + per).min(self.edges);
+        let n = self.outline.len as usize;
+        let mut buf = [SVector::zeros(); W];
+        for (slot, i) in buf.iter_mut().zip(self.next..=end) {
+            *slot = self.outline.points[i % n];
+        }
+        let count = end - self.next + 1;
+        self.next = end;
+        let line = Polyline::<T, N, W>::from_vertices(&buf[..count])
+            .ok()?
+            .with_radius(self.outline.radius)
+            .ok()?;
+        Some(crate::task::Shape::Polyline(line))
+    }
+}

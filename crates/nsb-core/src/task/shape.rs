@@ -8,7 +8,8 @@ use crate::limits::{check, check_vector};
 use crate::names::names;
 use crate::real::{Real, norm, tolerance};
 use crate::task::outline::{
-    DEFAULT_VERTICES, OutlineError, Polygon, Polyline, nearest_on_polygon, nearest_on_polyline,
+    DEFAULT_VERTICES, OutlineError, Pieces, Polygon, Polyline, nearest_on_polygon,
+    nearest_on_polyline,
 };
 
 /// The closest point of a shape to the robot, and what the distance task needs from it.
@@ -212,6 +213,30 @@ impl<T: Real, const N: usize, const V: usize> Shape<T, N, V> {
             Shape::Polygon(p) => Shape::Polygon(p.to_capacity()?),
             Shape::Polyline(l) => Shape::Polyline(l.to_capacity()?),
         })
+    }
+
+    /// The shape in pieces of capacity `W` with the same distance from every
+    /// point outside it: the shape itself if it fits, else its outline cut
+    /// into polylines of up to `W` vertices (`W ≥ 2`) with its radius. The
+    /// pieces of a polygon have no inside: use them where robots stay out
+    /// (a swarm's static obstacles of a smaller capacity).
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::task::{Polygon, Shape};
+    /// use nsb_core::nalgebra::Vector2;
+    /// let ring: Vec<_> = (0..64)
+    ///     .map(|k| { let a = k as f64 * std::f64::consts::TAU / 64.0; Vector2::new(a.cos(), a.sin()) })
+    ///     .collect();
+    /// let big = Shape::Polygon(Polygon::<f64, 2, 64>::from_vertices(&ring).unwrap());
+    /// let pieces: Vec<Shape<f64, 2>> = big.pieces().collect();
+    /// assert_eq!(pieces.len(), 10); // 64 edges, 7 a piece
+    /// let p = Vector2::new(3.0, 0.5);
+    /// let nearest = pieces.iter().map(|s| s.nearest(&p).clearance).fold(f64::INFINITY, f64::min);
+    /// assert!((nearest - big.nearest(&p).clearance).abs() < 1e-12);
+    /// ```
+    pub fn pieces<const W: usize>(self) -> Pieces<T, N, V, W> {
+        Pieces::new(self)
     }
 
     /// The closest point of the shape to `p`, with σ1 and its gradient.

@@ -59,8 +59,26 @@ pub use warning::Warning;
 /// The most tasks a scenario may list (the capacity of [`PlanarController`]).
 pub const MAX_TASKS: usize = 64;
 
+/// The most vertices a polygon or polyline of a scenario (or of Python's
+/// `nsb.Obstacle`) holds: a 64-point circle outline fits. Every task of a
+/// [`PlanarController`] pays for it (about 1 KiB a task; see
+/// [`nsb_core::task::outline`]), a small price off a microcontroller.
+pub const MAX_VERTICES: usize = 64;
+
+/// A task of a scenario: any built-in planar task, outlines of up to [`MAX_VERTICES`].
+pub type PlanarTask = Builtin<f64, 2, MAX_VERTICES>;
+
+/// An obstacle task of a scenario.
+pub type PlanarObstacle = Obstacle<f64, 2, MAX_VERTICES>;
+
+/// A wall-following task of a scenario.
+pub type PlanarWallFollow = WallFollow<f64, 2, MAX_VERTICES>;
+
+/// An obstacle shape of a scenario.
+pub type PlanarShape = Shape<f64, 2, MAX_VERTICES>;
+
 /// The controller a scenario builds: any mix of built-in planar tasks.
-pub type PlanarController = Controller<f64, Builtin<f64, 2>, 2, MAX_TASKS>;
+pub type PlanarController = Controller<f64, PlanarTask, 2, MAX_TASKS>;
 
 /// One task of the list, in priority order (highest first).
 #[derive(Clone, Debug, PartialEq)]
@@ -68,14 +86,14 @@ pub struct TaskSpec {
     /// The task's name: used in CSV column names, plot legends and messages.
     pub name: String,
     /// The task, built with nsb-core's validated constructors.
-    pub task: Builtin<f64, 2>,
+    pub task: PlanarTask,
     /// Its MSC weight and LCS dead-band.
     pub tuning: Tuning<f64>,
 }
 
 impl TaskSpec {
     /// The obstacle, for an obstacle task.
-    pub fn obstacle(&self) -> Option<&Obstacle<f64, 2>> {
+    pub fn obstacle(&self) -> Option<&PlanarObstacle> {
         match &self.task {
             Builtin::Obstacle(o) => Some(o),
             _ => None,
@@ -91,7 +109,7 @@ impl TaskSpec {
     }
 
     /// The wall-following task, for a `wall_follow` task.
-    pub fn wall_follow(&self) -> Option<&WallFollow<f64, 2>> {
+    pub fn wall_follow(&self) -> Option<&PlanarWallFollow> {
         match &self.task {
             Builtin::WallFollow(w) => Some(w),
             _ => None,
@@ -114,10 +132,11 @@ pub struct ObstacleInfo {
     /// Centre `p_o` of a circle; the representative point of other shapes
     /// (a segment's midpoint, a polygon's vertex mean), at the start.
     pub centre: [f64; 2],
-    /// Radius `R` (0 for a point obstacle and for segments and polygons).
+    /// Radius `R` of a circle (0 for a point obstacle), the inflation
+    /// radius of other shapes (0 for a segment).
     pub radius: f64,
     /// The shape at the start of a run.
-    pub shape: Shape<f64, 2>,
+    pub shape: PlanarShape,
     /// The obstacle's own velocity (zero for a fixed obstacle), cm/s.
     pub velocity: [f64; 2],
     /// Desired clearance `d` from the surface (eq. 11): the forbidden zone is `σ < d`.

@@ -3,7 +3,7 @@
 
 use nsb_core::error::Number;
 use nsb_core::nalgebra::Vector2;
-use nsb_core::task::{Builtin, Goal, TaskKind};
+use nsb_core::task::{Goal, TaskKind};
 use nsb_core::{Param, defaults};
 
 use super::super::TaskSpec;
@@ -15,7 +15,7 @@ use super::entry::Entry;
 pub(crate) const KEYS: &[&str] = &["position", "velocity", "max_speed", "gain"];
 
 /// A goal task.
-pub(super) fn goal(e: &Entry<'_>) -> Result<Builtin<f64, 2>, ScenarioError> {
+pub(super) fn goal(e: &Entry<'_>) -> Result<crate::PlanarTask, ScenarioError> {
     let (src, t) = (e.src, e.raw);
     e.only(&format!("a task of kind \"{}\"", TaskKind::Goal), KEYS)?;
     let position = src.required(

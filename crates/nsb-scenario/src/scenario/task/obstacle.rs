@@ -4,9 +4,7 @@
 use nsb_core::activation::{ReferenceVelocity, Rule};
 use nsb_core::error::UnknownName;
 use nsb_core::nalgebra::Vector2;
-use nsb_core::task::{
-    Builtin, Escape, Obstacle, OutlineError, Polygon, Polyline, Shape, ShapeKind,
-};
+use nsb_core::task::{Escape, Obstacle, OutlineError, Polygon, Polyline, Shape, ShapeKind};
 use nsb_core::{Error, Param, defaults};
 use toml::Spanned;
 
@@ -45,7 +43,7 @@ pub(crate) fn shape_keys(kind: ShapeKind) -> &'static [&'static str] {
 }
 
 /// An obstacle task.
-pub(in crate::scenario) fn obstacle(e: &Entry<'_>) -> Result<Builtin<f64, 2>, ScenarioError> {
+pub(in crate::scenario) fn obstacle(e: &Entry<'_>) -> Result<crate::PlanarTask, ScenarioError> {
     let (src, t) = (e.src, e.raw);
     let kind = shape_kind(e)?;
     let allowed: Vec<&str> = KEYS.iter().chain(shape_keys(kind)).copied().collect();
@@ -138,7 +136,7 @@ fn shape_kind(e: &Entry<'_>) -> Result<ShapeKind, ScenarioError> {
     })
 }
 
-fn circle(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
+fn circle(e: &Entry<'_>) -> Result<crate::PlanarShape, ScenarioError> {
     let (src, t) = (e.src, e.raw);
     let centre = src.required(
         &e.field("centre"),
@@ -149,10 +147,10 @@ fn circle(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
     let centre = src.point(&e.field("centre"), centre, Param::Position)?;
     let radius = src.or(&e.field("radius"), &t.radius, Param::Radius, DEFAULT_RADIUS)?;
     let keys = [(Param::Position, "centre"), (Param::Radius, "radius")];
-    Shape::circle(Vector2::from(centre), radius).map_err(|err| e.core_of(&keys, "centre", err))
+    Shape::new_circle(Vector2::from(centre), radius).map_err(|err| e.core_of(&keys, "centre", err))
 }
 
-fn segment(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
+fn segment(e: &Entry<'_>) -> Result<crate::PlanarShape, ScenarioError> {
     let (src, t) = (e.src, e.raw);
     let a_raw = src.required(
         &e.field("a"),
@@ -169,11 +167,11 @@ fn segment(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
     let a = src.point(&e.field("a"), a_raw, Param::Position)?;
     let b = src.point(&e.field("b"), b_raw, Param::Position)?;
     // Coincident ends are the core's check: its error is placed at `b`.
-    Shape::segment(Vector2::from(a), Vector2::from(b)).map_err(|err| e.core("b", err))
+    Shape::new_segment(Vector2::from(a), Vector2::from(b)).map_err(|err| e.core("b", err))
 }
 
 /// `vertices` of a polygon or polyline.
-fn outline(e: &Entry<'_>, kind: ShapeKind) -> Result<Shape<f64, 2>, ScenarioError> {
+fn outline(e: &Entry<'_>, kind: ShapeKind) -> Result<crate::PlanarShape, ScenarioError> {
     let src = e.src;
     let v_raw = src.required(
         &e.field("vertices"),
@@ -197,8 +195,10 @@ fn outline(e: &Entry<'_>, kind: ShapeKind) -> Result<Shape<f64, 2>, ScenarioErro
         )
     };
     Ok(match kind {
-        ShapeKind::Polyline => Shape::Polyline(Polyline::new(&vertices).map_err(invalid)?),
-        _ => Shape::Polygon(Polygon::new(&vertices).map_err(invalid)?),
+        ShapeKind::Polyline => {
+            Shape::Polyline(Polyline::from_vertices(&vertices).map_err(invalid)?)
+        }
+        _ => Shape::Polygon(Polygon::from_vertices(&vertices).map_err(invalid)?),
     })
 }
 

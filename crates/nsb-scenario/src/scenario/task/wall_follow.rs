@@ -1,6 +1,6 @@
 //! `kind = "wall_follow"`: follow the surface of an obstacle listed above.
 
-use nsb_core::task::{Builtin, TaskKind, WallFollow};
+use nsb_core::task::{TaskKind, WallFollow};
 use nsb_core::{Param, defaults};
 
 use super::super::TaskSpec;
@@ -16,7 +16,7 @@ const ORDER: &str = "wall_follow must be listed below (after) the obstacle task 
 pub(super) fn wall_follow(
     e: &Entry<'_>,
     earlier: &[TaskSpec],
-) -> Result<Builtin<f64, 2>, ScenarioError> {
+) -> Result<crate::PlanarTask, ScenarioError> {
     let (src, t) = (e.src, e.raw);
     e.only(
         &format!("a task of kind \"{}\"", TaskKind::WallFollow),

@@ -321,7 +321,7 @@ impl TeamScenario {
                     task: i,
                     centre: [o.centre().x, o.centre().y],
                     radius: o.radius(),
-                    shape: *o.shape(),
+                    shape: o.shape().to_capacity().ok()?,
                     velocity: [o.velocity().x, o.velocity().y],
                     d: o.desired(),
                     thr: o.detection(),

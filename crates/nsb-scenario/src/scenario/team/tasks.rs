@@ -121,6 +121,14 @@ fn entry_tasks(
             let Builtin::Obstacle(o) = obstacle::obstacle(e)? else {
                 unreachable!("the obstacle builder builds obstacles")
             };
+            // Team tasks hold the core's default capacity.
+            let o = o.to_capacity().map_err(|err| {
+                e.src.invalid(
+                    e.span_of("vertices"),
+                    &e.field("vertices"),
+                    format!("a team obstacle's outline {err}"),
+                )
+            })?;
             Ok((0..robots)
                 .map(|robot| {
                     let task = TeamTask::Obstacle { robot, obstacle: o };
