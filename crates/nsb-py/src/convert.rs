@@ -182,7 +182,7 @@ fn buffer_pair(obj: &Bound<'_, PyAny>) -> Option<[f64; 2]> {
 /// Strings, `None`, complex or object arrays are a `TypeError`: NumPy would
 /// cast some of them silently (`None` to NaN, complex to its real part). A
 /// number too large for a float is an `NsbError`, as infinity is.
-fn float_array<'py>(
+pub(crate) fn float_array<'py>(
     obj: &Bound<'py, PyAny>,
     what: &str,
     expected: &str,
@@ -217,20 +217,23 @@ fn shape_text(shape: &[usize]) -> String {
     }
 }
 
-/// A position through NumPy: every form [`pair`] does not read.
+/// A position through NumPy: every form [`pair`] does not read. Shape (2,),
+/// or a column vector (2, 1) as matrix code (IR-SIM's states) holds it; a
+/// row (1, 2) is a batch of one point, refused where one point is expected.
 fn array_point(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<[f64; 2]> {
     let a = float_array(obj, what, "an array-like of 2 numbers")?;
     let view = a.as_array();
-    if view.shape() != [2] {
-        return Err(invalid(
+    match view.shape() {
+        [2] => Ok([view[[0]], view[[1]]]),
+        [2, 1] => Ok([view[[0, 0]], view[[1, 0]]]),
+        other => Err(invalid(
             what,
             format!(
-                "expected shape (2,), got shape {}",
-                shape_text(view.shape())
+                "expected shape (2,) or (2, 1), got shape {}",
+                shape_text(other)
             ),
-        ));
+        )),
     }
-    Ok([view[[0]], view[[1]]])
 }
 
 /// A planar point from an array-like of shape (2,), within the core's range
@@ -299,6 +302,34 @@ pub fn points(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<Vector2<f64>>>
     let view = a.as_array();
     check_points(&view, what)?;
     Ok(view
+        .outer_iter()
+        .map(|row| Vector2::new(row[0], row[1]))
+        .collect())
+}
+
+/// An outline's vertices, one point per row (N, 2) or per column (2, N) as
+/// IR-SIM's `vertices` hold them. A (2, 2) array is read by rows (two
+/// points `[[x0, y0], [x1, y1]]`); pass `vertices.T` for two columns.
+pub fn vertices(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<Vector2<f64>>> {
+    let expected = "an array-like of shape (N, 2) or (2, N)";
+    let a = float_array(obj, what, expected)?;
+    let view = a.as_array();
+    let by_columns = match view.shape() {
+        [_, 2] => false,
+        [2, _] => true,
+        other => {
+            return Err(invalid(
+                what,
+                format!(
+                    "expected shape (N, 2) or (2, N), got shape {}",
+                    shape_text(other)
+                ),
+            ));
+        }
+    };
+    let rows = if by_columns { view.t() } else { view.view() };
+    check_points(&rows, what)?;
+    Ok(rows
         .outer_iter()
         .map(|row| Vector2::new(row[0], row[1]))
         .collect())

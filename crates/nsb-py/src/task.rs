@@ -5,7 +5,10 @@
 use nsb_core::activation::{ReferenceVelocity, Rule, RuleKind};
 use nsb_core::error::UnknownName;
 use nsb_core::nalgebra::Vector2;
-use nsb_core::task::{Builtin, Escape, Goal, Obstacle, Polygon, Shape, WallFollow};
+use nsb_core::scan::{Scan, ScanPoint};
+use nsb_core::task::{
+    Builtin, Escape, Goal, Obstacle, OutlineError, Polygon, Polyline, Shape, ShapeKind, WallFollow,
+};
 use nsb_core::{Tuning, defaults};
 use nsb_scenario::outline::outline;
 use numpy::ndarray::Array2;
@@ -13,7 +16,7 @@ use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyDictMethods};
 
-use crate::convert::{optional_point, optional_real, point, points, real, vector};
+use crate::convert::{optional_point, optional_real, point, real, vector};
 use crate::error::{core, invalid, wrong_type};
 
 /// The activation rule named `name`, with `band` for the rules that take
@@ -142,8 +145,12 @@ fn tuning_repr(t: &Tuning<f64>) -> String {
 ///
 /// `Obstacle(centre, d, thr, radius=...)` is a point or circle (the paper's
 /// point obstacle when `radius` is 0); `Obstacle.segment(a, b, d, thr)` a
-/// wall and `Obstacle.polygon(vertices, d, thr)` a convex box take the same
-/// keyword arguments. `d` and `thr` are measured from the surface.
+/// wall, `Obstacle.polygon(vertices, d, thr)` any simple polygon (concave
+/// too) and `Obstacle.polyline(vertices, d, thr)` an open chain of walls
+/// take the same keyword arguments, `radius` inflating each shape (give the
+/// robot's own radius, and `d` and `thr` stay clearances between the two
+/// surfaces); `Obstacle.from_scan(...)` makes point obstacles from a range
+/// scan. `d` and `thr` are measured from the (inflated) surface.
 ///
 /// Args:
 ///     centre: The obstacle centre `p_o`, shape (2,).
@@ -205,16 +212,17 @@ impl PyObstacle {
         common.build(shape, d, thr)
     }
 
-    /// A wall: the segment from `a` to `b` (distinct points, shape (2,) each).
-    /// The keyword arguments are those of `Obstacle`.
+    /// A wall: the segment from `a` to `b` (distinct points, shape (2,) each),
+    /// inflated by `radius` (≥ 0). The keyword arguments are those of `Obstacle`.
     #[staticmethod]
-    #[pyo3(signature = (a, b, d, thr, *, gain = 1.0, activation = "geometric", band = None, reference = "lower_priority", velocity = None, escape = None, weight = 1.0, dead_band = 0.0))]
+    #[pyo3(signature = (a, b, d, thr, *, radius = 0.0, gain = 1.0, activation = "geometric", band = None, reference = "lower_priority", velocity = None, escape = None, weight = 1.0, dead_band = 0.0))]
     #[allow(clippy::too_many_arguments)]
     fn segment(
         a: &Bound<'_, PyAny>,
         b: &Bound<'_, PyAny>,
         #[pyo3(from_py_with = real)] d: f64,
         #[pyo3(from_py_with = real)] thr: f64,
+        #[pyo3(from_py_with = real)] radius: f64,
         #[pyo3(from_py_with = real)] gain: f64,
         activation: &str,
         #[pyo3(from_py_with = optional_real)] band: Option<f64>,
@@ -226,7 +234,9 @@ impl PyObstacle {
     ) -> PyResult<Self> {
         let a = point(a, "Obstacle.segment: a")?;
         let b = point(b, "Obstacle.segment: b")?;
-        let shape = Shape::new_segment(a, b).map_err(|e| core("Obstacle.segment", e))?;
+        let shape = Shape::new_segment(a, b)
+            .and_then(|s| s.inflated(radius))
+            .map_err(|e| core("Obstacle.segment", e))?;
         let common = Common {
             gain,
             activation,
@@ -240,15 +250,20 @@ impl PyObstacle {
         common.build(shape, d, thr)
     }
 
-    /// A box: the convex polygon with `vertices` in order (shape (k, 2),
-    /// 3 ≤ k ≤ 8, either orientation). The keyword arguments are those of `Obstacle`.
+    /// A simple polygon, convex or concave, with `vertices` in order around
+    /// it (either orientation; no two edges crossing), inflated by `radius`
+    /// (≥ 0, e.g. the robot's own radius). `vertices` is one point per row,
+    /// shape (k, 2), or per column, shape (2, k) as IR-SIM holds them;
+    /// 3 ≤ k ≤ 64; a (2, 2) array is read by rows. The keyword arguments are
+    /// those of `Obstacle`.
     #[staticmethod]
-    #[pyo3(signature = (vertices, d, thr, *, gain = 1.0, activation = "geometric", band = None, reference = "lower_priority", velocity = None, escape = None, weight = 1.0, dead_band = 0.0))]
+    #[pyo3(signature = (vertices, d, thr, *, radius = 0.0, gain = 1.0, activation = "geometric", band = None, reference = "lower_priority", velocity = None, escape = None, weight = 1.0, dead_band = 0.0))]
     #[allow(clippy::too_many_arguments)]
     fn polygon(
         vertices: &Bound<'_, PyAny>,
         #[pyo3(from_py_with = real)] d: f64,
         #[pyo3(from_py_with = real)] thr: f64,
+        #[pyo3(from_py_with = real)] radius: f64,
         #[pyo3(from_py_with = real)] gain: f64,
         activation: &str,
         #[pyo3(from_py_with = optional_real)] band: Option<f64>,
@@ -258,13 +273,6 @@ impl PyObstacle {
         #[pyo3(from_py_with = real)] weight: f64,
         #[pyo3(from_py_with = real)] dead_band: f64,
     ) -> PyResult<Self> {
-        let vertices = points(vertices, "Obstacle.polygon: vertices")?;
-        let polygon = Polygon::from_vertices(&vertices).map_err(|e| {
-            invalid(
-                "Obstacle.polygon: vertices",
-                format!("{e} (got {} vertices)", vertices.len()),
-            )
-        })?;
         let common = Common {
             gain,
             activation,
@@ -275,17 +283,136 @@ impl PyObstacle {
             weight,
             dead_band,
         };
-        common.build(Shape::Polygon(polygon), d, thr)
+        let shape = outline_shape(vertices, ShapeKind::Polygon, radius)?;
+        common.build(shape, d, thr)
     }
 
-    /// The shape: "circle", "segment" or "polygon".
+    /// An open chain of walls through `vertices` in order (2 ≤ k ≤ 64 points,
+    /// no two consecutive ones equal; it may cross itself), inflated by
+    /// `radius` (≥ 0). `vertices` as for `Obstacle.polygon` (IR-SIM's
+    /// linestrings are (2, k)). It has no inside. The keyword arguments are
+    /// those of `Obstacle`.
+    #[staticmethod]
+    #[pyo3(signature = (vertices, d, thr, *, radius = 0.0, gain = 1.0, activation = "geometric", band = None, reference = "lower_priority", velocity = None, escape = None, weight = 1.0, dead_band = 0.0))]
+    #[allow(clippy::too_many_arguments)]
+    fn polyline(
+        vertices: &Bound<'_, PyAny>,
+        #[pyo3(from_py_with = real)] d: f64,
+        #[pyo3(from_py_with = real)] thr: f64,
+        #[pyo3(from_py_with = real)] radius: f64,
+        #[pyo3(from_py_with = real)] gain: f64,
+        activation: &str,
+        #[pyo3(from_py_with = optional_real)] band: Option<f64>,
+        reference: &str,
+        velocity: Option<&Bound<'_, PyAny>>,
+        escape: Option<&Bound<'_, PyAny>>,
+        #[pyo3(from_py_with = real)] weight: f64,
+        #[pyo3(from_py_with = real)] dead_band: f64,
+    ) -> PyResult<Self> {
+        let common = Common {
+            gain,
+            activation,
+            band,
+            reference,
+            velocity,
+            escape,
+            weight,
+            dead_band,
+        };
+        let shape = outline_shape(vertices, ShapeKind::Polyline, radius)?;
+        common.build(shape, d, thr)
+    }
+
+    /// Point obstacles from a planar range scan (a 2-D lidar), at most `k`:
+    /// the nearest return of each cluster of returns, the `k` nearest
+    /// clusters, nearest first (the rule of `nsb_core::scan`: returns that
+    /// are NaN, infinite, ≤ 0, below `range_min` or at/above `range_max`
+    /// are ignored; a new cluster starts where consecutive hit points are
+    /// farther apart than `gap` plus the beam spacing on a surface 10° from
+    /// grazing). Each point becomes `Obstacle(point, d, thr, radius=radius,
+    /// ...)`: give the robot's own radius as `radius`.
+    ///
+    /// Args:
+    ///     ranges: One range per beam, shape (n,).
+    ///     angle_min: The first beam's angle in the sensor frame, rad.
+    ///     angle_increment: The angle between beams, rad (≠ 0).
+    ///     range_max: Returns at or beyond this are no hit (> 0).
+    ///     position: The sensor's position, shape (2,).
+    ///     heading: The sensor's heading, rad (0: the beams' angles are world angles).
+    ///     d, thr: Clearance and detection distance of each obstacle.
+    ///     k: The most obstacles returned (≥ 1).
+    ///     gap: The distance that separates clusters (> 0); default `d`.
+    ///     range_min: Shorter returns are ignored (≥ 0, < range_max).
+    ///     radius: Each obstacle's radius (≥ 0).
+    ///
+    /// Returns:
+    ///     A list of `nsb.Obstacle`, nearest first (empty if nothing is in range).
+    #[staticmethod]
+    #[pyo3(signature = (ranges, angle_min, angle_increment, range_max, position, d, thr, *, heading = 0.0, k = 8, gap = None, range_min = 0.0, radius = 0.0, gain = 1.0, activation = "geometric", band = None, reference = "lower_priority", escape = None, weight = 1.0, dead_band = 0.0))]
+    #[allow(clippy::too_many_arguments)]
+    fn from_scan(
+        ranges: &Bound<'_, PyAny>,
+        #[pyo3(from_py_with = real)] angle_min: f64,
+        #[pyo3(from_py_with = real)] angle_increment: f64,
+        #[pyo3(from_py_with = real)] range_max: f64,
+        position: &Bound<'_, PyAny>,
+        #[pyo3(from_py_with = real)] d: f64,
+        #[pyo3(from_py_with = real)] thr: f64,
+        #[pyo3(from_py_with = real)] heading: f64,
+        k: usize,
+        #[pyo3(from_py_with = optional_real)] gap: Option<f64>,
+        #[pyo3(from_py_with = real)] range_min: f64,
+        #[pyo3(from_py_with = real)] radius: f64,
+        #[pyo3(from_py_with = real)] gain: f64,
+        activation: &str,
+        #[pyo3(from_py_with = optional_real)] band: Option<f64>,
+        reference: &str,
+        escape: Option<&Bound<'_, PyAny>>,
+        #[pyo3(from_py_with = real)] weight: f64,
+        #[pyo3(from_py_with = real)] dead_band: f64,
+    ) -> PyResult<Vec<Self>> {
+        const WHAT: &str = "Obstacle.from_scan";
+        let ranges = scan_ranges(ranges, &format!("{WHAT}: ranges"))?;
+        let position = point(position, &format!("{WHAT}: position"))?;
+        if k == 0 {
+            return Err(invalid(&format!("{WHAT}: k"), "must be at least 1, got 0"));
+        }
+        let scan = Scan::new(angle_min, angle_increment, &ranges, range_max)
+            .and_then(|s| s.with_range_min(range_min))
+            .map_err(|e| core(WHAT, e))?;
+        let mut out = vec![ScanPoint::default(); k.min(ranges.len().max(1))];
+        let found = scan
+            .obstacle_points(&position, heading, gap.unwrap_or(d), &mut out)
+            .map_err(|e| core(WHAT, e))?;
+        found
+            .iter()
+            .map(|p| {
+                let common = Common {
+                    gain,
+                    activation,
+                    band,
+                    reference,
+                    velocity: None,
+                    escape,
+                    weight,
+                    dead_band,
+                };
+                let shape = Shape::new_circle(p.point, radius).map_err(|e| core(WHAT, e))?;
+                common.build(shape, d, thr)
+            })
+            .collect()
+    }
+
+    /// The shape: "circle", "segment", "polygon" or "polyline" (an inflated
+    /// segment is a two-point "polyline").
     #[getter]
     fn shape(&self) -> &'static str {
         self.inner.shape().kind().name()
     }
 
     /// The shape's defining points, shape (k, 2): a circle's centre (k = 1),
-    /// a segment's ends (k = 2) or a polygon's vertices, counter-clockwise.
+    /// a segment's ends (k = 2), a polygon's vertices (counter-clockwise) or
+    /// a polyline's, in order.
     #[getter]
     fn vertices<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         rows(py, shape_points(self.inner.shape()))
@@ -347,7 +474,7 @@ impl PyObstacle {
         self.inner.detection()
     }
 
-    /// The obstacle radius.
+    /// The obstacle radius: a circle's, or the inflation of another shape.
     #[getter]
     fn radius(&self) -> f64 {
         self.inner.radius()
@@ -401,9 +528,9 @@ impl PyObstacle {
         let pts = shape_points(o.shape());
         let mut s = match o.shape() {
             Shape::Segment { .. } => format!("Obstacle.segment({}, {}", pair(pts[0]), pair(pts[1])),
-            Shape::Polygon(_) => {
+            Shape::Polygon(_) | Shape::Polyline(_) => {
                 let list: Vec<String> = pts.iter().map(|&p| pair(p)).collect();
-                format!("Obstacle.polygon([{}]", list.join(", "))
+                format!("Obstacle.{}([{}]", o.shape().kind().name(), list.join(", "))
             }
             _ => format!("Obstacle({}", pair(pts[0])),
         };
@@ -501,6 +628,39 @@ fn escape_from(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Escape<f64>> {
         ));
     }
     Ok(escape)
+}
+
+/// A polygon or polyline from Python vertices, inflated by `radius`.
+fn outline_shape(
+    vertices: &Bound<'_, PyAny>,
+    kind: ShapeKind,
+    radius: f64,
+) -> PyResult<nsb_scenario::PlanarShape> {
+    let what = format!("Obstacle.{}", kind.name());
+    let field = format!("{what}: vertices");
+    let v = crate::convert::vertices(vertices, &field)?;
+    let bad = |e: OutlineError| invalid(&field, format!("{e} (got {} vertices)", v.len()));
+    let shape = match kind {
+        ShapeKind::Polyline => Shape::Polyline(Polyline::from_vertices(&v).map_err(bad)?),
+        _ => Shape::Polygon(Polygon::from_vertices(&v).map_err(bad)?),
+    };
+    shape.inflated(radius).map_err(|e| core(&what, e))
+}
+
+/// A scan's ranges: any 1-D array-like of reals (NaN and ±inf allowed: they are no hit).
+fn scan_ranges(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
+    let a = crate::convert::float_array(obj, what, "a 1-D array-like of ranges")?;
+    let view = a.as_array();
+    if view.ndim() != 1 {
+        return Err(invalid(
+            what,
+            format!(
+                "expected a 1-D array of ranges, got {} dimensions",
+                view.ndim()
+            ),
+        ));
+    }
+    Ok(view.iter().copied().collect())
 }
 
 fn shape_points(shape: &nsb_scenario::PlanarShape) -> Vec<[f64; 2]> {

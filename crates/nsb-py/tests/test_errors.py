@@ -15,9 +15,9 @@ from conftest import PAPER_TOML, paper_controller
 @pytest.mark.parametrize(
     ("p", "message"),
     [
-        ([1.0, 2.0, 3.0], r"^p: expected shape \(2,\), got shape \(3,\)$"),
-        ([[1.0, 2.0]], r"^p: expected shape \(2,\), got shape \(1, 2\)$"),
-        (np.float64(1.0), r"^p: expected shape \(2,\), got shape \(\)$"),
+        ([1.0, 2.0, 3.0], r"^p: expected shape \(2,\) or \(2, 1\), got shape \(3,\)$"),
+        ([[1.0, 2.0]], r"^p: expected shape \(2,\) or \(2, 1\), got shape \(1, 2\)$"),
+        (np.float64(1.0), r"^p: expected shape \(2,\) or \(2, 1\), got shape \(\)$"),
         ([np.nan, 0.0], r"^p: must be finite, got \[NaN, 0\]; allowed range: \[-1e9, 1e9\]$"),
         ([0.0, np.inf], r"^p: must be finite, got \[0, inf\]; allowed range: \[-1e9, 1e9\]$"),
         ((2e9, 0.0), r"^p: \[2000000000, 0\] is out of range; allowed range: \[-1e9, 1e9\]$"),
@@ -106,7 +106,7 @@ def test_unknown_scheme_everywhere(paper):
     ("make", "message"),
     [
         (lambda: nsb.Obstacle((0, np.inf), 1, 2), r"^Obstacle: centre: must be finite, got \[0, inf\]; allowed range: \[-1e9, 1e9\]$"),
-        (lambda: nsb.Goal([1, 2, 3]), r"^Goal: target: expected shape \(2,\), got shape \(3,\)$"),
+        (lambda: nsb.Goal([1, 2, 3]), r"^Goal: target: expected shape \(2,\) or \(2, 1\), got shape \(3,\)$"),
         (lambda: nsb.Controller([nsb.Goal((0, 0))] * 65), r"^tasks: a controller holds at most 64 tasks$"),
     ],
 )

@@ -64,8 +64,8 @@ def test_outline_is_at_the_offset_distance():
 @pytest.mark.parametrize(
     "make, match",
     [
-        (lambda: nsb.Obstacle.polygon([(0, 0), (4, 0), (1, 1), (0, 4)], 1, 2), "strictly convex"),
-        (lambda: nsb.Obstacle.polygon([(0, 0), (4, 0)], 1, 2), "3 to 8 vertices"),
+        (lambda: nsb.Obstacle.polygon([(0, 0), (4, 0), (0, 4), (4, 4)], 1, 2), "cross or touch"),
+        (lambda: nsb.Obstacle.polygon([(0, 0), (4, 0)], 1, 2), "at least 3 vertices"),
         (lambda: nsb.Obstacle.polygon([(0, 0), (4, 0), (np.nan, 1)], 1, 2), r"vertices\[2\]: must be finite"),
         (lambda: nsb.Obstacle.segment((1, 1), (1, 1), 1, 2), "coincide"),
         (lambda: nsb.Obstacle.segment((0, 0), (1, 0), 2, 1), "detection"),

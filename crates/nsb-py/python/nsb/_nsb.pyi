@@ -29,7 +29,7 @@ DEFAULTS: dict[str, float]
 _SchemeName = Literal["lcs", "msc", "nsb", "nsb-strict"]
 _ActivationName = Literal["always", "inside", "geometric", "hysteresis", "smooth", "damper"]
 _ReferenceName = Literal["lower_priority", "previous"]
-_ShapeName = Literal["circle", "segment", "polygon"]
+_ShapeName = Literal["circle", "segment", "polygon", "polyline"]
 _KindName = Literal["goal", "obstacle", "wall_follow"]
 _OutcomeName = Literal["reached", "stuck", "timed_out"]
 _RobotOutcomeName = Literal["running", "reached", "stuck", "timed_out", "diverged"]
@@ -87,6 +87,7 @@ class Obstacle:
         d: float,
         thr: float,
         *,
+        radius: float = 0.0,
         gain: float = 1.0,
         activation: _ActivationName = "geometric",
         band: float | None = None,
@@ -102,6 +103,7 @@ class Obstacle:
         d: float,
         thr: float,
         *,
+        radius: float = 0.0,
         gain: float = 1.0,
         activation: _ActivationName = "geometric",
         band: float | None = None,
@@ -111,6 +113,45 @@ class Obstacle:
         weight: float = 1.0,
         dead_band: float = 0.0,
     ) -> Obstacle: ...
+    @staticmethod
+    def polyline(
+        vertices: ArrayLike,
+        d: float,
+        thr: float,
+        *,
+        radius: float = 0.0,
+        gain: float = 1.0,
+        activation: _ActivationName = "geometric",
+        band: float | None = None,
+        reference: _ReferenceName = "lower_priority",
+        velocity: ArrayLike | None = None,
+        escape: dict[str, float] | None = None,
+        weight: float = 1.0,
+        dead_band: float = 0.0,
+    ) -> Obstacle: ...
+    @staticmethod
+    def from_scan(
+        ranges: ArrayLike,
+        angle_min: float,
+        angle_increment: float,
+        range_max: float,
+        position: ArrayLike,
+        d: float,
+        thr: float,
+        *,
+        heading: float = 0.0,
+        k: int = 8,
+        gap: float | None = None,
+        range_min: float = 0.0,
+        radius: float = 0.0,
+        gain: float = 1.0,
+        activation: _ActivationName = "geometric",
+        band: float | None = None,
+        reference: _ReferenceName = "lower_priority",
+        escape: dict[str, float] | None = None,
+        weight: float = 1.0,
+        dead_band: float = 0.0,
+    ) -> list[Obstacle]: ...
     @property
     def shape(self) -> _ShapeName: ...
     @property
