@@ -1,6 +1,9 @@
 //! The RVO2 "Circle" benchmark under nsb: prints steps until all arrived,
 //! collisions, robots never arriving and the closest pair.
 //!
+//! A fingerprint of the final state (FNV-1a over the positions' bits) tells
+//! whether a change to the engine kept every bit of the run.
+//!
 //! `cargo run --release -p nsb-swarm --example circle [copies] [max_steps]`
 
 use std::time::Instant;
@@ -31,6 +34,13 @@ fn main() {
     let secs = t.elapsed().as_secs_f64();
     println!("{report}");
     println!("robots never arriving: {}", report.not_arrived());
+    let fingerprint = swarm
+        .positions_flat()
+        .iter()
+        .fold(0xcbf2_9ce4_8422_2325_u64, |h, x| {
+            (h ^ x.to_bits()).wrapping_mul(0x100_0000_01b3)
+        });
+    println!("state fingerprint {fingerprint:016x}");
     println!(
         "{:.2} s, {:.3} M agent-steps/s",
         secs,

@@ -190,12 +190,12 @@ impl Agent {
         let own = world.radii[i] + r.look_ahead;
         let reach = r.detection + own + r.largest_radius + r.look_ahead;
         let room = (MAX_TASKS - 1).min(r.neighbours);
-        let mut robots = heapless::Vec::<Candidate, MAX_TASKS>::new();
-        world.grid.for_each_near(&[p.x, p.y], reach, |j| {
+        // The robots go straight into `near`: with no obstacle yet, the K
+        // nearest sorted by (gap, key) are the list the obstacles join.
+        world.grid.for_each_near(&[p.x, p.y], reach, |j, q| {
             if j == i {
                 return;
             }
-            let q = world.positions[j];
             let (dx, dy) = (q[0] - p.x, q[1] - p.y);
             let contact = own + world.radii[j] + r.look_ahead;
             let within = r.detection + contact;
@@ -203,7 +203,7 @@ impl Agent {
             if d2 < within * within {
                 let gap = d2.sqrt() - contact;
                 insert_sorted(
-                    &mut robots,
+                    near,
                     room,
                     Candidate {
                         gap,
@@ -212,9 +212,6 @@ impl Agent {
                 );
             }
         });
-        for c in robots {
-            insert_sorted(near, MAX_TASKS - 1, c);
-        }
         for (s, shape) in world.obstacles.iter().enumerate() {
             let gap = shape.nearest(p).clearance - own;
             if gap < r.detection {
@@ -375,6 +372,10 @@ impl Agent {
 /// Inserts `c` into `list` (sorted by gap, then key), keeping at most `cap`.
 fn insert_sorted<const M: usize>(list: &mut heapless::Vec<Candidate, M>, cap: usize, c: Candidate) {
     let before = |a: &Candidate, b: &Candidate| a.gap < b.gap || (a.gap == b.gap && a.key < b.key);
+    // Most candidates in a crowd are farther than the K-th nearest so far.
+    if list.len() >= cap && list.last().is_none_or(|last| !before(&c, last)) {
+        return;
+    }
     let at = list
         .iter()
         .position(|x| before(&c, x))

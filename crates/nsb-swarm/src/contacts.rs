@@ -61,26 +61,37 @@ pub(crate) struct Bodies<'a> {
 impl Contacts {
     /// Adds the state `step` of `bodies`; `touched[i]` records robot i's contacts.
     pub(crate) fn record(&mut self, step: usize, bodies: &Bodies<'_>, touched: &mut [bool]) {
-        let tallies: Vec<Tally> = touched
-            .par_chunks_mut(CHUNK)
-            .enumerate()
-            .map(|(c, chunk)| {
-                let mut tally = Tally::default();
-                for (o, flag) in chunk.iter_mut().enumerate() {
-                    let i = c * CHUNK + o;
-                    if bodies.present[i] {
-                        *flag |= bodies.tally(i, &mut tally);
-                    }
+        let count = |(c, chunk): (usize, &mut [bool])| {
+            let mut tally = Tally::default();
+            for (o, flag) in chunk.iter_mut().enumerate() {
+                let i = c * CHUNK + o;
+                if bodies.present[i] {
+                    *flag |= bodies.tally(i, &mut tally);
                 }
-                tally
-            })
-            .collect();
-        // Fixed order, exact operations (integer sums, a total order for the minimum).
-        let mut total = Tally::default();
-        for t in tallies {
+            }
+            tally
+        };
+        // Fixed order, exact operations (integer sums, a total order for the
+        // minimum): the same total from chunks counted apart or in one loop.
+        let add = |mut total: Tally, t: Tally| {
             total.pairs += t.pairs;
             total.closest = nearer(total.closest, t.closest);
-        }
+            total
+        };
+        let total = if crate::parallel() {
+            let tallies: Vec<Tally> = touched
+                .par_chunks_mut(CHUNK)
+                .enumerate()
+                .map(count)
+                .collect();
+            tallies.into_iter().fold(Tally::default(), add)
+        } else {
+            touched
+                .chunks_mut(CHUNK)
+                .enumerate()
+                .map(count)
+                .fold(Tally::default(), add)
+        };
         self.pairs_now = total.pairs;
         self.pair_steps += total.pairs;
         self.most_pairs = self.most_pairs.max(total.pairs);
@@ -119,7 +130,7 @@ impl Bodies<'_> {
         let mut touches = false;
         let a = self.centres[i];
         let r = self.radii[i] + self.largest_radius + 2.0 * self.offset + self.reach;
-        self.grid.for_each_near(&self.positions[i], r, |j| {
+        self.grid.for_each_near(&self.positions[i], r, |j, _| {
             if j == i || !self.present[j] {
                 return;
             }

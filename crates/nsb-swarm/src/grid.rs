@@ -18,6 +18,9 @@ pub struct Grid {
     /// `start[c]..start[c + 1]` are cell c's entries in `items`.
     start: Vec<u32>,
     items: Vec<u32>,
+    /// `points[e]` is where robot `items[e]` was indexed: a query reads the
+    /// candidates' positions in cell order, without a jump per candidate.
+    points: Vec<[f64; 2]>,
 }
 
 impl Grid {
@@ -67,6 +70,7 @@ impl Grid {
             ny,
             start: vec![0; nx * ny + 1],
             items: vec![0; count],
+            points: vec![[0.0; 2]; count],
         };
         for (i, p) in positions.iter().enumerate() {
             if present(i) {
@@ -82,6 +86,7 @@ impl Grid {
             if present(i) {
                 let c = grid.cell_of(p);
                 grid.items[fill[c] as usize] = i as u32;
+                grid.points[fill[c] as usize] = *p;
                 fill[c] += 1;
             }
         }
@@ -100,11 +105,12 @@ impl Grid {
         self.coordinate(p[1], 1, self.ny) * self.nx + self.coordinate(p[0], 0, self.nx)
     }
 
-    /// Calls `visit(j)` for every indexed robot in the cells that the square
-    /// `[p − r, p + r]²` touches (a superset of those within `r` of `p`), cell
-    /// by cell in row-major order and by index within a cell.
+    /// Calls `visit(j, p_j)` for every indexed robot j (indexed at `p_j`) in
+    /// the cells that the square `[p − r, p + r]²` touches (a superset of
+    /// those within `r` of `p`), cell by cell in row-major order and by index
+    /// within a cell.
     #[inline]
-    pub fn for_each_near(&self, p: &[f64; 2], r: f64, mut visit: impl FnMut(usize)) {
+    pub fn for_each_near(&self, p: &[f64; 2], r: f64, mut visit: impl FnMut(usize, &[f64; 2])) {
         let x0 = self.coordinate(p[0] - r, 0, self.nx);
         let x1 = self.coordinate(p[0] + r, 0, self.nx);
         let y0 = self.coordinate(p[1] - r, 1, self.ny);
@@ -115,8 +121,8 @@ impl Grid {
                 self.start[row + x0] as usize,
                 self.start[row + x1 + 1] as usize,
             );
-            for &j in &self.items[a..b] {
-                visit(j as usize);
+            for (&j, q) in self.items[a..b].iter().zip(&self.points[a..b]) {
+                visit(j as usize, q);
             }
         }
     }
@@ -130,6 +136,7 @@ impl Grid {
     /// Bytes held by the index.
     pub fn bytes(&self) -> usize {
         (self.start.capacity() + self.items.capacity()) * std::mem::size_of::<u32>()
+            + self.points.capacity() * std::mem::size_of::<[f64; 2]>()
     }
 }
 
@@ -156,7 +163,8 @@ mod tests {
             assert!(grid.cells() <= 4 * 400);
             for (i, a) in p.iter().enumerate() {
                 let mut found = Vec::new();
-                grid.for_each_near(a, r, |j| {
+                grid.for_each_near(a, r, |j, q| {
+                    assert_eq!(*q, p[j]);
                     let d = ((p[j][0] - a[0]).powi(2) + (p[j][1] - a[1]).powi(2)).sqrt();
                     if d < r {
                         found.push(j);

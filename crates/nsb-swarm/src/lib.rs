@@ -21,3 +21,11 @@ pub use swarm::{PerRobot, Swarm};
 /// Robots per parallel work item: fixed, so that the work split (and any
 /// reduction over it) does not depend on the number of threads.
 const CHUNK: usize = 64;
+
+/// Whether to split a step's work over rayon's threads. On one thread the
+/// same chunks run in a plain loop, in the same order and with the same bits,
+/// without the pool's wake-up and join every step (a fifth of the time of a
+/// 250-robot step).
+fn parallel() -> bool {
+    rayon::current_num_threads() > 1
+}

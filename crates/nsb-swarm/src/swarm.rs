@@ -195,14 +195,22 @@ impl Swarm {
             recipe: &self.recipe,
             step: self.steps,
         };
-        self.agents
-            .par_chunks_mut(CHUNK)
-            .enumerate()
-            .for_each(|(c, chunk)| {
-                for (o, a) in chunk.iter_mut().enumerate() {
-                    a.step(c * CHUNK + o, &world);
-                }
-            });
+        let step_chunk = |(c, chunk): (usize, &mut [Agent])| {
+            for (o, a) in chunk.iter_mut().enumerate() {
+                a.step(c * CHUNK + o, &world);
+            }
+        };
+        if crate::parallel() {
+            self.agents
+                .par_chunks_mut(CHUNK)
+                .enumerate()
+                .for_each(step_chunk);
+        } else {
+            self.agents
+                .chunks_mut(CHUNK)
+                .enumerate()
+                .for_each(step_chunk);
+        }
         self.steps += 1;
         self.publish();
         true
