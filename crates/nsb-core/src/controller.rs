@@ -3,7 +3,7 @@
 use heapless::Vec;
 use nalgebra::SVector;
 
-use crate::coordination::{Scheme, Tuning, lcs, msc, nsb};
+use crate::coordination::{Scheme, Tuning, nsb};
 use crate::error::{Error, Param};
 use crate::limits::{check, in_range};
 use crate::linalg::{saturate, saturate_robots};
@@ -329,11 +329,7 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
         };
         for slot in self.slots.iter_mut().rev() {
             slot.output = slot.task.evaluate(&ctx);
-            ctx.lower = match scheme {
-                Scheme::Lcs => lcs::subsume(&slot.output, &slot.tuning, ctx.lower),
-                Scheme::Msc => msc::blend(&slot.output, &slot.tuning, ctx.lower),
-                Scheme::Nsb | Scheme::NsbStrict => nsb::nested(&slot.output, ctx.lower),
-            };
+            ctx.lower = scheme.combine(&slot.output, &slot.tuning, ctx.lower);
         }
         let v = match scheme {
             Scheme::NsbStrict => nsb::strict(self.slots.iter().map(|s| &s.output)),

@@ -14,12 +14,17 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let copies: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(1);
     let max_steps: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(20_000);
+    let detection: Option<f64> = match args.next().as_deref() {
+        Some("default") => None,
+        Some(x) => x.parse().ok(),
+        None => Some(15.0 - 3.0),
+    };
     let (starts, goals) = layout::tiled_circles(copies, 250, 200.0, 450.0);
     // RVO2's 10 neighbours within 15 m (centre to centre) are a detection gap
     // of 15 − 2·1.5 = 12 m here.
     let options = SwarmOptions {
         neighbours: 10,
-        detection: Some(15.0 - 3.0),
+        detection,
         ..SwarmOptions::default()
     };
     let mut swarm = match Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, options) {

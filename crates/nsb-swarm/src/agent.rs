@@ -1,17 +1,25 @@
-//! One robot: its own controller, kept from step to step, whose keep-apart
-//! slots follow its nearest neighbours and obstacles, and its body.
+//! One robot: its own NSB stack, kept from step to step, whose keep-apart
+//! levels follow its nearest neighbours and obstacles, and its body.
+//!
+//! The stack is nsb-core's tasks without nsb-core's [`Controller`]: each
+//! keep-apart level holds only what a distance task needs ([`Distance`]'s
+//! parameters, its [`Memory`], the neighbour's circle and velocity), about a
+//! tenth of a general task slot, and the levels are combined by the same
+//! [`Scheme::combine`] the controller uses, so a robot's command is the one a
+//! controller holding the same tasks would give, bit for bit.
 
+use nsb_core::linalg::saturate;
 use nsb_core::nalgebra::Vector2;
 use nsb_core::prelude::*;
-use nsb_core::task::Escape;
+use nsb_core::task::{Distance, Escape, Memory};
 
 use crate::grid::Grid;
 use crate::halfplane::{self, HalfPlane};
 use crate::options::MAX_TASKS;
 
-/// What an avoidance slot keeps apart from.
+/// What a keep-apart level keeps apart from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-pub(crate) enum Key {
+pub enum Key {
     /// Another robot, by index.
     Robot(u32),
     /// A static obstacle, by index in the options' list.
@@ -56,8 +64,59 @@ impl Body {
     }
 }
 
-/// The controller type every robot runs.
-pub(crate) type Stack = Controller<f64, Builtin<f64, 2>, 2, MAX_TASKS>;
+/// The most keep-apart levels a robot holds: one slot of [`MAX_TASKS`] is its goal.
+const LEVELS: usize = MAX_TASKS - 1;
+
+/// One keep-apart level of a robot's stack: a neighbour or a static obstacle,
+/// with its distance task's state and latest output.
+#[derive(Clone, Copy, Debug)]
+pub struct KeepApart {
+    key: Key,
+    /// A neighbour's circle (centre and radius `R`) as its task holds it.
+    centre: Vector2<f64>,
+    radius: f64,
+    /// The velocity fed forward (eq. 4): the shared one of a neighbour, 0 for an obstacle.
+    velocity: Vector2<f64>,
+    /// `d` and `thr`: grown by the robot's radius for a static obstacle.
+    desired: f64,
+    detection: f64,
+    memory: Memory<f64>,
+    activation: f64,
+    /// The latest gap σ and, if detected, the damper half-plane.
+    gap: f64,
+    plane: Option<HalfPlane>,
+}
+
+impl KeepApart {
+    /// What it keeps apart from: `(true, j)` for robot j, `(false, s)` for static obstacle s.
+    pub fn followed(&self) -> (bool, usize) {
+        match self.key {
+            Key::Robot(j) => (true, j as usize),
+            Key::Obstacle(s) => (false, s as usize),
+        }
+    }
+
+    /// Its activation at the latest step (0 inactive, 1 active).
+    pub fn activation(&self) -> f64 {
+        self.activation
+    }
+
+    /// The gap σ at the latest step (0 is contact; a neighbour's is measured
+    /// to the circle the reciprocal damper places, see the crate docs).
+    pub fn gap(&self) -> f64 {
+        self.gap
+    }
+
+    /// Its memory: whether it was active, and the tangential escape's side.
+    pub fn memory(&self) -> Memory<f64> {
+        self.memory
+    }
+
+    /// The velocity fed forward (eq. 4).
+    pub fn velocity(&self) -> Vector2<f64> {
+        self.velocity
+    }
+}
 
 /// What all robots read during a step: the state at step k and the recipe.
 pub(crate) struct World<'a> {
@@ -77,6 +136,7 @@ pub(crate) struct World<'a> {
 #[derive(Clone, Debug)]
 pub(crate) struct Recipe {
     pub dt: f64,
+    pub scheme: Scheme,
     pub neighbours: usize,
     pub clearance: f64,
     pub detection: f64,
@@ -93,10 +153,13 @@ pub(crate) struct Recipe {
 /// One robot's private state, updated only by its own step.
 #[derive(Clone, Debug)]
 pub(crate) struct Agent {
-    pub stack: Stack,
-    /// `keys[s]` is what avoidance slot `s` keeps apart from; the goal is the
-    /// last slot and has no key.
-    keys: heapless::Vec<Key, MAX_TASKS>,
+    /// The keep-apart levels, highest priority first; the goal below them.
+    levels: heapless::Vec<KeepApart, LEVELS>,
+    pub goal_task: Goal<f64, 2>,
+    escape: Escape<f64>,
+    speed_limit: Option<f64>,
+    /// The latest command (the reference of tasks that read the previous one).
+    previous: Vector2<f64>,
     pub body: Body,
     pub velocity: Vector2<f64>,
     pub outcome: Outcome,
@@ -109,20 +172,24 @@ pub(crate) struct Agent {
 
 impl Agent {
     pub(crate) fn new(
-        stack: Stack,
+        goal_task: Goal<f64, 2>,
+        escape: Escape<f64>,
+        speed_limit: Option<f64>,
         body: Body,
-        goal: Vector2<f64>,
         tolerance: f64,
         max_speed: f64,
     ) -> Self {
         let mut agent = Self {
-            stack,
-            keys: heapless::Vec::new(),
+            levels: heapless::Vec::new(),
+            goal: goal_task.target(),
+            goal_task,
+            escape,
+            speed_limit,
+            previous: Vector2::zeros(),
             checkpoint: body.position(),
             body,
             velocity: Vector2::zeros(),
             outcome: Outcome::Running,
-            goal,
             tolerance,
             max_speed,
             stall_distance: 0.0,
@@ -138,8 +205,8 @@ impl Agent {
         }
     }
 
-    /// Step k for robot `i`: neighbours and obstacles into the slots, the
-    /// controller's command from the state at step k, then the motion.
+    /// Step k for robot `i`: neighbours and obstacles into the levels, the
+    /// stack's command from the state at step k, then the motion.
     pub(crate) fn step(&mut self, i: usize, world: &World<'_>) {
         if self.outcome != Outcome::Running {
             return;
@@ -148,8 +215,8 @@ impl Agent {
         let p = self.body.position();
         let mut near = heapless::Vec::<Candidate, MAX_TASKS>::new();
         self.gather(i, &p, world, &mut near);
-        self.update_slots(i, world, &near);
-        let v = self.stack.step(&p);
+        self.update_levels(i, world, &near);
+        let v = self.command(&p, world);
         let v = if r.inequalities { self.settle(v) } else { v };
         self.body.apply(&v, r.dt);
         let moved = self.body.position();
@@ -177,6 +244,84 @@ impl Agent {
         }
     }
 
+    /// The stack's command at `p`, as nsb-core's `Controller::step` gives it:
+    /// the goal, then each keep-apart level from the lowest priority up, each
+    /// seeing what the levels below it propose; saturated at the speed limit;
+    /// zero if not finite.
+    fn command(&mut self, p: &Vector2<f64>, world: &World<'_>) -> Vector2<f64> {
+        if !nsb_core::limits::in_range(p) {
+            self.previous = Vector2::zeros();
+            return self.previous;
+        }
+        let r = world.recipe;
+        let scheme = r.scheme;
+        let tuning = Tuning::default();
+        let mut ctx = Context {
+            position: *p,
+            lower: Vector2::zeros(),
+            previous: self.previous,
+        };
+        let goal = self.goal_task.evaluate(&ctx);
+        ctx.lower = scheme.combine(&goal, &tuning, ctx.lower);
+        let mut outputs = [TaskOutput::<f64, 2>::inactive(); LEVELS];
+        let strict = scheme == Scheme::NsbStrict;
+        let lazy = scheme == Scheme::Nsb;
+        let mut params = Distance {
+            desired: 0.0,
+            detection: 0.0,
+            gain: r.prototype.gain(),
+            rule: r.prototype.rule(),
+            reference: r.prototype.reference(),
+            escape: self.escape,
+        };
+        for (s, level) in self.levels.iter_mut().enumerate().rev() {
+            let near = match level.key {
+                Key::Robot(_) => Shape::Circle {
+                    centre: level.centre,
+                    radius: level.radius,
+                }
+                .nearest(p),
+                Key::Obstacle(o) => world.obstacles[o as usize].nearest(p),
+            };
+            params.desired = level.desired;
+            params.detection = level.detection;
+            let m = params.measure(&near, &level.velocity, &level.memory, &ctx);
+            let a = &m.approach;
+            level.activation = m.activation;
+            level.gap = a.clearance;
+            level.plane = a.detected().then(|| HalfPlane {
+                normal: m.r_hat,
+                bound: a.gain * (a.desired - a.clearance) + m.r_hat.dot(&level.velocity),
+            });
+            if lazy && m.activation <= 0.0 {
+                // NSB passes an inactive level's `below` through unchanged.
+                params.forget(&m, &mut level.memory);
+                continue;
+            }
+            let out = params.finish(&m, &mut level.memory);
+            ctx.lower = scheme.combine(&out, &tuning, ctx.lower);
+            if strict {
+                outputs[s] = out;
+            }
+        }
+        let v = if strict {
+            let n = self.levels.len();
+            nsb_core::coordination::nsb::strict(outputs[..n].iter().chain([&goal]))
+        } else {
+            ctx.lower
+        };
+        let v = match self.speed_limit {
+            Some(limit) => saturate(v, limit),
+            None => v,
+        };
+        self.previous = if v.iter().all(|x| x.is_finite()) {
+            v
+        } else {
+            Vector2::zeros()
+        };
+        self.previous
+    }
+
     /// The nearest neighbours (at most K) and obstacles within the detection
     /// gap, nearest first (ties by key), at most `MAX_TASKS − 1` in all.
     fn gather(
@@ -189,35 +334,30 @@ impl Agent {
         let r = world.recipe;
         let own = world.radii[i] + r.look_ahead;
         let reach = r.detection + own + r.largest_radius + r.look_ahead;
-        let room = (MAX_TASKS - 1).min(r.neighbours);
-        // The robots go straight into `near`: with no obstacle yet, the K
-        // nearest sorted by (gap, key) are the list the obstacles join.
+        let room = LEVELS.min(r.neighbours);
+        let mut found = Nearest::new(room);
         world.grid.for_each_near(&[p.x, p.y], reach, |j, q| {
-            if j == i {
-                return;
-            }
             let (dx, dy) = (q[0] - p.x, q[1] - p.y);
             let contact = own + world.radii[j] + r.look_ahead;
             let within = r.detection + contact;
             let d2 = dx * dx + dy * dy;
-            if d2 < within * within {
-                let gap = d2.sqrt() - contact;
-                insert_sorted(
-                    near,
-                    room,
-                    Candidate {
-                        gap,
-                        key: Key::Robot(j as u32),
-                    },
-                );
+            if d2 < within * within && j != i {
+                found.offer(Candidate {
+                    gap: d2.sqrt() - contact,
+                    key: Key::Robot(j as u32),
+                });
             }
         });
+        // With no obstacle yet, the K nearest are the list the obstacles join.
+        for c in found.as_slice() {
+            let _ = near.push(*c);
+        }
         for (s, shape) in world.obstacles.iter().enumerate() {
             let gap = shape.nearest(p).clearance - own;
             if gap < r.detection {
                 insert_sorted(
                     near,
-                    MAX_TASKS - 1,
+                    LEVELS,
                     Candidate {
                         gap,
                         key: Key::Obstacle(s as u32),
@@ -227,80 +367,79 @@ impl Agent {
         }
     }
 
-    /// Keeps the slots of neighbours still near (updating where they are and
+    /// Keeps the levels of neighbours still near (updating where they are and
     /// how fast they move), drops the others and adds new ones below the
-    /// kept ones, above the goal. A kept slot never moves, so its task keeps
-    /// its state (hysteresis memory, escape side) and no slot is copied: the
-    /// priority among neighbours is the order they came near in (the
-    /// inequality pass takes them nearest first).
-    fn update_slots(&mut self, i: usize, world: &World<'_>, near: &[Candidate]) {
-        // Drop the slots whose neighbour is no longer near.
-        let mut s = self.keys.len();
-        while s > 0 {
-            s -= 1;
-            if !near.iter().any(|c| c.key == self.keys[s]) {
-                self.keys.remove(s);
-                self.stack.remove(s);
+    /// kept ones, above the goal. A kept level never moves, so its task keeps
+    /// its state (hysteresis memory, escape side): the priority among
+    /// neighbours is the order they came near in (the inequality pass takes
+    /// them nearest first).
+    fn update_levels(&mut self, i: usize, world: &World<'_>, near: &[Candidate]) {
+        // Each level finds its candidate (one pass of key comparisons); the
+        // levels that keep one close up in order, the others are dropped.
+        let mut matched = [false; MAX_TASKS];
+        let mut kept = 0;
+        for l in 0..self.levels.len() {
+            let key = self.levels[l].key;
+            if let Some(c) = near.iter().position(|c| c.key == key) {
+                matched[c] = true;
+                self.levels[kept] = self.levels[l];
+                self.follow(kept, i, world);
+                kept += 1;
             }
         }
-        for c in near {
-            let slot = match self.keys.iter().position(|k| *k == c.key) {
-                Some(at) => at,
-                None => {
-                    let Some(task) = self.new_task(i, c.key, world) else {
-                        continue;
-                    };
-                    let at = self.keys.len();
-                    if self.stack.insert(at, task.into()).is_err() || self.keys.push(c.key).is_err()
-                    {
-                        continue;
-                    }
-                    at
-                }
+        self.levels.truncate(kept);
+        // The new ones below, in the order of `near` (nearest first).
+        for (c, _) in near.iter().zip(matched).filter(|(_, m)| !m) {
+            let Some(level) = self.new_level(i, c.key, world) else {
+                continue;
             };
-            if let Key::Robot(j) = c.key {
-                let j = j as usize;
-                let (centre, velocity) = self.share(i, j, world);
-                if let Builtin::Obstacle(o) = &mut self.stack.slots_mut()[slot].task {
-                    // Published positions and velocities are finite and in
-                    // range (a robot whose state leaves the range is diverged
-                    // and stops), and so is a point between two of them.
-                    let _ = o.set_centre(centre);
-                    let _ = o.set_velocity(velocity);
-                }
+            if self.levels.push(level).is_ok() {
+                self.follow(self.levels.len() - 1, i, world);
             }
         }
     }
 
-    /// The keep-apart level enforced as inequalities over the NSB command
+    /// Level `l`'s neighbour where it is now and how fast it moves (see
+    /// [`Agent::share`]); a static obstacle's level has nothing to follow.
+    fn follow(&mut self, l: usize, i: usize, world: &World<'_>) {
+        if let Key::Robot(j) = self.levels[l].key {
+            let (centre, velocity) = self.share(i, j as usize, world);
+            let level = &mut self.levels[l];
+            // As `Obstacle::set_centre` moves a circle: by the difference.
+            level.centre += centre - level.centre;
+            level.velocity = velocity;
+        }
+    }
+
+    /// The keep-apart level enforced as inequalities over the stack's command
     /// `v` (see [`crate::halfplane`]): every detected neighbour's and
     /// obstacle's damper constraint `r̂·v ≥ λ (d − σ) + r̂·u`, nearest first.
     fn settle(&self, v: Vector2<f64>) -> Vector2<f64> {
-        let mut planes = heapless::Vec::<(f64, HalfPlane), MAX_TASKS>::new();
-        for slot in &self.stack.slots()[..self.keys.len()] {
-            let (Builtin::Obstacle(o), Some(a)) = (&slot.task, slot.output().approach()) else {
-                continue;
-            };
-            if a.detected() {
-                let normal = slot.output().jacobian.row(0);
-                let bound = a.gain * (a.desired - a.clearance) + normal.dot(&o.velocity());
-                let plane = HalfPlane { normal, bound };
-                // Nearest (smallest σ) first; ties keep the slot order.
-                let at = planes
-                    .iter()
-                    .position(|(c, _)| a.clearance < *c)
-                    .unwrap_or(planes.len());
-                let _ = planes.insert(at, (a.clearance, plane));
+        let levels = &self.levels;
+        // The detected levels by gap, nearest first; ties keep the level order.
+        let mut order = [0usize; LEVELS];
+        let mut n = 0;
+        for (l, level) in levels.iter().enumerate() {
+            if level.plane.is_some() {
+                let mut at = n;
+                while at > 0 && level.gap < levels[order[at - 1]].gap {
+                    order[at] = order[at - 1];
+                    at -= 1;
+                }
+                order[at] = l;
+                n += 1;
             }
         }
         let mut sorted = [HalfPlane {
             normal: Vector2::zeros(),
             bound: 0.0,
-        }; MAX_TASKS];
-        for (to, (_, h)) in sorted.iter_mut().zip(&planes) {
-            *to = *h;
+        }; LEVELS];
+        for (to, &l) in sorted.iter_mut().zip(&order[..n]) {
+            if let Some(plane) = levels[l].plane {
+                *to = plane;
+            }
         }
-        halfplane::solve(v, &sorted[..planes.len()], self.max_speed.min(1e9))
+        halfplane::solve(v, &sorted[..n], self.max_speed.min(1e9))
     }
 
     /// Where robot i's keep-apart task for neighbour j puts the obstacle,
@@ -329,53 +468,102 @@ impl Agent {
         (p + offset * (placed / distance), (self.velocity + u) * 0.5)
     }
 
-    /// A fresh keep-apart task for `key`, seen from robot `i` at `p`.
-    fn new_task(&self, i: usize, key: Key, world: &World<'_>) -> Option<Obstacle<f64, 2>> {
+    /// A fresh keep-apart level for `key`, seen from robot `i`.
+    fn new_level(&self, i: usize, key: Key, world: &World<'_>) -> Option<KeepApart> {
         let r = world.recipe;
-        let escape = match r.escape {
-            Some(f) => Escape::Tangential {
-                speed: f * self.max_speed,
-            },
-            None => Escape::None,
-        };
-        match key {
+        let (centre, radius, desired, detection) = match key {
             Key::Robot(j) => {
                 let j = j as usize;
-                let mut o = r.prototype.with_escape(escape);
-                o.set_shape(Shape::Circle {
-                    centre: Vector2::from(world.positions[j]),
-                    radius: world.radii[i] + world.radii[j] + 2.0 * r.look_ahead,
-                });
-                Some(o)
+                let radius = world.radii[i] + world.radii[j] + 2.0 * r.look_ahead;
+                let o = &r.prototype;
+                (
+                    Vector2::from(world.positions[j]),
+                    radius,
+                    o.desired(),
+                    o.detection(),
+                )
             }
             Key::Obstacle(s) => {
-                // The shape inflated by the body: d and thr grow by its radius.
+                // The shape inflated by the body: d and thr grow by its radius
+                // (checked as the obstacle task checks them).
                 let own = world.radii[i] + r.look_ahead;
-                Obstacle::new(
-                    world.obstacles[s as usize],
-                    r.clearance + own,
-                    r.detection + own,
-                )
-                .and_then(|o| o.with_gain(r.prototype.gain()))
-                .map(|o| o.with_rule(r.prototype.rule()).with_escape(escape))
-                .ok()
+                let shape = world.obstacles[s as usize];
+                let o = Obstacle::new(shape, r.clearance + own, r.detection + own).ok()?;
+                (shape.centre(), 0.0, o.desired(), o.detection())
             }
+        };
+        Some(KeepApart {
+            key,
+            centre,
+            radius,
+            velocity: Vector2::zeros(),
+            desired,
+            detection,
+            memory: Memory::default(),
+            activation: 0.0,
+            gap: f64::INFINITY,
+            plane: None,
+        })
+    }
+
+    /// The keep-apart levels, highest priority first.
+    pub(crate) fn levels(&self) -> &[KeepApart] {
+        &self.levels
+    }
+}
+
+/// `a` comes before `b`: by gap, then key (a total order: gaps are finite).
+#[inline]
+fn before(a: &Candidate, b: &Candidate) -> bool {
+    a.gap < b.gap || (a.gap == b.gap && a.key < b.key)
+}
+
+/// The K nearest candidates so far, sorted by [`before`]: a crowd offers
+/// dozens within reach, most of them farther than the K-th, which costs one
+/// comparison; a nearer one is put in place by one insertion-sort pass.
+struct Nearest {
+    cap: usize,
+    len: usize,
+    items: [Candidate; LEVELS],
+}
+
+impl Nearest {
+    fn new(cap: usize) -> Self {
+        Self {
+            cap: cap.min(LEVELS),
+            len: 0,
+            items: [Candidate {
+                gap: f64::INFINITY,
+                key: Key::Robot(0),
+            }; LEVELS],
         }
     }
 
-    /// What the keep-apart slots follow, highest priority first.
-    pub(crate) fn keys(&self) -> &[Key] {
-        &self.keys
+    #[inline]
+    fn offer(&mut self, c: Candidate) {
+        if self.len == self.cap {
+            if self.cap == 0 || !before(&c, &self.items[self.cap - 1]) {
+                return;
+            }
+        } else {
+            self.len += 1;
+        }
+        let mut at = self.len - 1;
+        while at > 0 && before(&c, &self.items[at - 1]) {
+            self.items[at] = self.items[at - 1];
+            at -= 1;
+        }
+        self.items[at] = c;
+    }
+
+    fn as_slice(&self) -> &[Candidate] {
+        &self.items[..self.len]
     }
 }
 
 /// Inserts `c` into `list` (sorted by gap, then key), keeping at most `cap`.
 fn insert_sorted<const M: usize>(list: &mut heapless::Vec<Candidate, M>, cap: usize, c: Candidate) {
     let before = |a: &Candidate, b: &Candidate| a.gap < b.gap || (a.gap == b.gap && a.key < b.key);
-    // Most candidates in a crowd are farther than the K-th nearest so far.
-    if list.len() >= cap && list.last().is_none_or(|last| !before(&c, last)) {
-        return;
-    }
     let at = list
         .iter()
         .position(|x| before(&c, x))

@@ -1,12 +1,14 @@
 //! The neighbour index: a uniform grid over the robots' bounding box.
 //!
-//! Cells are squares of side `cell ≥ r` for every query radius `r`, so the
-//! robots within `r` of a point lie in the (at most) 3 × 3 block of cells
-//! that the query square `[p − r, p + r]²` touches. The grid is rebuilt each
-//! step by a counting sort (O(n), robots in index order within a cell, so
-//! every query visits candidates in an order fixed by the state alone). Its
-//! size is capped at about `4n` cells: a sparse swarm gets larger cells,
-//! which is still correct, just slower, and never a memory blow-up.
+//! A query visits the cells that the square `[p − r, p + r]²` touches, a
+//! superset of the robots within `r` of `p`, for any cell size. Cells a third
+//! of the search radius wide make that square's cells cover
+//! `(2r + r/3)²` on average instead of the `(3r)²` of cells as wide as the
+//! radius: 40 % fewer candidates to test. The grid is rebuilt each step by a
+//! counting sort (O(n), robots in index order within a cell, so every query
+//! visits candidates in an order fixed by the state alone). Its size is
+//! capped at about `16n` cells (64 bytes a robot): a sparse swarm gets larger
+//! cells, which is still correct, just slower, and never a memory blow-up.
 
 /// Robots binned by cell; only the robots passed as `present` are indexed.
 #[derive(Clone, Debug, Default)]
@@ -49,8 +51,8 @@ impl Grid {
             };
         }
         let span = [(hi[0] - lo[0]).max(0.0), (hi[1] - lo[1]).max(0.0)];
-        // At most ≈ 4n cells: enlarge the cell until the grid fits.
-        let budget = (4 * count).max(16) as f64;
+        // At most ≈ 16n cells: enlarge the cell until the grid fits.
+        let budget = (16 * count).max(16) as f64;
         let mut cell = min_cell;
         let cells = |c: f64| ((span[0] / c).floor() + 1.0) * ((span[1] / c).floor() + 1.0);
         if cells(cell) > budget {
@@ -160,7 +162,7 @@ mod tests {
                 .map(|_| [next() * spread, next() * spread])
                 .collect();
             let grid = Grid::build(&p, r, |i| i % 7 != 3);
-            assert!(grid.cells() <= 4 * 400);
+            assert!(grid.cells() <= 16 * 400);
             for (i, a) in p.iter().enumerate() {
                 let mut found = Vec::new();
                 grid.for_each_near(a, r, |j, q| {

@@ -11,6 +11,7 @@ pub mod options;
 pub mod report;
 mod swarm;
 
+pub use agent::{KeepApart, Key};
 pub use contacts::{Closest, Contacts};
 pub use error::SwarmError;
 pub use nsb_core::sim::Outcome;

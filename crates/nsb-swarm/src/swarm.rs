@@ -18,7 +18,7 @@ use nsb_core::prelude::*;
 use rayon::prelude::*;
 
 use crate::CHUNK;
-use crate::agent::{Agent, Body, Key, Recipe, Stack, World};
+use crate::agent::{Agent, Body, KeepApart, Recipe, World};
 use crate::contacts::{Bodies, Contacts};
 use crate::error::SwarmError;
 use crate::grid::Grid;
@@ -257,7 +257,7 @@ impl Swarm {
         let r = &self.recipe;
         let reach = r.detection + 2.0 * (r.largest_radius + r.look_ahead);
         let present = &self.present;
-        self.grid = Grid::build(&self.positions, reach, |i| present[i]);
+        self.grid = Grid::build(&self.positions, reach / 3.0, |i| present[i]);
         let bodies = Bodies {
             positions: &self.positions,
             centres: &self.centres,
@@ -344,10 +344,9 @@ impl Swarm {
             return Err(SwarmError::NoRobot { index: i, robots });
         };
         let target = Vector2::from(goal);
-        let last = a.stack.slots().len() - 1;
-        if let Builtin::Goal(g) = &mut a.stack.slots_mut()[last].task {
-            g.set_target(target).map_err(robot_err(i, "goals"))?;
-        }
+        a.goal_task
+            .set_target(target)
+            .map_err(robot_err(i, "goals"))?;
         a.goal = target;
         if a.outcome == Outcome::Reached {
             a.outcome = Outcome::Running;
@@ -357,24 +356,18 @@ impl Swarm {
         Ok(())
     }
 
-    /// Robot `i`'s controller, with each task's latest output (its
-    /// keep-apart slots first, in the order of [`Swarm::followed`], the goal last).
-    pub fn controller(&self, i: usize) -> Option<&Controller<f64, Builtin<f64, 2>, 2, MAX_TASKS>> {
-        self.agents.get(i).map(|a| &a.stack)
+    /// Robot `i`'s keep-apart levels, highest priority first, each with its
+    /// task's state and latest output (its goal task lies below them all).
+    pub fn keep_apart(&self, i: usize) -> Option<&[KeepApart]> {
+        self.agents.get(i).map(|a| a.levels())
     }
 
-    /// What robot `i`'s keep-apart slots follow, highest priority first (the
-    /// controller's slots in the same order): `(true, j)` for robot j,
-    /// `(false, s)` for static obstacle s.
+    /// What robot `i`'s keep-apart levels follow, highest priority first (as
+    /// [`Swarm::keep_apart`]): `(true, j)` for robot j, `(false, s)` for
+    /// static obstacle s.
     pub fn followed(&self, i: usize) -> Vec<(bool, usize)> {
         self.agents.get(i).map_or_else(Vec::new, |a| {
-            a.keys()
-                .iter()
-                .map(|k| match *k {
-                    Key::Robot(j) => (true, j as usize),
-                    Key::Obstacle(s) => (false, s as usize),
-                })
-                .collect()
+            a.levels().iter().map(KeepApart::followed).collect()
         })
     }
 
@@ -493,6 +486,7 @@ fn resolve(
         .with_rule(o.rule);
     Ok(Recipe {
         dt,
+        scheme: o.scheme,
         neighbours: o.neighbours,
         clearance,
         detection,
@@ -536,25 +530,27 @@ fn agent(
             Body::Unicycle(u)
         }
     };
-    let mut stack: Stack = Controller::new(o.scheme);
-    if o.speed_limit {
-        stack = stack
-            .with_speed_limit(max_speed)
-            .map_err(robot_err(i, "max_speeds"))?;
-    }
+    let speed_limit = if o.speed_limit {
+        Some(check(max_speed, Param::SpeedLimit).map_err(robot_err(i, "max_speeds"))?)
+    } else {
+        None
+    };
     let cruise = max_speed * (1.0 - o.jitter * unit_hash(i));
     let goal_task = Goal::new(goal, o.goal_gain.unwrap_or(1.0 / r.dt))
         .map_err(robot_err(i, "goals"))?
         .with_max_speed(cruise)
         .map_err(robot_err(i, "max_speeds"))?;
-    stack
-        .push(goal_task.into())
-        .map_err(core_err("neighbours"))?;
+    let escape = match r.escape {
+        Some(f) => Escape::Tangential {
+            speed: f * max_speed,
+        },
+        None => Escape::None,
+    };
     let tolerance = o
         .goal_tolerance
         .unwrap_or((max_speed * r.dt).max(2.0 * r.look_ahead));
     let tolerance = check(tolerance, Param::Tolerance).map_err(core_err("goal_tolerance"))?;
-    let mut a = Agent::new(stack, body, goal, tolerance, max_speed);
+    let mut a = Agent::new(goal_task, escape, speed_limit, body, tolerance, max_speed);
     a.stall_distance = o.stall_distance.unwrap_or(radius);
     Ok(a)
 }

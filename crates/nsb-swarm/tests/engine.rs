@@ -61,15 +61,14 @@ fn each_slot_follows_its_neighbour_and_keeps_its_state() {
             break;
         }
         if s.followed(0) == [(true, 1)] {
-            let c = s.controller(0).unwrap();
-            assert_eq!(c.slots().len(), 2); // keep-apart, goal
-            let task = format!("{:?}", c.slots()[0].task);
-            let side = task.split("escape_side: ").nth(1).unwrap();
-            sides.push(side.split(' ').next().unwrap().to_owned());
+            let levels = s.keep_apart(0).unwrap();
+            assert_eq!(levels.len(), 1);
+            assert_eq!(levels[0].followed(), (true, 1));
+            sides.push(levels[0].memory().escape_side);
         }
     }
     assert_eq!(s.report().reached, 2);
-    let chosen: Vec<&String> = sides.iter().filter(|x| x.starts_with("Some")).collect();
+    let chosen: Vec<f64> = sides.iter().flatten().copied().collect();
     assert!(chosen.len() > 5, "{sides:?}");
     assert!(chosen.windows(2).all(|w| w[0] == w[1]), "{sides:?}");
 }

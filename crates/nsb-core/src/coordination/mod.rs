@@ -46,6 +46,39 @@ crate::names::names!(Scheme, "scheme", [
     NsbStrict => "nsb-strict",
 ]);
 
+impl Scheme {
+    /// One level of the scheme, from the lowest priority up: task output
+    /// `out` (with its `tuning`) over `below`, what the tasks below it
+    /// propose. The strict NSB combines level by level as NSB does here; its
+    /// command is [`nsb::strict`] over all outputs once they are known.
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::prelude::*;
+    /// use nsb_core::nalgebra::Vector2;
+    /// let mut avoid = TaskOutput::<f64, 2>::inactive();
+    /// avoid.activation = 1.0;
+    /// avoid.jacobian = Jacobian::from_row(Vector2::new(1.0, 0.0));
+    /// avoid.velocity = Vector2::new(0.5, 0.0);
+    /// let below = Vector2::new(-3.0, 4.0);
+    /// assert_eq!(Scheme::Nsb.combine(&avoid, &Tuning::default(), below), Vector2::new(0.5, 4.0));
+    /// assert_eq!(Scheme::Lcs.combine(&avoid, &Tuning::default(), below), Vector2::new(0.5, 0.0));
+    /// ```
+    #[inline]
+    pub fn combine<T: Real, const N: usize>(
+        self,
+        out: &crate::task::TaskOutput<T, N>,
+        tuning: &Tuning<T>,
+        below: nalgebra::SVector<T, N>,
+    ) -> nalgebra::SVector<T, N> {
+        match self {
+            Scheme::Lcs => lcs::subsume(out, tuning, below),
+            Scheme::Msc => msc::blend(out, tuning, below),
+            Scheme::Nsb | Scheme::NsbStrict => nsb::nested(out, below),
+        }
+    }
+}
+
 /// Per-task settings of the schemes that need them.
 ///
 /// # Example

@@ -16,7 +16,7 @@ mod wall_follow;
 pub use builtin::{Builtin, TaskKind};
 pub use escape::Escape;
 pub use goal::Goal;
-pub use obstacle::Obstacle;
+pub use obstacle::{Distance, Measured, Memory, Obstacle};
 pub use shape::{Polygon, Shape, ShapeKind};
 pub use wall_follow::WallFollow;
 

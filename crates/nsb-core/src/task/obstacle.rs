@@ -8,7 +8,7 @@ use crate::limits::{check, check_vector};
 use crate::linalg::Jacobian;
 use crate::real::{Real, norm, to_f64, tolerance};
 use crate::task::escape::Escape;
-use crate::task::shape::{Polygon, Shape};
+use crate::task::shape::{Nearest, Polygon, Shape};
 use crate::task::{Context, Measure, Task, TaskOutput};
 
 /// Keep a clearance `d` from an obstacle [`Shape`] (a point in the paper).
@@ -226,46 +226,23 @@ pub(crate) fn zones<T: Real>(d: T, thr: T) -> Result<(T, T), Error> {
 
 impl<T: Real, const N: usize> Task<T, N> for Obstacle<T, N> {
     fn evaluate(&mut self, ctx: &Context<T, N>) -> TaskOutput<T, N> {
-        let v_ref = ctx.reference(self.reference);
         let near = self.shape.nearest(&ctx.position);
-        // Eq. (13); where it is undefined, a documented finite direction.
-        let r_hat = near.normal.unwrap_or_else(|| {
-            let speed = norm(&v_ref);
-            if speed > tolerance::<T>() {
-                -v_ref / speed
-            } else {
-                let mut e = SVector::zeros();
-                e[0] = T::one();
-                e
-            }
-        });
-        let (distance, radius) = near.reach;
-        let towards = r_hat.dot(&self.velocity);
-        let approach = Approach::new(
-            distance,
-            radius,
-            self.desired,
-            self.detection,
-            -r_hat.dot(&v_ref),
-            v_ref.norm_squared(),
-        )
-        .with_motion(-towards, self.gain);
-        let activation = self.rule.level(&approach, self.was_active);
-        self.was_active = activation > T::zero();
-        // Eq. (14) with the feed-forward of eq. (4): v1 = r̂ (λ1 (d − σ1) + r̂·u).
-        let rate = self.gain * (self.desired - approach.clearance) + towards;
-        let (bias, side) = self.escape.bias(&r_hat, &v_ref, self.escape_side);
-        if !approach.detected() {
-            self.escape_side = None;
-        } else if self.was_active {
-            self.escape_side = side;
-        }
-        TaskOutput {
-            velocity: r_hat * rate + bias,
-            jacobian: Jacobian::from_row(r_hat),
-            activation,
-            measure: Measure::Distance(approach),
-        }
+        let mut memory = Memory {
+            was_active: self.was_active,
+            escape_side: self.escape_side,
+        };
+        let params = Distance {
+            desired: self.desired,
+            detection: self.detection,
+            gain: self.gain,
+            rule: self.rule,
+            reference: self.reference,
+            escape: self.escape,
+        };
+        let out = params.evaluate(&near, &self.velocity, &mut memory, ctx);
+        self.was_active = memory.was_active;
+        self.escape_side = memory.escape_side;
+        out
     }
 
     /// Memoryless unless it keeps hysteresis memory, an escape side, or reads
@@ -284,4 +261,162 @@ impl<T: Real, const N: usize> Task<T, N> for Obstacle<T, N> {
     fn advance(&mut self, dt: T) {
         self.shape.translate(&(self.velocity * dt));
     }
+}
+
+/// An obstacle task's parameters apart from its shape and velocity (eq.
+/// 10–15): what an engine that keeps many distance tasks in compact form (a
+/// swarm's neighbours) needs to evaluate one exactly as [`Obstacle`] does.
+///
+/// # Example
+/// ```
+/// use nsb_core::prelude::*;
+/// use nsb_core::task::{Distance, Memory};
+/// use nsb_core::nalgebra::Vector2;
+/// let mut o = Obstacle::<f64, 2>::point(Vector2::new(20.0, -5.0), 8.0, 10.0)?.with_gain(10.0)?;
+/// let ctx = Context { lower: Vector2::new(5.0, 0.0), ..Context::at(Vector2::new(13.2, -1.0)) };
+/// let params = Distance { desired: 8.0, detection: 10.0, gain: 10.0, rule: o.rule(),
+///     reference: o.reference(), escape: o.escape() };
+/// let near = o.shape().nearest(&ctx.position);
+/// let out = params.evaluate(&near, &Vector2::zeros(), &mut Memory::default(), &ctx);
+/// assert_eq!(out, o.evaluate(&ctx));
+/// # Ok::<(), nsb_core::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Distance<T> {
+    /// `d`, the desired clearance (eq. 11).
+    pub desired: T,
+    /// `thr`, the detection distance.
+    pub detection: T,
+    /// λ (eq. 14).
+    pub gain: T,
+    /// When the task is active.
+    pub rule: Rule<T>,
+    /// Which velocity the activation tests read.
+    pub reference: ReferenceVelocity,
+    /// The local-minimum remedy.
+    pub escape: Escape<T>,
+}
+
+/// What a distance task remembers from step to step.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Memory<T> {
+    /// Whether it was active at the latest step (the hysteresis rule reads it).
+    pub was_active: bool,
+    /// The escape side chosen while in the detection zone.
+    pub escape_side: Option<T>,
+}
+
+impl<T: Real> Distance<T> {
+    /// One step of the task at the shape's nearest point `near` (eq. 10–15),
+    /// the obstacle moving at `velocity` (fed forward, eq. 4); updates `memory`.
+    #[inline]
+    pub fn evaluate<const N: usize>(
+        &self,
+        near: &Nearest<T, N>,
+        velocity: &SVector<T, N>,
+        memory: &mut Memory<T>,
+        ctx: &Context<T, N>,
+    ) -> TaskOutput<T, N> {
+        let m = self.measure(near, velocity, memory, ctx);
+        self.finish(&m, memory)
+    }
+
+    /// The first half of [`Distance::evaluate`]: the normal, the approach and
+    /// the activation level. An engine whose scheme ignores an inactive
+    /// task's velocity (NSB: `N = I`, no contribution) stops here for an
+    /// inactive one and only [forgets](Distance::forget) what it must.
+    #[inline]
+    pub fn measure<const N: usize>(
+        &self,
+        near: &Nearest<T, N>,
+        velocity: &SVector<T, N>,
+        memory: &Memory<T>,
+        ctx: &Context<T, N>,
+    ) -> Measured<T, N> {
+        let v_ref = ctx.reference(self.reference);
+        // Eq. (13); where it is undefined, a documented finite direction.
+        let r_hat = near.normal.unwrap_or_else(|| {
+            let speed = norm(&v_ref);
+            if speed > tolerance::<T>() {
+                -v_ref / speed
+            } else {
+                let mut e = SVector::zeros();
+                e[0] = T::one();
+                e
+            }
+        });
+        let (distance, radius) = near.reach;
+        let towards = r_hat.dot(velocity);
+        let approach = Approach::new(
+            distance,
+            radius,
+            self.desired,
+            self.detection,
+            -r_hat.dot(&v_ref),
+            v_ref.norm_squared(),
+        )
+        .with_motion(-towards, self.gain);
+        let activation = self.rule.level(&approach, memory.was_active);
+        Measured {
+            r_hat,
+            v_ref,
+            towards,
+            approach,
+            activation,
+        }
+    }
+
+    /// The second half of [`Distance::evaluate`]: the task's velocity (eq. 14
+    /// with the feed-forward of eq. 4 and the escape bias) and its memory.
+    #[inline]
+    pub fn finish<const N: usize>(
+        &self,
+        m: &Measured<T, N>,
+        memory: &mut Memory<T>,
+    ) -> TaskOutput<T, N> {
+        memory.was_active = m.activation > T::zero();
+        // Eq. (14) with the feed-forward of eq. (4): v1 = r̂ (λ1 (d − σ1) + r̂·u).
+        let rate = self.gain * (self.desired - m.approach.clearance) + m.towards;
+        let (bias, side) = self.escape.bias(&m.r_hat, &m.v_ref, memory.escape_side);
+        if !m.approach.detected() {
+            memory.escape_side = None;
+        } else if memory.was_active {
+            memory.escape_side = side;
+        }
+        TaskOutput {
+            velocity: m.r_hat * rate + bias,
+            jacobian: Jacobian::from_row(m.r_hat),
+            activation: m.activation,
+            measure: Measure::Distance(m.approach),
+        }
+    }
+
+    /// What [`Distance::finish`] leaves in `memory` for a measured task that
+    /// is inactive, without computing its velocity.
+    #[inline]
+    pub fn forget<const N: usize>(&self, m: &Measured<T, N>, memory: &mut Memory<T>) {
+        memory.was_active = m.activation > T::zero();
+        if !m.approach.detected() {
+            memory.escape_side = None;
+        } else if memory.was_active {
+            // Active after all: the side comes from the velocity's computation.
+            let (_, side) = self.escape.bias(&m.r_hat, &m.v_ref, memory.escape_side);
+            memory.escape_side = side;
+        }
+    }
+}
+
+/// A distance task measured at one step (see [`Distance::measure`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Measured<T, const N: usize> {
+    /// r̂, the outward unit normal (eq. 13): the task's Jacobian row.
+    pub r_hat: SVector<T, N>,
+    /// The reference velocity the tests read.
+    pub v_ref: SVector<T, N>,
+    /// `r̂·u`, the obstacle's velocity along r̂.
+    pub towards: T,
+    /// The distance geometry.
+    pub approach: Approach<T>,
+    /// The activation level.
+    pub activation: T,
 }
