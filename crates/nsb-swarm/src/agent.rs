@@ -85,6 +85,11 @@ pub struct KeepApart {
     /// The latest gap σ and, if detected, the damper half-plane.
     gap: f64,
     plane: Option<HalfPlane>,
+    /// The task's σ at contact (half the clearance for a neighbour that takes
+    /// half, see the crate docs; the body's radius for a static obstacle) and,
+    /// inside `d`, the contact guard's half-plane.
+    contact: f64,
+    guard: Option<HalfPlane>,
 }
 
 impl KeepApart {
@@ -289,9 +294,19 @@ impl Agent {
             let a = &m.approach;
             level.activation = m.activation;
             level.gap = a.clearance;
+            let fed = m.r_hat.dot(&level.velocity);
             level.plane = a.detected().then(|| HalfPlane {
                 normal: m.r_hat,
-                bound: a.gain * (a.desired - a.clearance) + m.r_hat.dot(&level.velocity),
+                bound: a.gain * (a.desired - a.clearance) + fed,
+            });
+            // Inside d, the damper asks for more than the speed may give (two
+            // neighbours on either side, both inside): the guard, taken
+            // before every damper plane, lets this robot's share of the gap
+            // close by at most half in a step, so no pair touches whatever
+            // the dampers give up.
+            level.guard = (a.clearance < a.desired).then(|| HalfPlane {
+                normal: m.r_hat,
+                bound: -0.5 * (a.clearance - level.contact) / r.dt + fed,
             });
             if lazy && m.activation <= 0.0 {
                 // NSB passes an inactive level's `below` through unchanged.
@@ -403,11 +418,17 @@ impl Agent {
     /// [`Agent::share`]); a static obstacle's level has nothing to follow.
     fn follow(&mut self, l: usize, i: usize, world: &World<'_>) {
         if let Key::Robot(j) = self.levels[l].key {
-            let (centre, velocity) = self.share(i, j as usize, world);
+            let (centre, velocity, half) = self.share(i, j as usize, world);
             let level = &mut self.levels[l];
             // As `Obstacle::set_centre` moves a circle: by the difference.
             level.centre += centre - level.centre;
             level.velocity = velocity;
+            // σ' = ½ (σ + d) when shared: ½ d at contact.
+            level.contact = if half {
+                0.5 * world.recipe.clearance
+            } else {
+                0.0
+            };
         }
     }
 
@@ -430,16 +451,19 @@ impl Agent {
                 n += 1;
             }
         }
+        // The contact guards first, then the dampers, each nearest first.
         let mut sorted = [HalfPlane {
             normal: Vector2::zeros(),
             bound: 0.0,
-        }; LEVELS];
-        for (to, &l) in sorted.iter_mut().zip(&order[..n]) {
-            if let Some(plane) = levels[l].plane {
-                *to = plane;
-            }
+        }; halfplane::MAX_PLANES];
+        let guards = order[..n].iter().filter_map(|&l| levels[l].guard);
+        let dampers = order[..n].iter().filter_map(|&l| levels[l].plane);
+        let mut count = 0;
+        for (to, plane) in sorted.iter_mut().zip(guards.chain(dampers)) {
+            *to = plane;
+            count += 1;
         }
-        halfplane::solve(v, &sorted[..n], self.max_speed.min(1e9))
+        halfplane::solve(v, &sorted[..count], self.max_speed.min(1e9))
     }
 
     /// Where robot i's keep-apart task for neighbour j puts the obstacle,
@@ -449,23 +473,28 @@ impl Agent {
     /// towards `p_j` (so its gap σ' obeys `σ' − d = α (σ − d)`), moving at
     /// `(1 − α) v_i + α v_j`. α = ½ for a running neighbour (it does its half),
     /// 1 for one that has stopped, or without reciprocity.
-    fn share(&self, i: usize, j: usize, world: &World<'_>) -> (Vector2<f64>, Vector2<f64>) {
+    /// Whether the avoidance is shared is the third value.
+    fn share(&self, i: usize, j: usize, world: &World<'_>) -> (Vector2<f64>, Vector2<f64>, bool) {
         let r = world.recipe;
         let p = self.body.position();
         let q = Vector2::from(world.positions[j]);
         let u = Vector2::from(world.velocities[j]);
         if !(r.reciprocal && world.running[j]) {
-            return (q, u);
+            return (q, u, false);
         }
         let offset = q - p;
         let distance = offset.norm();
         if distance <= 0.0 {
-            return (q, u);
+            return (q, u, false);
         }
         let reach = world.radii[i] + world.radii[j] + 2.0 * r.look_ahead;
         let gap = distance - reach;
         let placed = reach + 0.5 * gap + 0.5 * r.clearance;
-        (p + offset * (placed / distance), (self.velocity + u) * 0.5)
+        (
+            p + offset * (placed / distance),
+            (self.velocity + u) * 0.5,
+            true,
+        )
     }
 
     /// A fresh keep-apart level for `key`, seen from robot `i`.
@@ -503,6 +532,8 @@ impl Agent {
             activation: 0.0,
             gap: f64::INFINITY,
             plane: None,
+            contact: desired - r.clearance,
+            guard: None,
         })
     }
 

@@ -25,6 +25,10 @@ pub(crate) struct HalfPlane {
 
 const EPS: f64 = 1e-12;
 
+/// The most half-planes [`solve`] takes (two per keep-apart level: the
+/// contact guard and the damper); any beyond are left out.
+pub(crate) const MAX_PLANES: usize = 2 * crate::options::MAX_TASKS;
+
 /// The velocity closest to `preferred` (clipped to the disc) that satisfies
 /// `planes` in order; a plane that cannot hold with those before it is met
 /// as nearly as they allow (its deficit minimised), and that level is then
@@ -38,7 +42,7 @@ pub(crate) fn solve(preferred: Vector2<f64>, planes: &[HalfPlane], max_speed: f6
     let mut taken = [HalfPlane {
         normal: Vector2::zeros(),
         bound: 0.0,
-    }; crate::options::MAX_TASKS];
+    }; MAX_PLANES];
     for (count, h) in planes.iter().take(taken.len()).enumerate() {
         let mut h = *h;
         if h.normal.dot(&v) < h.bound - EPS {

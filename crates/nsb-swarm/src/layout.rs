@@ -21,7 +21,12 @@ pub fn circle(n: usize, radius: f64, centre: [f64; 2]) -> (Vec<[f64; 2]>, Vec<[f
 
 /// `copies` circle swaps of `n` robots each, on a square grid of centres
 /// `spacing` apart (far enough, and they never interact): the same work per
-/// robot at any scale.
+/// robot at any scale. Robot `c · n + k` is robot k of copy c.
+///
+/// The copies start alike but do not run alike: the engine's speed
+/// [`jitter`](crate::SwarmOptions::jitter) is a hash of the global index, so
+/// each copy gets its own spread of cruising speeds (its own makespan, its
+/// own closest pair); tables of tiled runs report the worst copy.
 ///
 /// # Example
 /// ```
@@ -44,4 +49,23 @@ pub fn tiled_circles(
         goals.extend(g);
     }
     (starts, goals)
+}
+
+/// `n` robots on one circle swap whose circumference grows with `n`, each
+/// `spacing` from the next along it (radius `n · spacing / 2π`), around
+/// `centre`: one big crowd with neighbours as far apart as in a small
+/// circle of the same spacing. RVO2's Circle (250 robots, radius 200 m) has a
+/// spacing of `2π · 200 / 250 ≈ 5.03` m.
+///
+/// # Example
+/// ```
+/// use std::f64::consts::TAU;
+/// let spacing = TAU * 200.0 / 250.0;
+/// let (starts, goals) = nsb_swarm::layout::crowd(1000, spacing, [0.0, 0.0]);
+/// assert_eq!(starts.len(), 1000);
+/// assert!((starts[0][0] - 800.0).abs() < 1e-9); // four times the classic radius
+/// assert!((goals[0][0] + 800.0).abs() < 1e-9);
+/// ```
+pub fn crowd(n: usize, spacing: f64, centre: [f64; 2]) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
+    circle(n, n as f64 * spacing / TAU, centre)
 }

@@ -263,3 +263,36 @@ fn the_paper_rule_runs_too_and_is_told_apart() {
     assert_eq!(report.robots, 20);
     assert_eq!(report.reached + report.timed_out + report.stuck, 20);
 }
+
+#[test]
+fn robots_that_start_inside_the_clearance_but_apart_never_touch() {
+    // d = 3 V Δt = 0.3 by default. Inside d the damper asks for more than
+    // the speed gives when neighbours press from both sides (a packed ring);
+    // the contact guard, taken before the dampers, still lets no pair touch.
+    // A ring packed inside d jams (robots time out, as the crate docs say of
+    // rings that arrive together), so arrival is asserted for the pair only.
+    for gap in [0.01, 0.1, 0.25] {
+        let pair = (
+            vec![[0.0, 0.0], [1.0 + gap, 0.0]],
+            vec![[6.0, 0.0], [-5.0, 0.0]],
+        );
+        let n = 50;
+        let ring = layout::crowd(n, 1.0 + gap, [0.0, 0.0]);
+        for (starts, goals) in [pair, ring] {
+            let mut s =
+                Swarm::new(&starts, &goals, 0.5, 1.0, 0.1, SwarmOptions::default()).unwrap();
+            let first = s.contacts().closest.unwrap().gap;
+            // (A ring's chord is a little shorter than its arc.)
+            assert!(first > 0.0 && first < gap + 1e-9, "{first}");
+            let report = s.run(2000);
+            if starts.len() == 2 {
+                assert_eq!(report.reached, 2, "gap {gap}: {report}");
+            }
+            assert_eq!(report.contacts.pair_steps, 0, "gap {gap}: {report}");
+            assert!(
+                report.contacts.closest.unwrap().gap > 0.0,
+                "gap {gap}: {report}"
+            );
+        }
+    }
+}
