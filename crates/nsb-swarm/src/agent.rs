@@ -295,7 +295,7 @@ impl Agent {
             level.activation = m.activation;
             level.gap = a.clearance;
             let fed = m.r_hat.dot(&level.velocity);
-            level.plane = a.detected().then(|| HalfPlane {
+            level.plane = a.detected().then_some(HalfPlane {
                 normal: m.r_hat,
                 bound: a.gain * (a.desired - a.clearance) + fed,
             });
@@ -304,7 +304,7 @@ impl Agent {
             // before every damper plane, lets this robot's share of the gap
             // close by at most half in a step, so no pair touches whatever
             // the dampers give up.
-            level.guard = (a.clearance < a.desired).then(|| HalfPlane {
+            level.guard = (a.clearance < a.desired).then_some(HalfPlane {
                 normal: m.r_hat,
                 bound: -0.5 * (a.clearance - level.contact) / r.dt + fed,
             });
