@@ -1,6 +1,9 @@
 //! The RVO2 "Circle" benchmark under nsb: prints steps until all arrived,
 //! collisions, robots never arriving and the closest pair.
 //!
+//! A fingerprint of the final state (FNV-1a over the positions' bits) tells
+//! whether a change to the engine kept every bit of the run.
+//!
 //! `cargo run --release -p nsb-swarm --example circle [copies] [max_steps]`
 
 use std::time::Instant;
@@ -11,12 +14,17 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let copies: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(1);
     let max_steps: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(20_000);
+    let detection: Option<f64> = match args.next().as_deref() {
+        Some("default") => None,
+        Some(x) => x.parse().ok(),
+        None => Some(15.0 - 3.0),
+    };
     let (starts, goals) = layout::tiled_circles(copies, 250, 200.0, 450.0);
     // RVO2's 10 neighbours within 15 m (centre to centre) are a detection gap
     // of 15 − 2·1.5 = 12 m here.
     let options = SwarmOptions {
         neighbours: 10,
-        detection: Some(15.0 - 3.0),
+        detection,
         ..SwarmOptions::default()
     };
     let mut swarm = match Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, options) {
@@ -31,6 +39,13 @@ fn main() {
     let secs = t.elapsed().as_secs_f64();
     println!("{report}");
     println!("robots never arriving: {}", report.not_arrived());
+    let fingerprint = swarm
+        .positions_flat()
+        .iter()
+        .fold(0xcbf2_9ce4_8422_2325_u64, |h, x| {
+            (h ^ x.to_bits()).wrapping_mul(0x100_0000_01b3)
+        });
+    println!("state fingerprint {fingerprint:016x}");
     println!(
         "{:.2} s, {:.3} M agent-steps/s",
         secs,

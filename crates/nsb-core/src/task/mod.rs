@@ -17,9 +17,9 @@ mod wall_follow;
 pub use builtin::{Builtin, TaskKind};
 pub use escape::Escape;
 pub use goal::Goal;
-pub use obstacle::Obstacle;
+pub use obstacle::{Distance, Measured, Memory, Obstacle};
 pub use outline::{DEFAULT_VERTICES, OutlineError, Pieces, Polygon, Polyline};
-pub use shape::{Shape, ShapeKind};
+pub use shape::{Nearest, Shape, ShapeKind};
 pub use wall_follow::WallFollow;
 
 use nalgebra::SVector;
