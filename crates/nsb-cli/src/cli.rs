@@ -17,12 +17,14 @@ use nsb_scenario::scenario::{AnyScenario, DEFAULT_MAX_RECORDS, Limits, Scenario}
 use nsb_scenario::summary::RunSummary;
 use nsb_scenario::trace::{Trace, simulate};
 
+mod swarm;
 mod team;
 
 const EXAMPLES: &str = "\
 Examples:
   nsb run scenarios/paper.toml                 # LCS, MSC, NSB: table, CSV, JSON, SVG in out/
   nsb run scenarios/formation.toml             # a team of 4 robots keeps a square
+  nsb run scenarios/circle-swap.toml           # a swarm of 24 robots swaps places
   nsb run scenarios/paper.toml --scheme nsb    # one scheme only
   nsb run scenarios/field.toml --out results --format json
   nsb check scenarios/chatter.toml             # validate only
@@ -39,7 +41,7 @@ Examples:
 Writes to DIR (default out/): <scenario>-<scheme>.csv (one row per step),
 <scenario>-summary.json (the table), <scenario>-<figure>.svg (trajectory, zoom,
 velocity, distance, angles, activation; for a team: trajectory, formation-error,
-barycenter-error, distance). The files appear all together or not at all: if
+barycenter-error, distance; for a swarm: one CSV row per robot and trajectory). The files appear all together or not at all: if
 any cannot be written, none is and the old ones stay as they were.
 
 Exit codes: 0 ok, 1 run-time error (cannot write output), 2 bad input.";
@@ -137,7 +139,7 @@ fn runtime(message: String) -> Failure {
     Failure { code: 1, message }
 }
 
-/// Reads and validates the scenario (one robot or a team), and prints its
+/// Reads and validates the scenario (one robot, a team or a swarm), and prints its
 /// warnings (e.g. a goal ranked above other tasks, which NSB then ignores)
 /// on stderr.
 fn read(path: &Path, max_records: u64) -> Result<AnyScenario, Failure> {
@@ -200,6 +202,7 @@ fn check(file: &Path, max_records: u64) -> Result<(), Failure> {
     let s = match read(file, max_records)? {
         AnyScenario::Robot(s) => s,
         AnyScenario::Team(t) => return team::check(file, &t),
+        AnyScenario::Swarm(w) => return swarm::check(file, &w),
     };
     let schemes: Vec<&str> = s.schemes().iter().map(|k| k.name()).collect();
     stdout(&format!(
@@ -227,6 +230,7 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
     let scenario: Box<Scenario> = match read(&args.file, args.max_records)? {
         AnyScenario::Robot(s) => s,
         AnyScenario::Team(t) => return team::run(args, &t),
+        AnyScenario::Swarm(w) => return swarm::run(args, &w),
     };
     let traces: Vec<Trace> = schemes(scenario.schemes(), args.scheme)
         .into_iter()

@@ -5,6 +5,7 @@ pub mod outline;
 pub mod robot;
 pub mod scenario;
 pub mod summary;
+pub mod swarm;
 pub mod team;
 pub mod trace;
 

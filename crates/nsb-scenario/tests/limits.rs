@@ -27,7 +27,7 @@ fn the_default_limit_passes_every_shipped_scenario() {
     for entry in std::fs::read_dir(dir).unwrap() {
         let path = entry.unwrap().path();
         if path.extension().is_some_and(|e| e == "toml") {
-            // One-robot and team scenarios alike.
+            // One-robot, team and swarm scenarios alike.
             AnyScenario::from_path_with(&path, &Limits::default())
                 .unwrap_or_else(|e| panic!("{e}"));
         }

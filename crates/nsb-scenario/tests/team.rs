@@ -498,7 +498,7 @@ fn formation() -> TeamScenario {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/formation.toml");
     match AnyScenario::from_path_with(&path, &Limits::default()).unwrap() {
         AnyScenario::Team(t) => *t,
-        AnyScenario::Robot(_) => panic!("formation.toml is a team scenario"),
+        _ => panic!("formation.toml is a team scenario"),
     }
 }
 

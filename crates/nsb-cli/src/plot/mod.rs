@@ -13,7 +13,8 @@
 //! Every coordinate in the SVG is a finite number.
 //!
 //! A team scenario has figures of its own ([`render_team`]): the robots'
-//! trajectories, the formation and barycenter errors and the distances kept.
+//! trajectories, the formation and barycenter errors and the distances kept;
+//! a swarm scenario its robots' paths ([`render_swarm`]).
 
 mod axis;
 mod error;
@@ -21,12 +22,14 @@ mod figures;
 mod framing;
 mod panels;
 mod style;
+mod swarm;
 mod team;
 mod team_figures;
 mod trajectory;
 mod window;
 
 pub use error::PlotError;
+pub use swarm::render_swarm;
 pub use team::render_team;
 
 use nsb_scenario::scenario::{Model, Scenario};

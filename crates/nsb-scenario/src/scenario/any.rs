@@ -1,13 +1,14 @@
-//! A scenario file of either format: one robot (`[robot]`) or a team
-//! (`[team]`), told apart by its tables.
+//! A scenario file of any format: one robot (`[robot]`), a team
+//! (`[team]`) or a swarm (`[swarm]`), told apart by its tables.
 
 use std::path::Path;
 
 use super::read::parse_file;
+use super::swarm::{SwarmScenario, is_swarm};
 use super::team::{TeamScenario, is_team};
 use super::{Limits, Scenario, ScenarioError};
 
-/// A validated scenario of either format.
+/// A validated scenario of any format.
 ///
 /// # Example
 /// ```
@@ -17,6 +18,8 @@ use super::{Limits, Scenario, ScenarioError};
 /// assert!(matches!(AnyScenario::from_toml_str(team, "<string>"), Ok(AnyScenario::Team(_))));
 /// let robot = "[robot]\nstart = [0.0, 0.0]\n[[tasks]]\nkind = \"goal\"\nposition = [20.0, 0.0]\n";
 /// assert!(matches!(AnyScenario::from_toml_str(robot, "<string>"), Ok(AnyScenario::Robot(_))));
+/// let swarm = "[swarm]\nradius = 0.5\nmax_speed = 1.0\n[[swarm.circle]]\nn = 6\nradius = 5.0\n";
+/// assert!(matches!(AnyScenario::from_toml_str(swarm, "<string>"), Ok(AnyScenario::Swarm(_))));
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub enum AnyScenario {
@@ -24,6 +27,8 @@ pub enum AnyScenario {
     Robot(Box<Scenario>),
     /// A team scenario.
     Team(Box<TeamScenario>),
+    /// A swarm scenario.
+    Swarm(Box<SwarmScenario>),
 }
 
 impl AnyScenario {
@@ -39,7 +44,8 @@ impl AnyScenario {
     }
 
     /// Parses and validates `text` within `limits`: a team scenario if it
-    /// has a `[team]` table, else a one-robot scenario (whose reader also
+    /// has a `[team]` table, a swarm scenario if it has a `[swarm]` table
+    /// (and no `[team]`), else a one-robot scenario (whose reader also
     /// reports text that is not TOML).
     pub fn from_toml_str_with(
         text: &str,
@@ -49,6 +55,9 @@ impl AnyScenario {
         if is_team(text) {
             TeamScenario::from_toml_str_with(text, origin, limits)
                 .map(|t| AnyScenario::Team(Box::new(t)))
+        } else if is_swarm(text) {
+            SwarmScenario::from_toml_str_with(text, origin, limits)
+                .map(|s| AnyScenario::Swarm(Box::new(s)))
         } else {
             Scenario::from_toml_str_with(text, origin, limits)
                 .map(|s| AnyScenario::Robot(Box::new(s)))
@@ -60,6 +69,7 @@ impl AnyScenario {
         match self {
             AnyScenario::Robot(s) => &s.name,
             AnyScenario::Team(t) => &t.name,
+            AnyScenario::Swarm(s) => &s.name,
         }
     }
 }

@@ -36,6 +36,7 @@ mod read;
 mod robot;
 mod simulation;
 mod source;
+pub(crate) mod swarm;
 mod task;
 pub(crate) mod team;
 mod warning;

@@ -1,0 +1,129 @@
+//! `[[obstacles]]`: the static obstacles of a swarm, each a shape of
+//! nsb-core's (circle, segment, polygon) with the keys of a one-robot
+//! obstacle task's geometry; the swarm's `clearance` and `detection` apply
+//! to all of them.
+
+use nsb_core::Param;
+use nsb_core::error::UnknownName;
+use nsb_core::nalgebra::Vector2;
+use nsb_core::task::{Polygon, Shape, ShapeKind};
+use toml::Spanned;
+
+use super::super::error::ScenarioError;
+use super::super::source::Source;
+use super::super::task::obstacle::shape_keys;
+use super::raw::{RawList, RawShape};
+
+/// The shapes of `[[obstacles]]`, in order.
+pub(super) fn shapes(
+    src: &Source<'_>,
+    raw: Option<&RawList<RawShape>>,
+) -> Result<Vec<Shape<f64, 2>>, ScenarioError> {
+    let Some(list) = raw else {
+        return Ok(Vec::new());
+    };
+    list.get_ref()
+        .iter()
+        .enumerate()
+        .map(|(i, e)| shape(src, &format!("obstacles[{i}]"), e))
+        .collect()
+}
+
+/// The keys `e` gives, with their spans.
+fn given(e: &RawShape) -> Vec<(&'static str, std::ops::Range<usize>)> {
+    let mut keys = Vec::new();
+    let mut add = |k, s: Option<std::ops::Range<usize>>| {
+        if let Some(s) = s {
+            keys.push((k, s));
+        }
+    };
+    add("centre", e.centre.as_ref().map(Spanned::span));
+    add("radius", e.radius.as_ref().map(Spanned::span));
+    add("a", e.a.as_ref().map(Spanned::span));
+    add("b", e.b.as_ref().map(Spanned::span));
+    add("vertices", e.vertices.as_ref().map(Spanned::span));
+    keys
+}
+
+fn shape(
+    src: &Source<'_>,
+    base: &str,
+    e: &Spanned<RawShape>,
+) -> Result<Shape<f64, 2>, ScenarioError> {
+    let t = e.get_ref();
+    let field = |k: &str| format!("{base}.{k}");
+    let kind = match &t.shape {
+        None => ShapeKind::Circle,
+        Some(s) => s.get_ref().parse().map_err(|err: UnknownName| {
+            src.invalid(
+                Some(s.span()),
+                &field("shape"),
+                err.given(s.get_ref()).to_string(),
+            )
+        })?,
+    };
+    let allowed = shape_keys(kind);
+    if let Some((k, span)) = given(t).into_iter().find(|(k, _)| !allowed.contains(k)) {
+        return Err(src.invalid(
+            Some(span),
+            &field(k),
+            format!(
+                "not a key of a shape \"{}\"; its keys are shape, {}",
+                kind.name(),
+                allowed.join(", ")
+            ),
+        ));
+    }
+    let at = Some(e.span());
+    match kind {
+        ShapeKind::Circle => {
+            let c = src.required(
+                &field("centre"),
+                &t.centre,
+                at,
+                "the circle's centre [x, y]",
+            )?;
+            let c = src.point(&field("centre"), c, Param::Position)?;
+            let r = src.or(&field("radius"), &t.radius, Param::Radius, 0.0)?;
+            Shape::circle(Vector2::from(c), r)
+                .map_err(|err| src.invalid(Some(e.span()), &field("centre"), err.to_string()))
+        }
+        ShapeKind::Segment => {
+            let a = src.required(
+                &field("a"),
+                &t.a,
+                at.clone(),
+                "the segment's end `a` [x, y]",
+            )?;
+            let b = src.required(&field("b"), &t.b, at, "the segment's end `b` [x, y]")?;
+            let pa = src.point(&field("a"), a, Param::Position)?;
+            let pb = src.point(&field("b"), b, Param::Position)?;
+            Shape::segment(Vector2::from(pa), Vector2::from(pb))
+                .map_err(|err| src.invalid(Some(b.span()), &field("b"), err.to_string()))
+        }
+        ShapeKind::Polygon => {
+            let v = src.required(
+                &field("vertices"),
+                &t.vertices,
+                at,
+                "the polygon's vertices [[x, y], ...] in order",
+            )?;
+            let mut points = Vec::with_capacity(v.get_ref().len());
+            for (j, p) in v.get_ref().iter().enumerate() {
+                points.push(Vector2::from(src.point(
+                    &field(&format!("vertices[{j}]")),
+                    p,
+                    Param::Position,
+                )?));
+            }
+            let polygon = Polygon::new(&points).map_err(|err| {
+                src.invalid(
+                    Some(v.span()),
+                    &field("vertices"),
+                    format!("{err} (got {} vertices)", points.len()),
+                )
+            })?;
+            Ok(Shape::Polygon(polygon))
+        }
+    }
+}
