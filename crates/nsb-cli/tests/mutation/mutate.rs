@@ -115,7 +115,8 @@ pub fn numbers(text: &str) -> Vec<Number> {
     );
     let mut found = Vec::new();
     let mut table = String::new();
-    let mut tasks = 0;
+    // Entries seen of each array of tables (`[[tasks]]`, `[[swarm.circle]]`).
+    let mut entries: std::collections::BTreeMap<String, usize> = Default::default();
     let mut key = String::new();
     // Open brackets of the value being scanned (it may span lines).
     let mut levels: Vec<Level> = Vec::new();
@@ -130,9 +131,10 @@ pub fn numbers(text: &str) -> Vec<Number> {
                 let name = trimmed.trim_start_matches('[');
                 let name = &name[..name.find(']').unwrap_or(name.len())];
                 table = name.trim().to_owned();
-                if trimmed.starts_with("[[") && table == "tasks" {
-                    table = format!("tasks[{tasks}]");
-                    tasks += 1;
+                if trimmed.starts_with("[[") {
+                    let seen = entries.entry(table.clone()).or_default();
+                    table = format!("{table}[{seen}]");
+                    *seen += 1;
                 }
                 offset += line.len();
                 continue;

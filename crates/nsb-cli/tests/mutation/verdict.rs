@@ -41,6 +41,8 @@ const TEAM_FIGURES: [&str; 4] = [
     "barycenter-error",
     "distance",
 ];
+/// The figures `nsb run` writes for a swarm (`[swarm]`) scenario.
+const SWARM_FIGURES: [&str; 1] = ["trajectory"];
 const OUTCOMES: [&str; 4] = ["reached", "stuck", "timed_out", "diverged"];
 
 /// Judges a run of `file` into `out` (which did not exist before) that
@@ -137,8 +139,12 @@ fn ran(stdout: &str, stderr: &str, out: &Path) -> Result<Vec<String>, String> {
     // A team's summary has its own documented fields (docs: "Outputs of
     // `nsb run` on a team").
     let team = text.contains("\"final_barycenter_error\"");
+    // A swarm's too ("Outputs of `nsb run` on a swarm").
+    let swarm = text.contains("\"makespan\"");
     let outcomes = if team {
         team_summary(&text)
+    } else if swarm {
+        swarm_summary(&text)
     } else {
         summary(&text)
     }
@@ -159,6 +165,8 @@ fn ran(stdout: &str, stderr: &str, out: &Path) -> Result<Vec<String>, String> {
             &TEAM_FIGURES,
             vec!["trajectory", "barycenter-error", "distance"],
         )
+    } else if swarm {
+        (&SWARM_FIGURES, vec!["trajectory"])
     } else {
         (&FIGURES, vec!["trajectory", "velocity"])
     };
@@ -310,6 +318,48 @@ fn team_summary(text: &str) -> Result<Vec<(String, String)>, String> {
     })
 }
 
+/// [`summary`] for a swarm: the fields of the docs' swarm table.
+fn swarm_summary(text: &str) -> Result<Vec<(String, String)>, String> {
+    runs(text, |o| {
+        let count = |k: &str| o.get(k).and_then(Value::as_u64).is_some();
+        let nullable = |k: &str| o.get(k).is_some_and(|v| v.is_null() || finite(v));
+        let nullable_count = |k: &str| o.get(k).is_some_and(|v| v.is_null() || v.is_u64());
+        let text = |k: &str| o.get(k).and_then(Value::as_str);
+        let pair = o.get("closest_robots").is_some_and(|v| {
+            v.is_null()
+                || v.as_array()
+                    .is_some_and(|a| a.len() == 2 && a.iter().all(Value::is_u64))
+        });
+        vec![
+            ("scheme", text("scheme").is_some()),
+            (
+                "reached_goal",
+                o.get("reached_goal").is_some_and(Value::is_boolean),
+            ),
+            ("time_to_goal", nullable("time_to_goal")),
+            (
+                "outcome",
+                text("outcome").is_some_and(|s| OUTCOMES.contains(&s)),
+            ),
+            ("steps", count("steps")),
+            ("robots", count("robots")),
+            ("reached", count("reached")),
+            ("stuck", count("stuck")),
+            ("timed_out", count("timed_out")),
+            ("diverged", count("diverged")),
+            ("makespan", nullable_count("makespan")),
+            ("mean_arrival_time", nullable("mean_arrival_time")),
+            ("contact_pair_steps", count("contact_pair_steps")),
+            ("most_contacts", count("most_contacts")),
+            ("robots_touched", count("robots_touched")),
+            ("closest_distance", nullable("closest_distance")),
+            ("closest_gap", nullable("closest_gap")),
+            ("closest_robots", pair),
+            ("closest_step", nullable_count("closest_step")),
+        ]
+    })
+}
+
 /// Checks a run's CSV: a header, at least one row, every row as wide as the
 /// header, every cell a finite number except the documented empty `theta`
 /// (zero reference velocity). Returns the header's columns.
@@ -329,10 +379,15 @@ fn csv(text: &str) -> Result<Vec<&str>, String> {
         }
         for (cell, column) in cells.iter().zip(&header) {
             // Empty where documented: θ at a zero reference velocity, a
-            // team's formation error without a formation.
+            // team's formation error without a formation, a swarm robot's
+            // arrival time when it did not arrive; a swarm robot's outcome
+            // is a name.
             let ok = cell.parse::<f64>().is_ok_and(f64::is_finite)
                 || (cell.is_empty()
-                    && (column.ends_with("_theta") || *column == "formation_error"));
+                    && (column.ends_with("_theta")
+                        || *column == "formation_error"
+                        || *column == "arrival_time"))
+                || (*column == "outcome" && OUTCOMES.contains(cell));
             if !ok {
                 return Err(format!("row {}: {column} = {cell:?}", i + 1));
             }
@@ -398,6 +453,34 @@ mod tests {
         let head = "t,x0,formation_error\n";
         assert!(csv(&format!("{head}0,1.5,\n")).is_ok());
         assert!(csv(&format!("{head}0,,0.1\n")).is_err());
+    }
+
+    #[test]
+    fn a_swarm_summary_as_documented_passes_and_any_departure_fails() {
+        let run = r#"[{"scheme": "nsb", "reached_goal": true, "time_to_goal": 50.2,
+            "outcome": "reached", "steps": 502, "robots": 24, "reached": 24, "stuck": 0,
+            "timed_out": 0, "diverged": 0, "makespan": 502, "mean_arrival_time": 46.5,
+            "contact_pair_steps": 0, "most_contacts": 0, "robots_touched": 0,
+            "closest_distance": 57.6, "closest_gap": 7.6, "closest_robots": [5, 6],
+            "closest_step": 257}]"#;
+        assert_eq!(
+            swarm_summary(run).unwrap(),
+            [("nsb".into(), "reached".into())]
+        );
+        for (from, to) in [
+            ("\"makespan\": 502", "\"makespan\": -1"),
+            ("[5, 6]", "[5]"),
+            ("\"outcome\": \"reached\"", "\"outcome\": \"timed_out\""),
+            ("\"steps\": 502", "\"steps\": 502, \"extra\": 1"),
+            ("\"closest_gap\": 7.6,", ""),
+        ] {
+            assert!(swarm_summary(&run.replace(from, to)).is_err(), "{to}");
+        }
+        // A swarm CSV names outcomes and may leave arrival_time empty.
+        let head = "robot,outcome,arrival_time\n";
+        assert!(csv(&format!("{head}0,timed_out,\n")).is_ok());
+        assert!(csv(&format!("{head}0,lost,\n")).is_err());
+        assert!(csv(&format!("{head}0,,1\n")).is_err());
     }
 
     #[test]

@@ -281,7 +281,7 @@ fn overlap(src: &Source<'_>, r: &Robots, swarm: &Swarm, what: &str) -> Result<()
         Some(o.span.clone()),
         &o.field,
         format!(
-            "robots {i} and {j} {what} {} apart, less than the sum of their radii {}: their bodies overlap ({} pairs do)",
+            "robots {i} and {j} {what} {} apart, less than the sum of their radii {}: their bodies overlap (pairs overlapping: {})",
             Number(p.distance),
             Number(p.distance - p.gap),
             c.pairs_now

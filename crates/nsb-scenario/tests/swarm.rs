@@ -1,0 +1,400 @@
+//! Swarm scenarios (`[swarm]`): the robots of lists and layouts, the
+//! refusals (placed at the key they name), the documented ranges, and a
+//! run that is exactly nsb-swarm's `Swarm::run`.
+
+use std::path::Path;
+
+use nsb_core::Scheme;
+use nsb_core::sim::Outcome;
+use nsb_scenario::scenario::{AnyScenario, ErrorKind, Limits};
+use nsb_scenario::swarm::{SwarmScenario, simulate};
+
+fn circle_swap() -> SwarmScenario {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/circle-swap.toml");
+    match AnyScenario::from_path_with(&path, &Limits::default()).unwrap() {
+        AnyScenario::Swarm(s) => *s,
+        _ => panic!("circle-swap.toml is a swarm scenario"),
+    }
+}
+
+/// A valid swarm that gives every numeric field once, each on a line of its own.
+const FULL: &str = r#"[swarm]
+radius = 0.5
+max_speed = 1.0
+clearance = 0.3
+detection = 0.9
+activation = "smooth"
+band = 0.2
+gain = 4.0
+goal_gain = 5.0
+goal_tolerance = 0.2
+stall_distance = 0.05
+model = "unicycle"
+look_ahead = 0.05
+wheel_base = 0.4
+max_wheel_speed = 1.5
+
+[[swarm.robots]]
+start = [30.0, 0.0]
+goal = [40.0, 0.0]
+radius = 0.6
+max_speed = 1.2
+
+[[swarm.circle]]
+n = 6
+radius = 5.0
+centre = [100.0, 0.0]
+
+[[swarm.tiled]]
+copies = 2
+n = 4
+radius = 3.0
+spacing = 20.0
+
+[simulation]
+dt = 0.1
+duration = 5.0
+"#;
+
+#[test]
+fn robots_come_from_the_list_then_each_circle_then_each_tiling() {
+    let s = SwarmScenario::from_toml_str(FULL, "f.toml").unwrap();
+    assert_eq!(s.robots(), 1 + 6 + 8);
+    assert_eq!(s.starts()[0], [30.0, 0.0]);
+    assert_eq!((s.radii()[0], s.max_speeds()[0]), (0.6, 1.2));
+    assert_eq!(s.starts()[1], [105.0, 0.0]);
+    assert_eq!((s.radii()[1], s.max_speeds()[1]), (0.5, 1.0));
+    let g = s.goals()[1];
+    assert!((g[0] - 95.0).abs() < 1e-12 && g[1].abs() < 1e-12);
+    // The second copy of the tiling is `spacing` along x.
+    assert_eq!(s.starts()[7], [3.0, 0.0]);
+    assert_eq!(s.starts()[11], [23.0, 0.0]);
+    assert_eq!(s.max_steps(), 50);
+    assert_eq!(s.name, "f");
+}
+
+#[test]
+fn the_shipped_circle_swap_is_a_swarm_every_robot_of_which_arrives_under_nsb() {
+    let s = circle_swap();
+    assert_eq!(s.robots(), 24);
+    let run = simulate(&s, Scheme::Nsb);
+    assert!(run.robots.iter().all(|r| r.outcome == Outcome::Reached));
+    assert_eq!(run.report.contacts.pair_steps, 0);
+    assert_eq!(run.summary.outcome, "reached");
+    assert_eq!(run.summary.makespan, run.report.makespan);
+    // Every robot's arrival is within the run and the last one is the makespan.
+    let last = run.robots.iter().filter_map(|r| r.arrival_step).max();
+    assert_eq!(last, run.report.makespan);
+    // The kept states: the start, every record_every-th step, the last.
+    assert_eq!(run.frames[0], 0);
+    assert_eq!(*run.frames.last().unwrap(), run.report.steps);
+    assert!(
+        run.frames
+            .windows(2)
+            .all(|w| w[1] - w[0] <= s.record_every())
+    );
+}
+
+#[test]
+fn a_run_is_the_engines_run_bit_for_bit() {
+    let s = circle_swap();
+    for scheme in [Scheme::Lcs, Scheme::Nsb] {
+        let run = simulate(&s, scheme);
+        let mut swarm = s.swarm(scheme);
+        let report = swarm.run(s.max_steps());
+        assert_eq!(report, run.report, "{scheme}");
+        for (i, r) in run.robots.iter().enumerate() {
+            assert_eq!(
+                r.final_position.map(f64::to_bits),
+                swarm.positions()[i].map(f64::to_bits)
+            );
+            assert_eq!(r.outcome, swarm.outcomes()[i]);
+        }
+        assert_eq!(run.positions.last().unwrap(), &swarm.positions().to_vec());
+    }
+}
+
+#[test]
+fn the_documented_example_is_valid() {
+    let doc = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/scenario-format.md"),
+    )
+    .unwrap();
+    let section = doc.split("\n## Swarms\n").nth(1).unwrap();
+    let example = section
+        .split("```toml\n")
+        .nth(1)
+        .unwrap()
+        .split("```")
+        .next()
+        .unwrap();
+    let s = SwarmScenario::from_toml_str(example, "e.toml").unwrap();
+    assert_eq!(s.robots(), 25);
+}
+
+/// The error of `text` as `line:col: field: problem`.
+fn refusal(text: &str) -> String {
+    let err = SwarmScenario::from_toml_str(text, "s.toml").unwrap_err();
+    assert_eq!(err.kind(), ErrorKind::Invalid, "{err}");
+    err.to_string().trim_start_matches("s.toml:").to_owned()
+}
+
+const BASE: &str =
+    "[swarm]\nradius = 0.5\nmax_speed = 1.0\n\n[[swarm.circle]]\nn = 8\nradius = 6.0\n";
+
+/// [`BASE`] with `line` in `[swarm]`, at line 4.
+fn with(line: &str) -> String {
+    BASE.replacen("\n\n", &format!("\n{line}\n"), 1)
+}
+
+#[test]
+fn refusals_name_the_key_and_place() {
+    let cases = [
+        // Nothing but the table: no robot.
+        ("[swarm]\nradius = 0.5\n", "1:1: swarm: no robots"),
+        // A layout needs the swarm-wide radius.
+        (
+            "[swarm]\nmax_speed = 1.0\n[[swarm.circle]]\nn = 8\nradius = 6.0\n",
+            "3:1: swarm.radius: missing",
+        ),
+        (
+            &BASE.replace("n = 8", "n = 0"),
+            "6:5: swarm.circle[0].n: 0 is out of range; allowed range: [1, 10000]",
+        ),
+        (
+            &BASE.replace("n = 8", "n = 20000"),
+            "6:5: swarm.circle[0].n: 20000 is out of range",
+        ),
+        // Eight robots of radius 0.5 on a circle of radius 1 overlap.
+        (
+            &BASE.replace("radius = 6.0", "radius = 1.0"),
+            "5:1: swarm.circle[0]: robots",
+        ),
+        (
+            &format!("{BASE}[[swarm.robots]]\nstart = [0.0, 0.0]\ngoal = [6.0, 0.0]\n"),
+            "5:1: swarm.circle[0]: robots 0 and 5 goal",
+        ),
+        (
+            &format!("{BASE}[[obstacles]]\ncentre = [6.0, 0.0]\nradius = 1.0\n"),
+            "5:1: swarm.circle[0]: robot 0 starts on obstacles[0]",
+        ),
+        (
+            &with("gain = 30.0"),
+            "4:8: swarm.gain: `gain` = 1.5 is out of range; it must be at most 1/dt",
+        ),
+        (
+            &with("clearance = 1.0\ndetection = 0.5"),
+            "5:13: swarm.detection:",
+        ),
+        (
+            &with("jitter = 2.0"),
+            "4:10: swarm.jitter: `jitter` = 2 is out of range; it must be in [0, 1]",
+        ),
+        (
+            &with("neighbours = 12"),
+            "4:14: swarm.neighbours: 12 is out of range; allowed range: [0, 11]",
+        ),
+        (
+            &with("look_ahead = 0.1"),
+            "4:14: swarm.look_ahead: is for model = \"unicycle\" only",
+        ),
+        (
+            &with("model = \"unicycle\""),
+            "4:9: swarm.look_ahead: missing",
+        ),
+        (
+            &with("model = \"wheels\""),
+            "4:9: swarm.model: unknown robot model `wheels`",
+        ),
+        (&with("band = 0.1"), "4:8: swarm.band:"),
+        (
+            &format!("{BASE}[[tasks]]\nkind = \"goal\"\n"),
+            "8:1: tasks: a swarm scenario gives no [[tasks]]",
+        ),
+        (
+            &format!("[robot]\nstart = [0.0, 0.0]\n{BASE}"),
+            "1:1: robot: a swarm scenario gives its robots in [swarm]",
+        ),
+        (
+            &format!(
+                "{BASE}[[obstacles]]\nshape = \"segment\"\na = [0.0, 0.0]\nb = [1.0, 0.0]\nradius = 1.0\n"
+            ),
+            "12:10: obstacles[0].radius: not a key of a shape \"segment\"",
+        ),
+        (
+            &format!("{BASE}[simulation]\ndt = 0.001\nduration = 1e6\n"),
+            "10:12: simulation.duration:",
+        ),
+    ];
+    for (text, expected) in cases {
+        let got = refusal(text);
+        assert!(
+            got.starts_with(expected),
+            "expected `{expected}…`, got `{got}`"
+        );
+    }
+}
+
+#[test]
+fn unknown_keys_are_syntax_errors_at_their_line() {
+    let err = SwarmScenario::from_toml_str(&with("radus = 1.0"), "s.toml").unwrap_err();
+    assert_eq!(err.kind(), ErrorKind::Syntax);
+    assert_eq!(err.position().map(|p| p.0), Some(4));
+}
+
+/// The documented swarm ranges: `(field, parameter, range)`, one per field.
+fn documented() -> Vec<(String, String, String)> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/scenario-format.md");
+    let doc = std::fs::read_to_string(path).unwrap();
+    let section = doc
+        .split("\n### Swarm ranges\n")
+        .nth(1)
+        .expect("a `### Swarm ranges` section")
+        .split("\n### ")
+        .next()
+        .unwrap();
+    let code = |cell: &str| cell.trim().trim_matches('`').to_owned();
+    let mut out = Vec::new();
+    for row in section.lines().filter(|l| l.starts_with("| `")) {
+        let cells: Vec<&str> = row.split('|').collect();
+        for field in cells[1].split(',') {
+            out.push((code(field), code(cells[2]), code(cells[3])));
+        }
+    }
+    out
+}
+
+#[test]
+fn every_documented_swarm_range_is_the_one_applied() {
+    SwarmScenario::from_toml_str(FULL, "r.toml").unwrap();
+    // The line of FULL giving each field, that line out of range, and the
+    // field the error must name.
+    let cases = [
+        (
+            "swarm.radius",
+            "radius = 0.5",
+            "radius = -2e9",
+            "swarm.radius",
+        ),
+        (
+            "swarm.robots[].radius",
+            "radius = 0.6",
+            "radius = -2e9",
+            "swarm.robots[0].radius",
+        ),
+        (
+            "swarm.max_speed",
+            "max_speed = 1.0",
+            "max_speed = -2e9",
+            "swarm.max_speed",
+        ),
+        (
+            "swarm.robots[].max_speed",
+            "max_speed = 1.2",
+            "max_speed = -2e9",
+            "swarm.robots[0].max_speed",
+        ),
+        (
+            "swarm.robots[].start",
+            "start = [30.0, 0.0]",
+            "start = [-2e9, 0.0]",
+            "swarm.robots[0].start[0]",
+        ),
+        (
+            "swarm.robots[].goal",
+            "goal = [40.0, 0.0]",
+            "goal = [40.0, -2e9]",
+            "swarm.robots[0].goal[1]",
+        ),
+        (
+            "swarm.circle[].radius",
+            "radius = 5.0",
+            "radius = -2e9",
+            "swarm.circle[0].radius",
+        ),
+        (
+            "swarm.tiled[].radius",
+            "radius = 3.0",
+            "radius = -2e9",
+            "swarm.tiled[0].radius",
+        ),
+        (
+            "swarm.tiled[].spacing",
+            "spacing = 20.0",
+            "spacing = -2e9",
+            "swarm.tiled[0].spacing",
+        ),
+        (
+            "swarm.circle[].centre",
+            "centre = [100.0, 0.0]",
+            "centre = [-2e9, 0.0]",
+            "swarm.circle[0].centre[0]",
+        ),
+        (
+            "swarm.clearance",
+            "clearance = 0.3",
+            "clearance = -2e9",
+            "swarm.clearance",
+        ),
+        (
+            "swarm.detection",
+            "detection = 0.9",
+            "detection = -2e9",
+            "swarm.detection",
+        ),
+        ("swarm.band", "band = 0.2", "band = -2e9", "swarm.band"),
+        ("swarm.gain", "\ngain = 4.0", "\ngain = -2e9", "swarm.gain"),
+        (
+            "swarm.goal_gain",
+            "goal_gain = 5.0",
+            "goal_gain = -2e9",
+            "swarm.goal_gain",
+        ),
+        (
+            "swarm.goal_tolerance",
+            "goal_tolerance = 0.2",
+            "goal_tolerance = -2e9",
+            "swarm.goal_tolerance",
+        ),
+        (
+            "swarm.stall_distance",
+            "stall_distance = 0.05",
+            "stall_distance = -2e9",
+            "swarm.stall_distance",
+        ),
+        (
+            "swarm.look_ahead",
+            "look_ahead = 0.05",
+            "look_ahead = -2e9",
+            "swarm.look_ahead",
+        ),
+        (
+            "swarm.wheel_base",
+            "wheel_base = 0.4",
+            "wheel_base = -2e9",
+            "swarm.wheel_base",
+        ),
+        (
+            "swarm.max_wheel_speed",
+            "max_wheel_speed = 1.5",
+            "max_wheel_speed = -2e9",
+            "swarm.max_wheel_speed",
+        ),
+    ];
+    let doc = documented();
+    assert_eq!(
+        doc.iter().map(|d| d.0.as_str()).collect::<Vec<_>>(),
+        cases.iter().map(|c| c.0).collect::<Vec<_>>(),
+        "the documented swarm fields are the ones checked here"
+    );
+    for ((field, param, range), (_, written, bad, at)) in doc.iter().zip(cases) {
+        assert_eq!(FULL.matches(written).count(), 1, "`{written}`");
+        let err = SwarmScenario::from_toml_str(&FULL.replace(written, bad), "r.toml").unwrap_err();
+        assert_eq!(err.field(), at, "{field}: {err}");
+        assert_eq!(
+            err.problem(),
+            format!("`{param}` = -2000000000 is out of range; allowed range: {range}"),
+            "{field}"
+        );
+    }
+}
