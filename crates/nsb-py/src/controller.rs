@@ -14,6 +14,7 @@ use crate::error::{core, invalid, out_of_memory, warn_shadowed, wrong_type};
 use crate::scenario::PyScenario;
 use crate::scheme::scheme_from;
 use crate::task::{extract_task, task_object};
+use crate::tasks::PyTasks;
 
 use nsb_scenario::TaskRow;
 pub use nsb_scenario::{MAX_TASKS, PlanarController as Planar};
@@ -370,16 +371,18 @@ impl PyController {
     }
 
     /// The tasks in priority order (highest first), as `nsb.Goal` /
-    /// `nsb.Obstacle` / `nsb.WallFollow` values (a moving obstacle where it is now).
+    /// `nsb.Obstacle` / `nsb.WallFollow` values (a moving obstacle where it
+    /// is now): an `nsb.Tasks`, a read-only snapshot (`c.tasks[0] = x`
+    /// raises `TypeError`, naming what to write instead).
     #[getter]
-    fn tasks<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+    fn tasks(&self, py: Python<'_>) -> PyResult<PyTasks> {
         let items = self
             .inner
             .slots()
             .iter()
             .map(|s| task_object(py, &s.task, *s.tuning()))
             .collect::<PyResult<Vec<_>>>()?;
-        PyList::new(py, items)
+        PyTasks::new(py, items)
     }
 
     /// The velocity commanded at the latest step, shape (2,) (zero before the first).

@@ -9,7 +9,9 @@
 //! The modules depend one way: [`error`] ← [`convert`] ← [`task`] ←
 //! [`scenario`] ← {[`controller`], [`simulate`]}, and [`scheme`] parses the
 //! scheme names of the last two; [`swarm`] wraps the swarm engine
-//! (`nsb-swarm`) on [`convert`] and [`task`].
+//! (`nsb-swarm`) on [`convert`] and [`task`]; [`team`] and
+//! [`swarm_scenario`] read the team and swarm scenario files (their run
+//! summaries through [`summary`]); [`tasks`] is the read-only task list.
 #![deny(missing_docs)]
 
 pub mod controller;
@@ -18,8 +20,12 @@ pub mod error;
 pub mod scenario;
 pub mod scheme;
 pub mod simulate;
+pub mod summary;
 pub mod swarm;
+pub mod swarm_scenario;
 pub mod task;
+pub mod tasks;
+pub mod team;
 
 use pyo3::prelude::*;
 
@@ -42,6 +48,10 @@ fn nsb_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<simulate::PyRunResult>()?;
     m.add_class::<simulate::PyTaskTrace>()?;
     m.add_class::<swarm::PySwarm>()?;
+    m.add_class::<tasks::PyTasks>()?;
+    m.add_class::<team::PyTeamScenario>()?;
+    m.add_class::<swarm_scenario::PySwarmScenario>()?;
+    m.add_function(wrap_pyfunction!(scenario::load, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     Ok(())
 }

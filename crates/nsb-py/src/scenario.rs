@@ -5,14 +5,17 @@ use std::path::PathBuf;
 
 use nsb_core::nalgebra::Vector2;
 use nsb_scenario::Scenario;
-use nsb_scenario::scenario::{Model, read_text};
+use nsb_scenario::scenario::{AnyScenario, Limits, Model, read_text};
 use numpy::PyArray1;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
+use pyo3::types::PyDict;
 
 use crate::convert::vector;
 use crate::error::{scenario as scenario_error, scenario_file as scenario_file_error, warn};
+use crate::swarm_scenario::PySwarmScenario;
 use crate::task::task_object;
+use crate::tasks::PyTasks;
+use crate::team::PyTeamScenario;
 
 /// A parsed and validated scenario: robot, prioritised tasks, simulation
 /// settings and the schemes to compare (format: `docs/scenario-format.md`).
@@ -23,6 +26,47 @@ use crate::task::task_object;
 #[pyclass(name = "Scenario", module = "nsb", frozen)]
 pub struct PyScenario {
     pub(crate) inner: Scenario,
+}
+
+/// The one-robot scenario of `any`, or the ScenarioError that names the
+/// class that reads the file (a team or a swarm).
+fn one_robot(any: AnyScenario, origin: &str) -> PyResult<Scenario> {
+    let (what, class) = match any {
+        AnyScenario::Robot(s) => return Ok(*s),
+        AnyScenario::Team(_) => ("a team scenario ([team])", "nsb.TeamScenario"),
+        AnyScenario::Swarm(_) => ("a swarm scenario ([swarm])", "nsb.SwarmScenario"),
+    };
+    Err(scenario_error(format!(
+        "{origin}: {what}, not a one-robot one: read it with {class}.from_toml(path), or \
+         nsb.load(path) for any kind"
+    )))
+}
+
+/// Reads and validates the scenario file at `path`, of any kind: one robot
+/// (`[robot]`), a team (`[team]`) or a swarm (`[swarm]`), told apart by
+/// their tables as `nsb run` does.
+///
+/// Args:
+///     path: The TOML file, a `str` or `os.PathLike`.
+///
+/// Returns:
+///     An `nsb.Scenario`, `nsb.TeamScenario` or `nsb.SwarmScenario`.
+///
+/// Raises:
+///     ScenarioError: The file is not a valid scenario of its kind.
+///     OSError: The file cannot be read.
+#[pyfunction]
+pub fn load(py: Python<'_>, path: PathBuf) -> PyResult<Py<PyAny>> {
+    let origin = path.display().to_string();
+    let text = read_text(&path).map_err(|e| scenario_file_error(&e))?;
+    let any = py
+        .detach(|| AnyScenario::from_toml_str_with(&text, &origin, &Limits::default()))
+        .map_err(scenario_error)?;
+    Ok(match any {
+        AnyScenario::Team(t) => Py::new(py, PyTeamScenario { inner: *t })?.into_any(),
+        AnyScenario::Swarm(s) => Py::new(py, PySwarmScenario { inner: *s })?.into_any(),
+        other => Py::new(py, PyScenario::warned(py, one_robot(other, &origin)?)?)?.into_any(),
+    })
 }
 
 impl PyScenario {
@@ -57,10 +101,10 @@ impl PyScenario {
         // Read apart from parsing so that a missing file is Python's usual
         // FileNotFoundError, naming the path.
         let text = read_text(&path).map_err(|e| scenario_file_error(&e))?;
-        let inner = py
-            .detach(|| Scenario::from_toml_str(&text, &origin))
+        let any = py
+            .detach(|| AnyScenario::from_toml_str(&text, &origin))
             .map_err(scenario_error)?;
-        Self::warned(py, inner)
+        Self::warned(py, one_robot(any, &origin)?)
     }
 
     /// Parses and validates a scenario from TOML text.
@@ -77,8 +121,8 @@ impl PyScenario {
     #[staticmethod]
     #[pyo3(signature = (text, origin = "<string>"))]
     fn from_str(py: Python<'_>, text: &str, origin: &str) -> PyResult<Self> {
-        let inner = Scenario::from_toml_str(text, origin).map_err(scenario_error)?;
-        Self::warned(py, inner)
+        let any = AnyScenario::from_toml_str(text, origin).map_err(scenario_error)?;
+        Self::warned(py, one_robot(any, origin)?)
     }
 
     /// The scenario's name: `[scenario].name`, else the file stem.
@@ -177,16 +221,17 @@ impl PyScenario {
         self.inner.goal_tolerance()
     }
 
-    /// The tasks in priority order, as `nsb.Goal` / `nsb.Obstacle` / `nsb.WallFollow` values.
+    /// The tasks in priority order, as `nsb.Goal` / `nsb.Obstacle` /
+    /// `nsb.WallFollow` values: an `nsb.Tasks`, a read-only snapshot.
     #[getter]
-    fn tasks<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+    fn tasks(&self, py: Python<'_>) -> PyResult<PyTasks> {
         let items = self
             .inner
             .tasks()
             .iter()
             .map(|t| task_object(py, &t.task, t.tuning))
             .collect::<PyResult<Vec<_>>>()?;
-        PyList::new(py, items)
+        PyTasks::new(py, items)
     }
 
     /// The tasks' names, in priority order (the CSV column prefixes).

@@ -11,6 +11,7 @@ use pyo3::types::{PyDict, PyList};
 use crate::convert::{check_points, optional_real, points_array, real};
 use crate::error::{invalid, swarm as swarm_err, wrong_type};
 use crate::scheme::scheme_from;
+use crate::swarm_scenario::PySwarmScenario;
 use crate::task::{PyObstacle, rule_from};
 
 /// Rows of two floats from an (N, 2) array-like, checked within the core's range.
@@ -452,5 +453,67 @@ impl PySwarm {
             self.inner.len(),
             self.inner.steps()
         )
+    }
+
+    // ---- Swarm scenarios (`nsb.SwarmScenario`): one contiguous block. ----
+
+    /// The swarm a swarm scenario file describes, at its start, exactly as
+    /// `nsb run` builds it: `from_scenario(s, scheme).run(s.max_steps)` is
+    /// the run whose results `nsb run` writes, bit for bit.
+    ///
+    /// Args:
+    ///     scenario: An `nsb.SwarmScenario`, or the path of its file.
+    ///     scheme: "nsb", "nsb-strict", "lcs" or "msc"; None: the scheme
+    ///         the file lists, if it lists exactly one.
+    ///     threads: Threads to step with (≥ 1); None: rayon's global pool.
+    ///
+    /// Raises:
+    ///     ScenarioError: The file is not a valid swarm scenario.
+    ///     NsbError: No scheme given and the file lists several.
+    #[staticmethod]
+    #[pyo3(signature = (scenario, scheme = None, threads = None))]
+    fn from_scenario(
+        py: Python<'_>,
+        scenario: &Bound<'_, PyAny>,
+        scheme: Option<&str>,
+        threads: Option<i64>,
+    ) -> PyResult<Self> {
+        let read;
+        let s = match scenario.cast::<PySwarmScenario>() {
+            Ok(s) => &s.get().inner,
+            Err(_) => {
+                let path: std::path::PathBuf = scenario.extract().map_err(|_| {
+                    wrong_type("scenario", "an nsb.SwarmScenario or a path", scenario)
+                })?;
+                read = PySwarmScenario::read(py, path)?;
+                &read.inner
+            }
+        };
+        let scheme = match (scheme, s.schemes()) {
+            (Some(name), _) => scheme_from(name)?,
+            (None, [only]) => *only,
+            (None, listed) => {
+                let names: Vec<&str> = listed.iter().map(|k| k.name()).collect();
+                return Err(invalid(
+                    "Swarm.from_scenario: scheme",
+                    format!(
+                        "the scenario lists {} schemes ({}); name the one to run",
+                        names.len(),
+                        names.join(", ")
+                    ),
+                ));
+            }
+        };
+        let pool = match threads {
+            None => None,
+            Some(t) => Some(Arc::new(
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(count(t, "threads", 1)?)
+                    .build()
+                    .map_err(|e| invalid("Swarm: threads", e))?,
+            )),
+        };
+        let inner = py.detach(|| s.swarm(scheme));
+        Ok(Self { inner, pool })
     }
 }

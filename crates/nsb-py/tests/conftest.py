@@ -13,13 +13,15 @@ ROOT = Path(__file__).resolve().parents[3]
 PAPER_TOML = ROOT / "scenarios" / "paper.toml"
 
 
-def _is_team(path: Path) -> bool:
-    return any(line.strip() == "[team]" for line in path.read_text().splitlines())
+def _has_table(path: Path, table: str) -> bool:
+    return any(line.strip() == f"[{table}]" for line in path.read_text().splitlines())
 
 
-# The shipped one-robot scenarios (team scenarios, `[team]`, are read by the
-# command line only so far).
-SINGLE_ROBOT = sorted(p for p in (ROOT / "scenarios").glob("*.toml") if not _is_team(p))
+SHIPPED = sorted((ROOT / "scenarios").glob("*.toml"))
+# The shipped scenarios of each kind: one robot, a team (`[team]`), a swarm (`[swarm]`).
+TEAMS = [p for p in SHIPPED if _has_table(p, "team")]
+SWARMS = [p for p in SHIPPED if _has_table(p, "swarm")]
+SINGLE_ROBOT = [p for p in SHIPPED if p not in TEAMS and p not in SWARMS]
 
 # The paper's parameter table (section IV), plus the two open choices the
 # project made (goal tolerance 0.8 cm, LCS dead-band 0.3 cm/s; see paper.toml).

@@ -198,3 +198,21 @@ def test_version_and_exports():
     for name in nsb.__all__:
         assert hasattr(nsb, name), name
     assert issubclass(nsb.NsbError, ValueError) and issubclass(nsb.ScenarioError, nsb.NsbError)
+
+
+def test_assigning_to_the_task_list_raises_and_names_what_works(paper):
+    c = nsb.Controller.from_scenario(paper, "nsb")
+    o, g = c.tasks
+    moved = nsb.Obstacle((21.0, -5.0), 8.0, 10.0, gain=10.0)
+    with pytest.raises(TypeError, match=r"read-only snapshot.*nsb\.Controller\(\[x, \*c\.tasks\[1:\]\]"):
+        c.tasks[0] = moved
+    with pytest.raises(TypeError, match="read-only snapshot"):
+        del c.tasks[0]
+    with pytest.raises(TypeError, match="read-only snapshot"):
+        paper.tasks[1] = moved
+    # Nothing changed, and the spelling the message gives does what was meant.
+    assert c.tasks == [o, g] and c.tasks[0] == o and c.tasks[-1] == g
+    assert c.tasks[1:] == (g,) and len(c.tasks) == 2 and g in c.tasks
+    d = nsb.Controller([moved, *c.tasks[1:]], scheme=c.scheme, speed_limit=c.speed_limit)
+    assert d.tasks == [moved, g] and d.tasks != c.tasks
+    assert not np.array_equal(d.step([15.0, -4.0]), c.step([15.0, -4.0]))

@@ -13,12 +13,14 @@ use crate::output::swarm;
 /// `nsb check` on a valid swarm scenario.
 pub(super) fn check(file: &Path, s: &SwarmScenario) -> Result<(), Failure> {
     let schemes: Vec<&str> = s.schemes().iter().map(|k| k.name()).collect();
+    let obstacles = s.obstacles().len();
     stdout(&format!(
-        "{}: ok (swarm scenario `{}`: {} robots, {} obstacles, at most {} steps; schemes {})\n",
+        "{}: ok (swarm scenario `{}`: {} robots, {obstacles} static obstacle{}, at most {} steps; \
+         schemes {})\n",
         file.display(),
         s.name,
         s.robots(),
-        s.obstacles().len(),
+        if obstacles == 1 { "" } else { "s" },
         s.max_steps(),
         schemes.join(", ")
     ))

@@ -7,11 +7,14 @@ NumPy interface:
   not), :class:`WallFollow`: the built-in tasks (eq. 10-22 of the paper);
 - :class:`Controller`: prioritised tasks combined by ``"nsb"``, ``"nsb-strict"``,
   ``"lcs"`` or ``"msc"``; ``step``, ``step_detailed``, ``step_many``;
-- :class:`Scenario`: the TOML scenario files of the ``nsb`` command line;
+- :class:`Scenario`, :class:`TeamScenario`, :class:`SwarmScenario`: the TOML
+  scenario files of the ``nsb`` command line (:func:`load` reads any kind);
 - :func:`simulate`: one closed-loop run as NumPy arrays (:class:`Result`);
-- :class:`Swarm`: thousands of robots, one NSB stack each, stepped in Rust;
+- :class:`Swarm`: thousands of robots, one NSB stack each, stepped in Rust
+  (``Swarm.from_scenario(path)`` for a swarm scenario file);
 - :func:`plot`: the paper's figures with matplotlib (``pip install nsb[plot]``),
-  and a swarm's paths from :func:`record`.
+  and a swarm's paths from :func:`record`; :func:`animate` the swarm moving
+  (GIF, or MP4 with ffmpeg).
 
 Example:
     >>> import nsb
@@ -33,12 +36,17 @@ from ._nsb import (
     ScenarioError,
     Step,
     Swarm,
+    SwarmScenario,
     TaskStep,
+    Tasks,
+    TeamScenario,
     TaskTrace,
     WallFollow,
     __version__,
+    load,
     simulate,
 )
+from ._animate import animate
 from ._plot import plot
 from ._swarm import SwarmRecord, record
 
@@ -54,10 +62,15 @@ __all__ = [
     "Step",
     "Swarm",
     "SwarmRecord",
+    "SwarmScenario",
     "TaskStep",
+    "Tasks",
+    "TeamScenario",
     "TaskTrace",
     "WallFollow",
     "__version__",
+    "animate",
+    "load",
     "plot",
     "record",
     "simulate",
