@@ -177,7 +177,8 @@ impl SwarmScenario {
                     task: k,
                     centre: [o.centre().x, o.centre().y],
                     radius: o.radius(),
-                    shape: *shape,
+                    // The engine's capacity is below the scenario's: this always fits.
+                    shape: shape.to_capacity().ok()?,
                     velocity: [0.0, 0.0],
                     d,
                     thr,

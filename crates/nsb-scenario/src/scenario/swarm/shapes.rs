@@ -1,12 +1,12 @@
 //! `[[obstacles]]`: the static obstacles of a swarm, each a shape of
-//! nsb-core's (circle, segment, polygon) with the keys of a one-robot
+//! nsb-core's (circle, segment, polygon, polyline) with the keys of a one-robot
 //! obstacle task's geometry; the swarm's `clearance` and `detection` apply
 //! to all of them.
 
 use nsb_core::Param;
 use nsb_core::error::UnknownName;
 use nsb_core::nalgebra::Vector2;
-use nsb_core::task::{Polygon, Shape, ShapeKind};
+use nsb_core::task::{OutlineError, Polygon, Polyline, Shape, ShapeKind};
 use toml::Spanned;
 
 use super::super::error::ScenarioError;
@@ -101,12 +101,12 @@ fn shape(
             Shape::segment(Vector2::from(pa), Vector2::from(pb))
                 .map_err(|err| src.invalid(Some(b.span()), &field("b"), err.to_string()))
         }
-        ShapeKind::Polygon => {
+        ShapeKind::Polygon | ShapeKind::Polyline => {
             let v = src.required(
                 &field("vertices"),
                 &t.vertices,
                 at,
-                "the polygon's vertices [[x, y], ...] in order",
+                &format!("the {}'s vertices [[x, y], ...] in order", kind.name()),
             )?;
             let mut points = Vec::with_capacity(v.get_ref().len());
             for (j, p) in v.get_ref().iter().enumerate() {
@@ -116,14 +116,19 @@ fn shape(
                     Param::Position,
                 )?));
             }
-            let polygon = Polygon::new(&points).map_err(|err| {
+            let invalid = |err: OutlineError| {
                 src.invalid(
                     Some(v.span()),
                     &field("vertices"),
-                    format!("{err} (got {} vertices)", points.len()),
+                    format!("a {} {err} (got {} vertices)", kind.name(), points.len()),
                 )
-            })?;
-            Ok(Shape::Polygon(polygon))
+            };
+            Ok(match kind {
+                ShapeKind::Polyline => {
+                    Shape::Polyline(Polyline::from_vertices(&points).map_err(invalid)?)
+                }
+                _ => Shape::Polygon(Polygon::from_vertices(&points).map_err(invalid)?),
+            })
         }
     }
 }
