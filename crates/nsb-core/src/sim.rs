@@ -402,6 +402,12 @@ where
         &self.controller
     }
 
+    /// The controller, to change its tasks between steps (what a sensor
+    /// saw: see `nsb_core::scan`); the run's summary keeps its slots.
+    pub fn controller_mut(&mut self) -> &mut Controller<T, K, N, CAP> {
+        &mut self.controller
+    }
+
     /// The robot.
     pub fn robot(&self) -> &R {
         &self.robot

@@ -1,6 +1,7 @@
 #![doc = include_str!("../README.md")]
 #![deny(missing_docs)]
 
+pub mod lidar;
 pub mod outline;
 pub mod robot;
 pub mod scenario;

@@ -7,6 +7,7 @@ use nsb_core::robot::Robot;
 use nsb_core::sim::Simulation;
 use nsb_core::task::{Builtin, TaskOutput};
 
+use crate::lidar::Lidar;
 use crate::robot::PlanarRobot;
 use crate::scenario::Scenario;
 use crate::summary::RunSummary;
@@ -134,19 +135,33 @@ pub fn simulate(scenario: &Scenario, scheme: Scheme) -> Trace {
     // The tasks as they were at the sample time: a step advances a moving goal
     // and moving shapes, and σ is measured to where they were when sampled.
     let mut sampled: Vec<crate::PlanarTask> = Vec::new();
+    let mut lidar = Lidar::of(scenario);
     loop {
+        // What the lidar shows now, before the step uses it.
+        if let Some(l) = &mut lidar {
+            let p = sim.robot().position();
+            let heading = sim.robot().heading().unwrap_or(0.0);
+            l.sense(p, heading, sim.controller_mut());
+        }
         // The state at the sample time, before the step moves robot and obstacles.
         sampled.clear();
         sampled.extend(sim.controller().slots().iter().map(|slot| slot.task));
         let heading = sim.robot().heading();
-        let obstacles = obstacle_slots
-            .iter()
-            .map(|&i| match &sim.controller().slots()[i].task {
-                Builtin::Obstacle(o) => [o.centre().x, o.centre().y],
-                _ => unreachable!("obstacles() lists obstacle tasks"),
-            })
-            .collect();
+        // Where the obstacles are (not where the lidar saw them).
+        let obstacles = match &lidar {
+            Some(l) => l.centres(),
+            None => obstacle_slots
+                .iter()
+                .map(|&i| match &sim.controller().slots()[i].task {
+                    Builtin::Obstacle(o) => [o.centre().x, o.centre().y],
+                    _ => unreachable!("obstacles() lists obstacle tasks"),
+                })
+                .collect(),
+        };
         let Some(sample) = sim.step() else { break };
+        if let Some(l) = &mut lidar {
+            l.advance(scenario.dt());
+        }
         let tasks = sim
             .controller()
             .slots()

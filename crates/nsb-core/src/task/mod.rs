@@ -10,6 +10,7 @@ pub mod escape;
 mod goal;
 mod obstacle;
 pub mod outline;
+mod ray;
 pub mod shape;
 pub mod team;
 mod wall_follow;

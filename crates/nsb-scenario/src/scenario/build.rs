@@ -15,7 +15,7 @@ use super::raw::{RawFile, RawRobot};
 use super::source::Source;
 use super::task::{RawList, Start};
 use super::{
-    Model, PlanarController, Scenario, TaskSpec, Warning, build_controller, meta, robot,
+    Model, PlanarController, Scenario, TaskSpec, Warning, build_controller, lidar, meta, robot,
     simulation, task,
 };
 
@@ -37,6 +37,8 @@ pub(super) fn build(text: &str, origin: &str, limits: &Limits) -> Result<Scenari
         capped: robot.speed_limit.is_some() || wheel_limit,
     };
     task::check(&src, list, &tasks, goal, &start, &sim)?;
+    let spans: Vec<_> = list.get_ref().iter().map(|t| t.span()).collect();
+    let lidar = lidar::lidar(&src, raw.robot.as_ref(), &tasks, &spans)?;
     let controller = controller(&src, &raw, list, robot.speed_limit, &tasks)?;
     Ok(Scenario {
         name: meta.name,
@@ -52,6 +54,7 @@ pub(super) fn build(text: &str, origin: &str, limits: &Limits) -> Result<Scenari
         warnings: shadowed(&src, list, &tasks, &controller),
         goal,
         tasks,
+        lidar,
     })
 }
 

@@ -26,6 +26,7 @@
 mod any;
 mod build;
 mod error;
+mod lidar;
 mod limits;
 mod locate;
 mod meta;
@@ -50,6 +51,7 @@ use crate::robot::PlanarRobot;
 
 pub use any::AnyScenario;
 pub use error::{ErrorKind, ScenarioError};
+pub use lidar::{LidarSpec, MAX_BEAMS, MAX_POINTS};
 pub use limits::{DEFAULT_MAX_RECORDS, Limits};
 pub use model::{Model, ModelKind, UnicycleSpec};
 use read::parse_file;
@@ -176,6 +178,7 @@ pub struct Scenario {
     /// The index of the goal task in `tasks`.
     goal: usize,
     warnings: Vec<Warning>,
+    lidar: Option<LidarSpec>,
 }
 
 impl Scenario {
@@ -309,6 +312,12 @@ impl Scenario {
     /// The robot at its start (see [`PlanarRobot::for_scenario`]).
     pub(crate) fn robot(&self) -> PlanarRobot {
         self.robot
+    }
+
+    /// `[robot.lidar]`, if given: the robot then sees the obstacles only
+    /// through a simulated scan (see [`crate::lidar`]).
+    pub fn lidar(&self) -> Option<LidarSpec> {
+        self.lidar
     }
 
     /// The stall detector, if on.

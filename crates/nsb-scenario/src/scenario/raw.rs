@@ -55,6 +55,25 @@ pub(crate) struct RawRobot {
     pub wheel_base: Option<Spanned<f64>>,
     #[serde(default)]
     pub max_wheel_speed: Option<Spanned<f64>>,
+    /// `[robot.lidar]`: the obstacles seen through a simulated range scan.
+    #[serde(default)]
+    pub lidar: Option<Spanned<RawLidar>>,
+}
+
+/// `[robot.lidar]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawLidar {
+    #[serde(default)]
+    pub beams: Option<Spanned<i64>>,
+    #[serde(default)]
+    pub range_max: Option<Spanned<f64>>,
+    #[serde(default)]
+    pub fov: Option<Spanned<f64>>,
+    #[serde(default)]
+    pub k: Option<Spanned<i64>>,
+    #[serde(default)]
+    pub gap: Option<Spanned<f64>>,
 }
 
 /// `[simulation]`.

@@ -37,8 +37,8 @@ const DEFAULT_RADIUS: f64 = 0.0;
 pub(crate) fn shape_keys(kind: ShapeKind) -> &'static [&'static str] {
     match kind {
         ShapeKind::Circle => &["centre", "radius"],
-        ShapeKind::Segment => &["a", "b"],
-        ShapeKind::Polygon | ShapeKind::Polyline => &["vertices"],
+        ShapeKind::Segment => &["a", "b", "radius"],
+        ShapeKind::Polygon | ShapeKind::Polyline => &["vertices", "radius"],
     }
 }
 
@@ -55,6 +55,19 @@ pub(in crate::scenario) fn obstacle(e: &Entry<'_>) -> Result<crate::PlanarTask, 
         ShapeKind::Circle => circle(e)?,
         ShapeKind::Segment => segment(e)?,
         ShapeKind::Polygon | ShapeKind::Polyline => outline(e, kind)?,
+    };
+    // A circle's `radius` is its own; any other shape's inflates it (a
+    // segment becomes a two-point polyline), e.g. by the robot's radius.
+    let shape = match kind {
+        ShapeKind::Circle => shape,
+        _ => {
+            let radius = e
+                .src
+                .or(&e.field("radius"), &t.radius, Param::Radius, 0.0)?;
+            shape
+                .inflated(radius)
+                .map_err(|err| e.core("radius", err))?
+        }
     };
     let Clearance { d, thr, gain, rule } = clearance(e, "the desired clearance `d`")?;
     let reference = reference(e)?;
