@@ -537,14 +537,14 @@ fn unicycle_key_on_a_holonomic_robot() {
 }
 
 #[test]
-fn non_convex_polygon() {
+fn self_intersecting_polygon() {
     refuses(
         &replace(
             "centre = [20.0, -5.0]",
-            "shape = \"polygon\"\nvertices = [[18.0, -9.0], [26.0, -9.0], [20.0, -5.0], [26.0, -1.0], [18.0, -1.0]]",
+            "shape = \"polygon\"\nvertices = [[18.0, -9.0], [26.0, -9.0], [18.0, -1.0], [26.0, -1.0]]",
         ),
         &[
-            "bad.toml:7:12: tasks[0].vertices: polygon vertices must form a strictly convex polygon, listed in order (got 5 vertices)",
+            "bad.toml:7:12: tasks[0].vertices: a polygon has edges 1 and 3 that cross or touch: a polygon must be simple (its vertices listed in order around it)",
         ],
     );
 }
@@ -556,7 +556,7 @@ fn polygon_with_two_vertices() {
             "centre = [20.0, -5.0]",
             "shape = \"polygon\"\nvertices = [[18.0, -9.0], [26.0, -9.0]]",
         ),
-        &["bad.toml:7:12: tasks[0].vertices: a polygon needs 3 to 8 vertices, got 2"],
+        &["bad.toml:7:12: tasks[0].vertices: a polygon needs at least 3 vertices, got 2"],
     );
 }
 
@@ -576,10 +576,10 @@ fn circle_key_on_a_segment() {
     refuses(
         &replace(
             "centre = [20.0, -5.0]",
-            "shape = \"segment\"\na = [20.0, -9.0]\nb = [20.0, -1.0]\nradius = 1.0",
+            "shape = \"segment\"\na = [20.0, -9.0]\nb = [20.0, -1.0]\ncentre = [1.0, 1.0]",
         ),
         &[
-            "bad.toml:9:10: tasks[0].radius: `radius` does not apply to an obstacle of shape \"segment\"",
+            "bad.toml:9:10: tasks[0].centre: `centre` does not apply to an obstacle of shape \"segment\"",
         ],
     );
 }

@@ -639,7 +639,7 @@ fn outline_shape(
     let what = format!("Obstacle.{}", kind.name());
     let field = format!("{what}: vertices");
     let v = crate::convert::vertices(vertices, &field)?;
-    let bad = |e: OutlineError| invalid(&field, format!("{e} (got {} vertices)", v.len()));
+    let bad = |e: OutlineError| invalid(&field, format!("a {} {e}", kind.name()));
     let shape = match kind {
         ShapeKind::Polyline => Shape::Polyline(Polyline::from_vertices(&v).map_err(bad)?),
         _ => Shape::Polygon(Polygon::from_vertices(&v).map_err(bad)?),

@@ -69,7 +69,7 @@ def test_a_64_point_circle_outline_fits_and_65_do_not():
     o = nsb.Obstacle.polygon(circle(64), 0.1, 0.5)
     assert len(o.vertices) == 64
     assert sigma(o, (3.0, 0.0)) == pytest.approx(2.0)
-    with pytest.raises(ValueError, match="at most 64 vertices, got 65"):
+    with pytest.raises(ValueError, match="a polygon holds at most 64 vertices, got 65$"):
         nsb.Obstacle.polygon(circle(65), 0.1, 0.5)
 
 
@@ -89,7 +89,7 @@ def test_vertices_by_rows_or_by_columns_as_irsim_gives_them():
         (np.zeros((3, 3)), r"expected shape \(N, 2\) or \(2, N\), got shape \(3, 3\)"),
         ([1.0, 2.0, 3.0], r"expected shape \(N, 2\) or \(2, N\), got shape \(3,\)"),
         (np.zeros((2, 2, 2)), r"got shape \(2, 2, 2\)"),
-        ([(0, 0), (1, 0), (1, 0), (0, 1)], "vertices 1 and 2 are the same point"),
+        ([(0, 0), (1, 0), (1, 0), (0, 1)], "a polygon has vertices 1 and 2 at the same point"),
         ("abc", "array-like"),
     ],
 )

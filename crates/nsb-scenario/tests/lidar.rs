@@ -17,14 +17,22 @@ fn the_shipped_lidar_scenario_reaches_the_goal_without_touching_the_true_shapes(
     assert_eq!((lidar.beams, lidar.k), (120, 3));
     for scheme in [Scheme::Msc, Scheme::Nsb] {
         let t = simulate(&s, scheme);
-        assert!(t.summary.reached_goal, "{scheme:?}: {:?}", t.summary.outcome);
+        assert!(
+            t.summary.reached_goal,
+            "{scheme:?}: {:?}",
+            t.summary.outcome
+        );
         // Measured against the obstacles as the file draws them (inflated by
         // the robot's radius), not against what the lidar saw.
         for row in &t.samples {
             let p = Vector2::from(row.position);
             for o in s.obstacles() {
                 let sigma = o.shape.nearest(&p).clearance;
-                assert!(sigma > 0.0, "{scheme:?} at {p:?}: inside {} (σ = {sigma})", o.name);
+                assert!(
+                    sigma > 0.0,
+                    "{scheme:?} at {p:?}: inside {} (σ = {sigma})",
+                    o.name
+                );
             }
         }
     }
@@ -54,17 +62,52 @@ fn lidar(table: &str) -> String {
 fn bad_lidar_tables_are_refused_where_they_are_wrong() {
     for (table, field, problem) in [
         ("range_max = 5.0", "robot.lidar.beams", "missing"),
-        ("beams = 0\nrange_max = 5.0", "robot.lidar.beams", "from 1 to 3600, got 0"),
-        ("beams = 10\nrange_max = -5.0", "robot.lidar.range_max", "range_max"),
-        ("beams = 10\nrange_max = 5.0\nfov = 7.0", "robot.lidar.fov", "(0, 2π]"),
-        ("beams = 10\nrange_max = 5.0\nk = 100", "robot.lidar.k", "from 1 to 64"),
-        ("beams = 10\nrange_max = 5.0\ngap = 0.0", "robot.lidar.gap", "gap"),
-        ("beams = 10\nrange_max = 5.0\nrays = 3", "", "unknown field `rays`"),
+        (
+            "beams = 0\nrange_max = 5.0",
+            "robot.lidar.beams",
+            "from 1 to 3600, got 0",
+        ),
+        (
+            "beams = 10\nrange_max = -5.0",
+            "robot.lidar.range_max",
+            "range_max",
+        ),
+        (
+            "beams = 10\nrange_max = 5.0\nfov = 7.0",
+            "robot.lidar.fov",
+            "(0, 2π]",
+        ),
+        (
+            "beams = 10\nrange_max = 5.0\nk = 100",
+            "robot.lidar.k",
+            "from 1 to 64",
+        ),
+        (
+            "beams = 10\nrange_max = 5.0\ngap = 0.0",
+            "robot.lidar.gap",
+            "gap",
+        ),
+        (
+            "beams = 10\nrange_max = 5.0\nrays = 3",
+            "",
+            "unknown field `rays`",
+        ),
     ] {
-        let err = Scenario::from_toml_str(&lidar(table), "<string>").unwrap_err().to_string();
-        assert!(err.contains(field) && err.contains(problem), "{table:?}: {err}");
+        let err = Scenario::from_toml_str(&lidar(table), "<string>")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains(field) && err.contains(problem),
+            "{table:?}: {err}"
+        );
     }
-    let always = lidar("beams = 10\nrange_max = 5.0").replace("thr = 2.0", "thr = 2.0\nactivation = \"always\"");
-    let err = Scenario::from_toml_str(&always, "<string>").unwrap_err().to_string();
-    assert!(err.contains("tasks[0].activation") && err.contains("always"), "{err}");
+    let always = lidar("beams = 10\nrange_max = 5.0")
+        .replace("thr = 2.0", "thr = 2.0\nactivation = \"always\"");
+    let err = Scenario::from_toml_str(&always, "<string>")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("tasks[0].activation") && err.contains("always"),
+        "{err}"
+    );
 }

@@ -43,7 +43,8 @@ pub(crate) use nearest::{nearest_on_polygon, nearest_on_polyline};
 /// small).
 pub const DEFAULT_VERTICES: usize = 8;
 
-/// Why an outline's vertices were refused.
+/// Why an outline's vertices were refused. Each message is a predicate,
+/// to follow the outline's name ("a polygon has edges 1 and 3 that cross").
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum OutlineError {
@@ -104,12 +105,12 @@ impl core::fmt::Display for OutlineError {
             }
             OutlineError::Vertex { index, error } => write!(f, "vertex {index}: {error}"),
             OutlineError::CoincidentVertices { first, second } => {
-                write!(f, "vertices {first} and {second} are the same point")
+                write!(f, "has vertices {first} and {second} at the same point")
             }
             OutlineError::SelfIntersecting { first, second } => write!(
                 f,
-                "edges {first} and {second} cross or touch: a polygon must be simple \
-                 (its vertices listed in order around it)"
+                "has edges {first} and {second} that cross or touch: a polygon must be \
+                 simple (its vertices listed in order around it)"
             ),
         }
     }

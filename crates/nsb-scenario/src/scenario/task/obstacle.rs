@@ -204,7 +204,7 @@ fn outline(e: &Entry<'_>, kind: ShapeKind) -> Result<crate::PlanarShape, Scenari
         src.invalid(
             Some(v_raw.span()),
             &e.field("vertices"),
-            format!("a {} {err} (got {} vertices)", kind.name(), vertices.len()),
+            format!("a {} {err}", kind.name()),
         )
     };
     Ok(match kind {
