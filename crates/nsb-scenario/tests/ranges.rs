@@ -27,6 +27,11 @@ look_ahead = 1.0
 wheel_base = 10.0
 max_wheel_speed = 10.0
 
+[robot.lidar]
+beams = 8
+range_max = 30.0
+gap = 1.5
+
 [[tasks]]
 kind = "obstacle"
 name = "rock"
@@ -239,6 +244,13 @@ const CASES: &[(&str, &str, &str, &str)] = &[
         "tasks[3].speed",
     ),
     ("tasks[].cone", "cone = 0.5", "cone = -2e9", "tasks[3].cone"),
+    (
+        "robot.lidar.range_max",
+        "range_max = 30.0",
+        "range_max = -2e9",
+        "robot.lidar.range_max",
+    ),
+    ("robot.lidar.gap", "gap = 1.5", "gap = 2e9", "robot.lidar.gap"),
 ];
 
 /// The documented parameter and range of each field of the doc's ranges table.
