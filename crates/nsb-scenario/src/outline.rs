@@ -4,7 +4,11 @@
 //! The set of points within `r` of a convex shape is the convex hull of the
 //! discs of radius `r` around its vertices (a segment's two ends, a
 //! polygon's corners), so the offset outline is that hull of sampled circles:
-//! straight edges shifted out by `r`, joined by round corners.
+//! straight edges shifted out by `r`, joined by round corners. A concave
+//! polygon or a polyline of more than two points is traced on a grid
+//! instead ([`contour`]). Offsets are from the inflated surface (σ = offset).
+
+mod contour;
 
 use nsb_core::task::Shape;
 
@@ -49,6 +53,19 @@ fn hull(mut points: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
     lower
 }
 
+/// Whether the outline is convex: a segment, a two-point polyline, a convex polygon.
+fn convex(shape: &crate::PlanarShape) -> bool {
+    let v = shape.outline();
+    match shape {
+        Shape::Polyline(_) => v.len() <= 2,
+        Shape::Polygon(_) => (0..v.len()).all(|i| {
+            let (a, b, c) = (v[i], v[(i + 1) % v.len()], v[(i + 2) % v.len()]);
+            (b - a).perp(&(c - b)) >= 0.0
+        }),
+        _ => true,
+    }
+}
+
 /// The corners of a shape (a circle's centre).
 fn corners(shape: &crate::PlanarShape) -> Vec<(f64, f64)> {
     match shape {
@@ -60,8 +77,9 @@ fn corners(shape: &crate::PlanarShape) -> Vec<(f64, f64)> {
     }
 }
 
-/// The closed outline of the points within `offset ≥ 0` of `shape`'s surface;
-/// for `offset = 0`, the shape itself (a segment: its two ends).
+/// The closed outline of the points within `offset ≥ 0` of `shape`'s
+/// (inflated) surface; for `offset = 0` and no inflation, the shape itself
+/// (a segment: its two ends; a polyline: its vertices, open).
 ///
 /// # Example
 /// ```
@@ -78,14 +96,18 @@ pub fn outline(shape: &crate::PlanarShape, offset: f64) -> Vec<(f64, f64)> {
         return circle_points((centre.x, centre.y), radius + offset);
     }
     let c = corners(shape);
-    if offset <= 0.0 {
+    let reach = offset + shape.radius();
+    if reach <= 0.0 {
         let mut closed = c.clone();
-        if c.len() > 2 {
+        if matches!(shape, Shape::Polygon(_)) {
             closed.push(c[0]);
         }
         return closed;
     }
-    let mut h = hull(c.iter().flat_map(|&p| circle_points(p, offset)).collect());
+    if !convex(shape) {
+        return contour::contour(shape, offset);
+    }
+    let mut h = hull(c.iter().flat_map(|&p| circle_points(p, reach)).collect());
     if let Some(&first) = h.first() {
         h.push(first);
     }
@@ -134,6 +156,42 @@ mod tests {
         for &(x, y) in &outline(&p, 1.0) {
             let d = p.nearest(&Vector2::new(x, y)).clearance;
             assert!((d - 1.0).abs() < 1e-3, "({x}, {y}) at {d}");
+        }
+    }
+
+    fn l_shape() -> crate::PlanarShape {
+        let l = [(0.0, 0.0), (4.0, 0.0), (4.0, 1.0), (1.0, 1.0), (1.0, 4.0), (0.0, 4.0)];
+        let v: Vec<_> = l.iter().map(|&(x, y)| Vector2::new(x, y)).collect();
+        Shape::Polygon(nsb_core::task::Polygon::from_vertices(&v).unwrap())
+    }
+
+    #[test]
+    fn a_concave_zone_follows_the_notch_not_the_hull() {
+        let l = l_shape();
+        let zone = outline(&l, 0.5);
+        assert_eq!(zone.first(), zone.last());
+        // Cells are under 6.5 / 240 wide: the traced points lie that close to σ = 0.5.
+        for &(x, y) in &zone {
+            let d = l.nearest(&Vector2::new(x, y)).clearance;
+            assert!((d - 0.5).abs() < 0.03, "({x}, {y}) at {d}");
+        }
+        // It passes through the crook, which a convex hull would span.
+        assert!(zone.iter().any(|&(x, y)| (x - 1.5).abs() < 0.05 && y > 1.0 && y < 4.0));
+        // Inflation counts: a 0.5 radius and offset 0 trace the same zone.
+        let fat = l.inflated(0.5).unwrap();
+        let same = outline(&fat, 0.0);
+        assert_eq!(same.len(), zone.len());
+    }
+
+    #[test]
+    fn a_polyline_at_zero_offset_is_open() {
+        let v = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0)].map(|(x, y)| Vector2::new(x, y));
+        let p = Shape::Polyline(nsb_core::task::Polyline::from_vertices(&v).unwrap());
+        assert_eq!(outline(&p, 0.0), vec![(0.0, 0.0), (1.0, 0.0), (1.0, 1.0)]);
+        let zone = outline(&p, 0.2);
+        for &(x, y) in &zone {
+            let d = p.nearest(&Vector2::new(x, y)).clearance;
+            assert!((d - 0.2).abs() < 0.01, "({x}, {y}) at {d}");
         }
     }
 }

@@ -250,7 +250,12 @@ const CASES: &[(&str, &str, &str, &str)] = &[
         "range_max = -2e9",
         "robot.lidar.range_max",
     ),
-    ("robot.lidar.gap", "gap = 1.5", "gap = 2e9", "robot.lidar.gap"),
+    (
+        "robot.lidar.gap",
+        "gap = 1.5",
+        "gap = 2e9",
+        "robot.lidar.gap",
+    ),
 ];
 
 /// The documented parameter and range of each field of the doc's ranges table.

@@ -361,14 +361,24 @@ where
             .legend(|(x, y)| PathElement::new([(x, y), (x + 8, y)], DETECTION.stroke_width(1)));
     }
     let grey = RGBColor(90, 90, 90);
-    let body = outline(&o.shape, 0.0);
+    // The shape as drawn in the file: an outline's own vertices, without its inflation.
+    let body: Vec<(f64, f64)> = match o.shape {
+        Shape::Polygon(_) | Shape::Polyline(_) => {
+            let mut v: Vec<(f64, f64)> = o.shape.outline().iter().map(|p| (p.x, p.y)).collect();
+            if let (Shape::Polygon(_), Some(&first)) = (o.shape, v.first()) {
+                v.push(first);
+            }
+            v
+        }
+        _ => outline(&o.shape, 0.0),
+    };
     match o.shape {
         Shape::Circle { .. } if o.radius > 0.0 && body.iter().all(|&p| window.contains(p)) => {
             let r = (o.radius * px_per_unit).round() as i32;
             chart.draw_series([Circle::new((o.centre[0], o.centre[1]), r, grey.filled())])?;
         }
         Shape::Circle { .. } if o.radius == 0.0 => {}
-        Shape::Segment { .. } => {
+        Shape::Segment { .. } | Shape::Polyline(_) => {
             for run in window.clip(&body) {
                 chart.draw_series(LineSeries::new(run, grey.stroke_width(4)))?;
             }
@@ -377,6 +387,12 @@ where
             if let Some(inside) = window.fill(&body) {
                 chart.draw_series([Polygon::new(inside, grey.filled())])?;
             }
+        }
+    }
+    // An inflated outline: its inflated surface (σ = 0), thin.
+    if !matches!(o.shape, Shape::Circle { .. }) && o.radius > 0.0 {
+        for run in window.clip(&outline(&o.shape, 0.0)) {
+            chart.draw_series(LineSeries::new(run, grey.stroke_width(1)))?;
         }
     }
     // A moving obstacle: its centre's path, and its forbidden zone where the
