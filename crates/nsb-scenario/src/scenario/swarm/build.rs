@@ -22,6 +22,7 @@ use super::super::source::Source;
 use super::raw::{RawSwarm, RawSwarmFile, RawSwarmSimulation};
 use super::robots::{self, Robots};
 use super::{MAX_ROBOT_STEPS, SwarmScenario, options, shapes, steps};
+use crate::PlanarShape;
 
 /// Parses and validates `text`.
 pub(super) fn build(
@@ -53,7 +54,14 @@ pub(super) fn build(
     )?;
     let robots = robots::robots(&src, table)?;
     let mut options = options::options(&src, table)?;
-    options.obstacles = shapes::shapes(&src, raw.obstacles.as_ref())?;
+    let shapes = shapes::shapes(&src, raw.obstacles.as_ref())?;
+    // Each engine obstacle's `[[obstacles]]` entry (a long outline is several).
+    let mut piece_of = Vec::new();
+    for (k, shape) in shapes.iter().enumerate() {
+        let pieces: Vec<Shape<f64, 2>> = shape.pieces().collect();
+        piece_of.extend(std::iter::repeat_n(k, pieces.len()));
+        options.obstacles.extend(pieces);
+    }
     let (dt, duration, sim_span) = simulation(&src, raw.simulation.as_ref())?;
     let s = table.get_ref();
     let record_every = s
@@ -69,11 +77,12 @@ pub(super) fn build(
         sim_span,
         limits,
     )?;
-    check_obstacles(&src, &robots, &options.obstacles)?;
+    check_obstacles(&src, &robots, &shapes)?;
     let at = Spans {
         src: &src,
         swarm: table,
         sim: raw.simulation.as_ref(),
+        piece_of: &piece_of,
     };
     let swarm = engine(&at, &robots, &robots.starts, dt, &options)?;
     overlap(&src, &robots, &swarm, "start")?;
@@ -91,6 +100,7 @@ pub(super) fn build(
         radii: robots.radii,
         max_speeds: robots.max_speeds,
         options,
+        shapes,
         dt,
         duration,
         record_every,
@@ -167,7 +177,7 @@ fn check_limits(
 fn check_obstacles(
     src: &Source<'_>,
     r: &Robots,
-    obstacles: &[Shape<f64, 2>],
+    obstacles: &[PlanarShape],
 ) -> Result<(), ScenarioError> {
     for (k, shape) in obstacles.iter().enumerate() {
         for i in 0..r.starts.len() {
@@ -196,6 +206,8 @@ struct Spans<'a> {
     src: &'a Source<'a>,
     swarm: &'a Spanned<RawSwarm>,
     sim: Option<&'a Spanned<RawSwarmSimulation>>,
+    /// The `[[obstacles]]` entry of each engine obstacle.
+    piece_of: &'a [usize],
 }
 
 impl Spans<'_> {
@@ -257,7 +269,10 @@ fn engine(
         }
         SwarmError::Obstacle { index, error } => spans.src.invalid(
             Some(spans.swarm.span()),
-            &format!("obstacles[{index}]"),
+            &format!(
+                "obstacles[{}]",
+                spans.piece_of.get(index).copied().unwrap_or(index)
+            ),
             error.to_string(),
         ),
         SwarmError::Core { what, error } => spans.option(what, error.to_string()),

@@ -44,6 +44,7 @@ use nsb_swarm::{Swarm, SwarmOptions};
 
 use super::read::parse_file;
 use super::{Limits, ObstacleInfo, ScenarioError};
+use crate::PlanarShape;
 
 pub(crate) use raw::is_swarm;
 
@@ -71,6 +72,8 @@ pub struct SwarmScenario {
     radii: Vec<f64>,
     max_speeds: Vec<f64>,
     options: SwarmOptions,
+    /// `[[obstacles]]` as written (`options.obstacles` holds their pieces).
+    shapes: Vec<PlanarShape>,
     dt: f64,
     duration: f64,
     record_every: usize,
@@ -166,8 +169,7 @@ impl SwarmScenario {
     /// swarm's clearance and detection as their `d` and `thr`.
     pub fn obstacles(&self) -> Vec<ObstacleInfo> {
         let (d, thr) = (self.clearance(), self.detection());
-        self.options
-            .obstacles
+        self.shapes
             .iter()
             .enumerate()
             .filter_map(|(k, shape)| {

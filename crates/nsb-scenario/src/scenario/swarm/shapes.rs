@@ -1,24 +1,27 @@
 //! `[[obstacles]]`: the static obstacles of a swarm, each a shape of
-//! nsb-core's (circle, segment, polygon) with the keys of a one-robot
-//! obstacle task's geometry; the swarm's `clearance` and `detection` apply
-//! to all of them.
+//! nsb-core's (circle, segment, polygon, polyline) with the keys of a
+//! one-robot obstacle task's geometry; the swarm's `clearance` and
+//! `detection` apply to all of them. An outline longer than the engine's
+//! capacity goes in as polylines ([`Shape::pieces`]: the same distance
+//! outside).
 
 use nsb_core::Param;
 use nsb_core::error::UnknownName;
 use nsb_core::nalgebra::Vector2;
-use nsb_core::task::{Polygon, Shape, ShapeKind};
+use nsb_core::task::{OutlineError, Polygon, Polyline, Shape, ShapeKind};
 use toml::Spanned;
 
 use super::super::error::ScenarioError;
 use super::super::source::Source;
 use super::super::task::obstacle::shape_keys;
 use super::raw::{RawList, RawShape};
+use crate::PlanarShape;
 
 /// The shapes of `[[obstacles]]`, in order.
 pub(super) fn shapes(
     src: &Source<'_>,
     raw: Option<&RawList<RawShape>>,
-) -> Result<Vec<Shape<f64, 2>>, ScenarioError> {
+) -> Result<Vec<PlanarShape>, ScenarioError> {
     let Some(list) = raw else {
         return Ok(Vec::new());
     };
@@ -49,7 +52,7 @@ fn shape(
     src: &Source<'_>,
     base: &str,
     e: &Spanned<RawShape>,
-) -> Result<Shape<f64, 2>, ScenarioError> {
+) -> Result<PlanarShape, ScenarioError> {
     let t = e.get_ref();
     let field = |k: &str| format!("{base}.{k}");
     let kind = match &t.shape {
@@ -85,7 +88,7 @@ fn shape(
             )?;
             let c = src.point(&field("centre"), c, Param::Position)?;
             let r = src.or(&field("radius"), &t.radius, Param::Radius, 0.0)?;
-            Shape::circle(Vector2::from(c), r)
+            Shape::new_circle(Vector2::from(c), r)
                 .map_err(|err| src.invalid(Some(e.span()), &field("centre"), err.to_string()))
         }
         ShapeKind::Segment => {
@@ -98,15 +101,15 @@ fn shape(
             let b = src.required(&field("b"), &t.b, at, "the segment's end `b` [x, y]")?;
             let pa = src.point(&field("a"), a, Param::Position)?;
             let pb = src.point(&field("b"), b, Param::Position)?;
-            Shape::segment(Vector2::from(pa), Vector2::from(pb))
+            Shape::new_segment(Vector2::from(pa), Vector2::from(pb))
                 .map_err(|err| src.invalid(Some(b.span()), &field("b"), err.to_string()))
         }
-        ShapeKind::Polygon => {
+        ShapeKind::Polygon | ShapeKind::Polyline => {
             let v = src.required(
                 &field("vertices"),
                 &t.vertices,
                 at,
-                "the polygon's vertices [[x, y], ...] in order",
+                &format!("the {}'s vertices [[x, y], ...] in order", kind.name()),
             )?;
             let mut points = Vec::with_capacity(v.get_ref().len());
             for (j, p) in v.get_ref().iter().enumerate() {
@@ -116,14 +119,19 @@ fn shape(
                     Param::Position,
                 )?));
             }
-            let polygon = Polygon::new(&points).map_err(|err| {
+            let invalid = |err: OutlineError| {
                 src.invalid(
                     Some(v.span()),
                     &field("vertices"),
-                    format!("{err} (got {} vertices)", points.len()),
+                    format!("a {} {err} (got {} vertices)", kind.name(), points.len()),
                 )
-            })?;
-            Ok(Shape::Polygon(polygon))
+            };
+            Ok(match kind {
+                ShapeKind::Polyline => {
+                    Shape::Polyline(Polyline::from_vertices(&points).map_err(invalid)?)
+                }
+                _ => Shape::Polygon(Polygon::from_vertices(&points).map_err(invalid)?),
+            })
         }
     }
 }
