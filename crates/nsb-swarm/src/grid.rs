@@ -1,12 +1,14 @@
 //! The neighbour index: a uniform grid over the robots' bounding box.
 //!
-//! Cells are squares of side `cell ≥ r` for every query radius `r`, so the
-//! robots within `r` of a point lie in the (at most) 3 × 3 block of cells
-//! that the query square `[p − r, p + r]²` touches. The grid is rebuilt each
-//! step by a counting sort (O(n), robots in index order within a cell, so
-//! every query visits candidates in an order fixed by the state alone). Its
-//! size is capped at about `4n` cells: a sparse swarm gets larger cells,
-//! which is still correct, just slower, and never a memory blow-up.
+//! A query visits the cells that the square `[p − r, p + r]²` touches, a
+//! superset of the robots within `r` of `p`, for any cell size. Cells a third
+//! of the search radius wide make that square's cells cover
+//! `(2r + r/3)²` on average instead of the `(3r)²` of cells as wide as the
+//! radius: 40 % fewer candidates to test. The grid is rebuilt each step by a
+//! counting sort (O(n), robots in index order within a cell, so every query
+//! visits candidates in an order fixed by the state alone). Its size is
+//! capped at about `16n` cells (64 bytes a robot): a sparse swarm gets larger
+//! cells, which is still correct, just slower, and never a memory blow-up.
 
 /// Robots binned by cell; only the robots passed as `present` are indexed.
 #[derive(Clone, Debug, Default)]
@@ -18,6 +20,9 @@ pub struct Grid {
     /// `start[c]..start[c + 1]` are cell c's entries in `items`.
     start: Vec<u32>,
     items: Vec<u32>,
+    /// `points[e]` is where robot `items[e]` was indexed: a query reads the
+    /// candidates' positions in cell order, without a jump per candidate.
+    points: Vec<[f64; 2]>,
 }
 
 impl Grid {
@@ -46,8 +51,8 @@ impl Grid {
             };
         }
         let span = [(hi[0] - lo[0]).max(0.0), (hi[1] - lo[1]).max(0.0)];
-        // At most ≈ 4n cells: enlarge the cell until the grid fits.
-        let budget = (4 * count).max(16) as f64;
+        // At most ≈ 16n cells: enlarge the cell until the grid fits.
+        let budget = (16 * count).max(16) as f64;
         let mut cell = min_cell;
         let cells = |c: f64| ((span[0] / c).floor() + 1.0) * ((span[1] / c).floor() + 1.0);
         if cells(cell) > budget {
@@ -67,6 +72,7 @@ impl Grid {
             ny,
             start: vec![0; nx * ny + 1],
             items: vec![0; count],
+            points: vec![[0.0; 2]; count],
         };
         for (i, p) in positions.iter().enumerate() {
             if present(i) {
@@ -82,6 +88,7 @@ impl Grid {
             if present(i) {
                 let c = grid.cell_of(p);
                 grid.items[fill[c] as usize] = i as u32;
+                grid.points[fill[c] as usize] = *p;
                 fill[c] += 1;
             }
         }
@@ -100,11 +107,12 @@ impl Grid {
         self.coordinate(p[1], 1, self.ny) * self.nx + self.coordinate(p[0], 0, self.nx)
     }
 
-    /// Calls `visit(j)` for every indexed robot in the cells that the square
-    /// `[p − r, p + r]²` touches (a superset of those within `r` of `p`), cell
-    /// by cell in row-major order and by index within a cell.
+    /// Calls `visit(j, p_j)` for every indexed robot j (indexed at `p_j`) in
+    /// the cells that the square `[p − r, p + r]²` touches (a superset of
+    /// those within `r` of `p`), cell by cell in row-major order and by index
+    /// within a cell.
     #[inline]
-    pub fn for_each_near(&self, p: &[f64; 2], r: f64, mut visit: impl FnMut(usize)) {
+    pub fn for_each_near(&self, p: &[f64; 2], r: f64, mut visit: impl FnMut(usize, &[f64; 2])) {
         let x0 = self.coordinate(p[0] - r, 0, self.nx);
         let x1 = self.coordinate(p[0] + r, 0, self.nx);
         let y0 = self.coordinate(p[1] - r, 1, self.ny);
@@ -115,8 +123,8 @@ impl Grid {
                 self.start[row + x0] as usize,
                 self.start[row + x1 + 1] as usize,
             );
-            for &j in &self.items[a..b] {
-                visit(j as usize);
+            for (&j, q) in self.items[a..b].iter().zip(&self.points[a..b]) {
+                visit(j as usize, q);
             }
         }
     }
@@ -130,6 +138,7 @@ impl Grid {
     /// Bytes held by the index.
     pub fn bytes(&self) -> usize {
         (self.start.capacity() + self.items.capacity()) * std::mem::size_of::<u32>()
+            + self.points.capacity() * std::mem::size_of::<[f64; 2]>()
     }
 }
 
@@ -153,10 +162,11 @@ mod tests {
                 .map(|_| [next() * spread, next() * spread])
                 .collect();
             let grid = Grid::build(&p, r, |i| i % 7 != 3);
-            assert!(grid.cells() <= 4 * 400);
+            assert!(grid.cells() <= 16 * 400);
             for (i, a) in p.iter().enumerate() {
                 let mut found = Vec::new();
-                grid.for_each_near(a, r, |j| {
+                grid.for_each_near(a, r, |j, q| {
+                    assert_eq!(*q, p[j]);
                     let d = ((p[j][0] - a[0]).powi(2) + (p[j][1] - a[1]).powi(2)).sqrt();
                     if d < r {
                         found.push(j);

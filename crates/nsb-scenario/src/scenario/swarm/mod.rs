@@ -179,6 +179,7 @@ impl SwarmScenario {
                     task: k,
                     centre: [o.centre().x, o.centre().y],
                     radius: o.radius(),
+                    // As written (the engine holds it in pieces).
                     shape: *shape,
                     velocity: [0.0, 0.0],
                     d,
