@@ -14,6 +14,20 @@ use super::style::{FONT, TITLE, WIDTH, scheme_colour};
 use super::trajectory::{equal_axes, legend, nothing, obstacle};
 use super::window::Window;
 
+/// The most path points the figure draws over all runs: beyond it, every
+/// k-th kept state only (the first and last always), so that a run of
+/// thousands of robots stays a figure of a few megabytes.
+const MOST_POINTS: usize = 200_000;
+
+/// The stride of the kept states the figure draws (it draws the last too).
+fn drawn_frames(traces: &[SwarmTrace]) -> usize {
+    let points: usize = traces
+        .iter()
+        .map(|t| t.positions.len() * t.robots.len())
+        .sum();
+    points.div_ceil(MOST_POINTS).max(1)
+}
+
 /// Renders the figures of a swarm run: `trajectory`.
 ///
 /// # Example
@@ -92,13 +106,21 @@ where
     for (j, o) in scenario.obstacles().iter().enumerate() {
         obstacle(&mut chart, &window, px_per_unit, None, j, o)?;
     }
+    let stride = drawn_frames(traces);
     for t in traces {
         let colour = scheme_colour(t.scheme);
         let s = &t.summary;
+        let last = t.positions.len().saturating_sub(1);
+        let frames: Vec<&Vec<[f64; 2]>> = t
+            .positions
+            .iter()
+            .enumerate()
+            .filter(|(k, _)| k % stride == 0 || *k == last)
+            .map(|(_, f)| f)
+            .collect();
         let mut label = Some(format!("{} ({}/{} arrived)", s.scheme, s.reached, s.robots));
         for i in 0..t.robots.len() {
-            let path: Vec<(f64, f64)> = t
-                .positions
+            let path: Vec<(f64, f64)> = frames
                 .iter()
                 .filter_map(|f| f.get(i).map(|p| (p[0], p[1])))
                 .collect();
