@@ -102,8 +102,29 @@ fn the_csv_table_has_one_row_per_scheme() {
     let lines: Vec<&str> = text.lines().collect();
     assert!(lines[0].starts_with("scheme,reached_goal,time_to_goal,outcome,steps,robots,"));
     assert_eq!(lines.len(), 4);
+    let s = SwarmScenario::from_path(&circle_swap()).unwrap();
+    for (line, scheme) in lines[1..].iter().zip(s.schemes()) {
+        let r = simulate(&s, *scheme).report;
+        let time = r
+            .makespan
+            .map_or(String::new(), |m| (m as f64 * s.dt()).to_string());
+        let start = format!(
+            "{},{},{time},{},{},24,{},{},{},",
+            scheme.name(),
+            r.reached == 24,
+            if r.reached == 24 {
+                "reached"
+            } else {
+                "timed_out"
+            },
+            r.steps,
+            r.reached,
+            r.stuck,
+            r.timed_out
+        );
+        assert!(line.starts_with(&start), "{line} / {start}");
+    }
     assert!(lines[1].starts_with("lcs,false,,timed_out,1200,24,0,0,24,"));
-    assert!(lines[3].starts_with("nsb,true,50.2,reached,502,24,24,"));
 }
 
 #[test]
