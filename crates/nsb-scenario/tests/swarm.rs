@@ -398,3 +398,31 @@ fn every_documented_swarm_range_is_the_one_applied() {
         );
     }
 }
+
+#[test]
+fn a_long_outline_goes_to_the_engine_in_pieces_and_stays_whole_for_plots() {
+    // A 20-gon of radius 2 around (30, 30): more vertices than the engine's capacity.
+    let ring: Vec<String> = (0..20)
+        .map(|k| {
+            let a = k as f64 * std::f64::consts::TAU / 20.0;
+            format!("[{:?}, {:?}]", 30.0 + 2.0 * a.cos(), 30.0 + 2.0 * a.sin())
+        })
+        .collect();
+    let text = format!(
+        "{BASE}[[obstacles]]\nshape = \"polygon\"\nvertices = [{}]\n",
+        ring.join(", ")
+    );
+    let s = SwarmScenario::from_toml_str(&text, "s.toml").unwrap();
+    assert!(s.options(Scheme::Nsb).obstacles.len() > 1);
+    let plotted = s.obstacles();
+    assert_eq!(plotted.len(), 1);
+    assert_eq!(plotted[0].shape.outline().len(), 20);
+    assert_eq!(plotted[0].d, s.clearance());
+    // A robot inside it is refused, whole or in pieces.
+    let inside = format!("{text}[[swarm.robots]]\nstart = [30.0, 30.0]\ngoal = [40.0, 40.0]\n");
+    let err = SwarmScenario::from_toml_str(&inside, "s.toml").unwrap_err();
+    assert!(
+        err.to_string().contains("robot 0 starts on obstacles[0]"),
+        "{err}"
+    );
+}
