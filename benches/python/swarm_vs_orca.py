@@ -22,7 +22,13 @@ Needs pyrvo (``pip install pyrvo``; without it ORCA is skipped with a
 message) and scipy for the collision count's k-d tree (without it, all
 pairs: fine for ``--quick`` only). ``make bench`` installs both.
 
-Usage: python benches/python/swarm_vs_orca.py [--quick] [--copies 1 4 16] [--max-steps N]
+For one big crowd (``--crowd``): a single circle swap whose radius grows with
+the number of agents, so that neighbours start as far apart as in the classic.
+Two nsb settings: its default detection gap (``thr = d + 6 V Δt``, 4.5 m) and
+RVO2's neighbour distance (a 12 m gap). The ratio rows divide each nsb rate by
+ORCA's measured in the same process, and give nsb's makespan over ORCA's.
+
+Usage: python benches/python/swarm_vs_orca.py [--quick] [--copies 1 4 16] [--crowd 1000] [--max-steps N]
 """
 
 from __future__ import annotations
@@ -104,10 +110,14 @@ class Tally:
 
 
 class NsbSwarm:
+    """nsb with its default detection gap, thr = d + 6 V Δt (4.5 m here): the
+    damper cannot act beyond d + 2V/λ (2.5 m), so farther neighbours only
+    cost time."""
+
     name = "nsb.Swarm"
+    detection: dict = {}
 
     def __init__(self, starts, goals, threads):
-        # RVO2's 10 neighbours within 15 m centre to centre: a detection gap of 15 − 2·1.5 m.
         self.s = nsb.Swarm(
             starts,
             goals,
@@ -115,8 +125,8 @@ class NsbSwarm:
             max_speed=MAX_SPEED,
             dt=DT,
             neighbours=MAX_NEIGHBOURS,
-            detection=NEIGHBOUR_DIST - 2 * RADIUS,
             threads=threads,
+            **self.detection,
         )
 
     def step(self) -> float:
@@ -129,6 +139,14 @@ class NsbSwarm:
 
     def arrived(self) -> np.ndarray:
         return np.array([o == "reached" for o in self.s.outcomes])
+
+
+class NsbSwarmRvo2(NsbSwarm):
+    """nsb with RVO2's 10 neighbours within 15 m centre to centre: a
+    detection gap of 15 − 2·1.5 m (the setting of earlier tables)."""
+
+    name = "nsb.Swarm, thr 12 m"
+    detection = {"detection": NEIGHBOUR_DIST - 2 * RADIUS}
 
 
 class Orca:
@@ -197,8 +215,14 @@ class PushAway:
         return np.linalg.norm(self.p - self.goals, axis=1) < RADIUS
 
 
-def race(kind, copies: int, per_circle: int, circle: float, max_steps: int, threads):
-    starts, goals = tiled_circles(copies, per_circle, circle, SPACING)
+def crowd(n: int, per_circle: int, circle: float):
+    """As nsb_swarm::layout::crowd: one circle swap of n agents, as far apart
+    along it as per_circle agents on a circle of radius `circle`."""
+    return tiled_circles(1, n, circle * n / per_circle, SPACING)
+
+
+def race(kind, layout, max_steps: int, threads):
+    starts, goals = layout
     n = len(starts)
     c = kind(starts, goals, threads)
     tally = Tally(n)
@@ -235,15 +259,17 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="small circles, few steps: checks the script runs")
     ap.add_argument("--copies", type=int, nargs="+", default=[1, 4, 16], help="tiled copies of the circle")
+    ap.add_argument("--crowd", type=int, nargs="*", default=[1000], help="agents on one big circle (as far apart as in the classic)")
     ap.add_argument("--max-steps", type=int, default=6000)
     ap.add_argument("--numpy-max-robots", type=int, default=1000, help="skip the all-pairs NumPy controller beyond")
     ap.add_argument("--threads", type=int, default=1, help="nsb.Swarm's threads (default 1: one core)")
     args = ap.parse_args()
     per_circle, circle, copies, max_steps = 250, CIRCLE, args.copies, args.max_steps
+    crowds = args.crowd
     if args.quick:
         # 40 agents on a 40 m circle (gaps of 3.3 m at the start) cross within the cap.
-        per_circle, circle, copies, max_steps = 40, 40.0, [1, 2], 600
-    kinds = [NsbSwarm, Orca, PushAway]
+        per_circle, circle, copies, max_steps, crowds = 40, 40.0, [1, 2], 600, [60]
+    kinds = [NsbSwarm, NsbSwarmRvo2, Orca, PushAway]
     if pyrvo is None:
         print("pyrvo is not installed (pip install pyrvo): ORCA skipped", file=sys.stderr)
         kinds.remove(Orca)
@@ -259,27 +285,36 @@ def main() -> int:
     )
     print(header)
     print("|" + " --- |" * 10)
-    for k in copies:
+    layouts = [(f"{k * per_circle}", tiled_circles(k, per_circle, circle, SPACING)) for k in copies]
+    layouts += [(f"{n} crowd", crowd(n, per_circle, circle)) for n in crowds]
+    for label, layout in layouts:
         rows = []
         for kind in kinds:
-            if kind is PushAway and k * per_circle > args.numpy_max_robots:
+            if kind is PushAway and len(layout[0]) > args.numpy_max_robots:
                 continue
-            r = race(kind, k, per_circle, circle, max_steps, args.threads)
+            r = race(kind, layout, max_steps, args.threads)
             rows.append(r)
             print(
-                f"| {r['robots']} | {r['contestant']} | {r['busy_rate'] / 1e6:.3f} M | {r['rate'] / 1e6:.3f} M | "
+                f"| {label} | {r['contestant']} | {r['busy_rate'] / 1e6:.3f} M | {r['rate'] / 1e6:.3f} M | "
                 f"{r['median_step_us']:.0f} µs | {r['makespan'] or '—'} | {r['never']} | "
                 f"{r['pair_steps']} | {r['touched']} | {r['closest']:.4f} m |",
                 flush=True,
             )
         by = {r["contestant"]: r for r in rows}
         if "ORCA (pyrvo)" in by:
-            nsb_r, orca = by["nsb.Swarm"], by["ORCA (pyrvo)"]
-            print(
-                f"|   | nsb / ORCA | {nsb_r['busy_rate'] / orca['busy_rate']:.2f}× "
-                f"| {nsb_r['rate'] / orca['rate']:.2f}× | | | | | | |",
-                flush=True,
-            )
+            orca = by["ORCA (pyrvo)"]
+            for kind in (NsbSwarm, NsbSwarmRvo2):
+                nsb_r = by[kind.name]
+                span = (
+                    f"{nsb_r['makespan'] / orca['makespan']:.2f}×"
+                    if nsb_r["makespan"] and orca["makespan"]
+                    else "—"
+                )
+                print(
+                    f"|   | {kind.name} / ORCA | {nsb_r['busy_rate'] / orca['busy_rate']:.2f}× "
+                    f"| {nsb_r['rate'] / orca['rate']:.2f}× | | {span} | | | | |",
+                    flush=True,
+                )
     return 0
 
 

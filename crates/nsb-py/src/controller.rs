@@ -16,6 +16,14 @@ use crate::scheme::scheme_from;
 use crate::task::{extract_task, task_object};
 
 use nsb_scenario::TaskRow;
+
+/// From this many rows on, `step_many` splits them over rayon's threads
+/// (`RAYON_NUM_THREADS`, else one per core); below, a thread's start costs
+/// more than it saves.
+const PARALLEL_ROWS: usize = 32_768;
+
+/// Rows per parallel work item of `step_many`.
+const RUN: usize = 8192;
 pub use nsb_scenario::{MAX_TASKS, PlanarController as Planar};
 
 /// What one task contributed at one step: its kind and the scenario
@@ -268,7 +276,9 @@ impl PyController {
     /// `c.step_many(points)[i]` equals `copy.copy(c).step(points[i])`; for
     /// controllers without state (the default "geometric" rule and
     /// "lower_priority" reference) it equals a loop of `c.step(points[i])`.
-    /// Use it for velocity fields, not to simulate a trajectory.
+    /// Use it for velocity fields, not to simulate a trajectory. From 32 768
+    /// rows on, the rows are split over threads (``RAYON_NUM_THREADS``, else
+    /// one per core), with the same result.
     ///
     /// Args:
     ///     points: Robot positions, an array-like of shape (N, 2), finite.
@@ -310,19 +320,33 @@ impl PyController {
         // other threads may step this controller meanwhile.
         let base = slf.try_borrow()?.inner.clone();
         let flat = py.detach(move || {
-            // One scratch controller. A memoryless one gives every row its own
-            // command as it is; otherwise it is reset to `base` before each row
-            // (`clone_from` copies only the tasks in use, where `clone` would
-            // move all 64 slots).
+            // One scratch controller per run of rows. A memoryless one gives
+            // every row its own command as it is; otherwise it is reset to
+            // `base` before each row (`clone_from` copies only the tasks in
+            // use, where `clone` would move all 64 slots). Rows are
+            // independent, so runs of them on rayon's threads give the same
+            // bits as one loop.
             let memoryless = base.is_memoryless();
-            let mut scratch = base.clone();
-            for row in ps.chunks_exact(2) {
-                if !memoryless {
-                    scratch.clone_from(&base);
+            let run = |rows: &[f64], into: &mut [f64]| {
+                let mut scratch = base.clone();
+                for (row, v_out) in rows.chunks_exact(2).zip(into.chunks_exact_mut(2)) {
+                    if !memoryless {
+                        scratch.clone_from(&base);
+                    }
+                    let v = scratch.step(&Vector2::new(row[0], row[1]));
+                    v_out[0] = v.x;
+                    v_out[1] = v.y;
                 }
-                let v = scratch.step(&Vector2::new(row[0], row[1]));
-                out.push(v.x);
-                out.push(v.y);
+            };
+            // Reserved above: no reallocation.
+            out.resize(2 * n, 0.0);
+            if n >= PARALLEL_ROWS && rayon::current_num_threads() > 1 {
+                use rayon::prelude::*;
+                ps.par_chunks(2 * RUN)
+                    .zip(out.par_chunks_mut(2 * RUN))
+                    .for_each(|(rows, into)| run(rows, into));
+            } else {
+                run(ps, &mut out);
             }
             out
         });

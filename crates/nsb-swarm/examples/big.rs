@@ -25,10 +25,10 @@ fn main() {
     let copies = robots.div_ceil(250);
     let (starts, goals) = layout::tiled_circles(copies, 250, 200.0, 450.0);
     let t = Instant::now();
-    // RVO2's 10 neighbours within 15 m, as in the `circle` example.
+    // At most 10 neighbours within nsb's default detection gap, as in the
+    // `circle` example and the criterion bench.
     let options = SwarmOptions {
         neighbours: 10,
-        detection: Some(15.0 - 3.0),
         ..SwarmOptions::default()
     };
     let swarm = match Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, options) {

@@ -4,7 +4,7 @@
 //! A fingerprint of the final state (FNV-1a over the positions' bits) tells
 //! whether a change to the engine kept every bit of the run.
 //!
-//! `cargo run --release -p nsb-swarm --example circle [copies] [max_steps]`
+//! `cargo run --release -p nsb-swarm --example circle [copies|crowd=N] [max_steps] [detection gap]`
 
 use std::time::Instant;
 
@@ -12,16 +12,22 @@ use nsb_swarm::{Swarm, SwarmOptions, layout};
 
 fn main() {
     let mut args = std::env::args().skip(1);
-    let copies: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(1);
+    // `16`: sixteen tiled copies; `crowd=1000`: one circle of 1000 robots
+    // as far apart along it as the classic 250 (`layout::crowd`).
+    let first = args.next().unwrap_or_else(|| "1".into());
     let max_steps: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(20_000);
-    let detection: Option<f64> = match args.next().as_deref() {
-        Some("default") => None,
-        Some(x) => x.parse().ok(),
-        None => Some(15.0 - 3.0),
+    let detection: Option<f64> = args.next().and_then(|x| x.parse().ok());
+    let (starts, goals) = match first.strip_prefix("crowd=") {
+        Some(n) => layout::crowd(
+            n.parse().unwrap_or(1000),
+            std::f64::consts::TAU * 200.0 / 250.0,
+            [0.0, 0.0],
+        ),
+        None => layout::tiled_circles(first.parse().unwrap_or(1), 250, 200.0, 450.0),
     };
-    let (starts, goals) = layout::tiled_circles(copies, 250, 200.0, 450.0);
-    // RVO2's 10 neighbours within 15 m (centre to centre) are a detection gap
-    // of 15 − 2·1.5 = 12 m here.
+    // nsb's default detection gap d + 6 V Δt (4.5 m) unless given: RVO2's 10
+    // neighbours within 15 m (centre to centre) are a detection gap of
+    // 15 − 2·1.5 = 12 m here.
     let options = SwarmOptions {
         neighbours: 10,
         detection,
