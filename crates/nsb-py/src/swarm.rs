@@ -390,6 +390,106 @@ impl PySwarm {
         self.inner.set_goal(i, [g.x, g.y]).map_err(swarm_err)
     }
 
+    /// One step driven by an external simulator, which owns the states:
+    /// the robots take the states given, every running robot's controller
+    /// steps once from them (its tasks keep their state between calls), and
+    /// the commands come back. With the GIL released.
+    ///
+    /// Args:
+    ///     positions: The centre of each robot's disc (a unicycle's axle),
+    ///         shape (n, 2).
+    ///     headings: Each robot's heading, rad, shape (n,): needed for
+    ///         model="unicycle".
+    ///     velocities: The world velocity of each robot's controlled point
+    ///         (a unicycle's look-ahead point), shape (n, 2), fed forward to
+    ///         its neighbours. None: the velocity last commanded.
+    ///     active: Whether each robot still runs, a sequence of n bools. One
+    ///         that does not (arrived, or not driven by this swarm: a moving
+    ///         obstacle) gets a zero command and is kept apart from in full.
+    ///         None: all run.
+    ///
+    /// Returns:
+    ///     A float64 array of shape (n, 2): each holonomic robot's world
+    ///     velocity; each unicycle's (v, ω), the look-ahead model's exact
+    ///     inverse (within the wheel limit; apply your own limits to v and
+    ///     ω apart: scaling both at the turn limit stalls sideways motion).
+    #[pyo3(signature = (positions, headings = None, velocities = None, active = None))]
+    fn command<'py>(
+        &mut self,
+        py: Python<'py>,
+        positions: &Bound<'py, PyAny>,
+        headings: Option<&Bound<'py, PyAny>>,
+        velocities: Option<&Bound<'py, PyAny>>,
+        active: Option<Vec<bool>>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let positions = rows(positions, "positions")?;
+        let velocities = velocities
+            .filter(|v| !v.is_none())
+            .map(|v| rows(v, "velocities"))
+            .transpose()?;
+        let headings = match headings.filter(|h| !h.is_none()) {
+            None => None,
+            Some(h) => match Values::read(h, "headings")? {
+                Values::Each(v) => Some(v),
+                Values::All(_) => {
+                    return Err(invalid("Swarm.command: headings", "expected shape (n,)"));
+                }
+            },
+        };
+        let sensed = nsb_swarm::Sensed {
+            positions: &positions,
+            headings: headings.as_deref(),
+            velocities: velocities.as_deref(),
+            active: active.as_deref(),
+        };
+        let unicycle = self.inner.unicycle_look_ahead().is_some();
+        let commands = py
+            .detach(|| {
+                let swarm = &mut self.inner;
+                match &self.pool {
+                    Some(pool) => pool.install(|| swarm.command(&sensed)),
+                    None => swarm.command(&sensed),
+                }
+            })
+            .map_err(swarm_err)?;
+        let flat: Vec<f64> = commands
+            .iter()
+            .flat_map(|c| {
+                if unicycle {
+                    [c.forward, c.turn_rate]
+                } else {
+                    c.velocity
+                }
+            })
+            .collect();
+        PyArray1::from_vec(py, flat).reshape([commands.len(), 2])
+    }
+
+    /// Moves static obstacle `i` (given in `obstacles`) to a new shape and
+    /// sets its velocity, fed forward by the tasks that follow it.
+    ///
+    /// Args:
+    ///     i: The obstacle's index in `obstacles`.
+    ///     obstacle: An `nsb.Obstacle`: only its shape is used.
+    ///     velocity: Its world velocity, shape (2,).
+    #[pyo3(signature = (i, obstacle, velocity = None))]
+    fn move_obstacle(
+        &mut self,
+        i: i64,
+        obstacle: &Bound<'_, PyObstacle>,
+        velocity: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        let i = count(i, "obstacle", 0)?;
+        let v = match velocity.filter(|v| !v.is_none()) {
+            Some(v) => crate::convert::point(v, "velocity")?,
+            None => nsb_core::nalgebra::Vector2::zeros(),
+        };
+        let shape = *obstacle.get().inner.shape();
+        self.inner
+            .move_obstacle(i, shape, [v.x, v.y])
+            .map_err(swarm_err)
+    }
+
     /// The controlled points (a unicycle's look-ahead point), a read-only
     /// float64 copy of shape (n, 2): it does not change as the swarm steps.
     #[getter]

@@ -16,6 +16,7 @@ pub use error::SwarmError;
 pub use nsb_core::sim::Outcome;
 pub use options::{MAX_TASKS, Model, SwarmOptions};
 pub use report::Report;
+pub use swarm::external::{Command, Sensed, unlimited_unicycle};
 pub use swarm::{PerRobot, Swarm};
 
 /// Robots per parallel work item: fixed, so that the work split (and any

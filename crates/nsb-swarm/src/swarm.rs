@@ -25,6 +25,11 @@ use crate::grid::Grid;
 use crate::options::{MAX_TASKS, Model, SwarmOptions};
 use crate::report::Report;
 
+// A child of this module, so that the external-simulator API reaches the
+// swarm's fields without widening them.
+#[path = "external.rs"]
+pub(crate) mod external;
+
 /// One value for every robot, or one each.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum PerRobot<'a> {

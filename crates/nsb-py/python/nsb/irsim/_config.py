@@ -1,0 +1,146 @@
+"""The behaviour's parameters from a world YAML's ``behavior:`` mapping."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+from typing import Any, Optional
+
+# Keys IR-SIM itself reads from a behaviour mapping: accepted, not ours.
+_IRSIM_KEYS = {"name", "target_roles"}
+
+_SCHEMES = ("nsb", "nsb-strict", "lcs", "msc")
+_SENSING = ("objects", "lidar")
+
+
+@dataclass(frozen=True)
+class Config:
+    """Everything the ``nsb`` behaviour takes from ``behavior: {name: 'nsb', ...}``.
+
+    Distances and speeds are in the world's own units (nsb assumes none);
+    ``None`` picks the swarm engine's default, derived from the world's step
+    time Δt and the robots' max speed V, so the defaults scale with the world:
+    clearance ``3 V Δt``, detection ``clearance + 6 V Δt``, gains ``1/Δt``.
+
+    Attributes:
+        scheme: How each robot combines its tasks: "nsb", "nsb-strict",
+            "lcs" or "msc".
+        clearance: d, the gap kept beyond contact from robots and obstacles.
+        detection: thr, the gap within which something gets a task.
+        gain: λ of the keep-apart tasks (at most 1/Δt with the damper rule).
+        goal_gain: Λ of the goal task.
+        escape: Tangential escape speed as a fraction of max speed; 0: none.
+        rule: The keep-apart activation rule: "damper" (default),
+            "geometric" (the paper's), "hysteresis", ...
+        band: The band of the "hysteresis" and "smooth" rules.
+        neighbours: K, the most robots each keeps apart from (≤ 11).
+        reciprocal: Two running robots each take half of their avoidance.
+        inequalities: Enforce the keep-apart level as half-planes.
+        jitter: Deterministic spread of cruising speeds, in [0, 1].
+        max_speed: Cruising speed cap; None: the robot's own speed limit
+            (an omni robot's smaller component limit).
+        look_ahead: A diff robot's look-ahead b; None: a third of its goal
+            threshold (at most half its radius), so that the point on the
+            goal puts the robot within the threshold.
+        sensing: "objects" (IR-SIM's objects, every shape) or "lidar" (only
+            what each robot's lidar returns).
+        lidar_points: With "lidar": the most scan points kept as obstacles,
+            the nearest return of each of this many equal sectors.
+        threads: Threads to step with; None: one per core.
+    """
+
+    scheme: str = "nsb"
+    clearance: Optional[float] = None
+    detection: Optional[float] = None
+    gain: Optional[float] = None
+    goal_gain: Optional[float] = None
+    escape: Optional[float] = None
+    rule: str = "damper"
+    band: Optional[float] = None
+    neighbours: Optional[int] = None
+    reciprocal: Optional[bool] = None
+    inequalities: Optional[bool] = None
+    jitter: Optional[float] = None
+    max_speed: Optional[float] = None
+    look_ahead: Optional[float] = None
+    sensing: str = "objects"
+    lidar_points: int = 8
+    threads: Optional[int] = None
+
+    @classmethod
+    def from_yaml(cls, behavior: dict[str, Any]) -> "Config":
+        """The configuration from a ``behavior`` mapping, each value checked.
+
+        Raises:
+            ValueError: An unknown key, or a value of the wrong type or out
+                of range, named as ``behavior.<key>``.
+        """
+        known = {f.name for f in fields(cls)}
+        values: dict[str, Any] = {}
+        for key, value in behavior.items():
+            if key in _IRSIM_KEYS:
+                continue
+            if key not in known:
+                raise ValueError(
+                    f"behavior.{key}: unknown parameter of the 'nsb' behaviour; "
+                    f"expected one of {', '.join(sorted(known))}"
+                )
+            values[key] = _checked(key, value)
+        return cls(**values)
+
+    def swarm_options(self) -> dict[str, Any]:
+        """The keyword arguments of :class:`nsb.Swarm` this configuration sets."""
+        kw: dict[str, Any] = {"scheme": self.scheme, "activation": self.rule}
+        for key in (
+            "clearance",
+            "detection",
+            "gain",
+            "goal_gain",
+            "escape",
+            "band",
+            "neighbours",
+            "reciprocal",
+            "inequalities",
+            "jitter",
+            "threads",
+        ):
+            value = getattr(self, key)
+            if value is not None:
+                kw[key] = value
+        return kw
+
+
+def _checked(key: str, value: Any) -> Any:
+    where = f"behavior.{key}"
+    if key == "scheme":
+        if value not in _SCHEMES:
+            raise ValueError(f"{where}: {value!r} is not one of {', '.join(_SCHEMES)}")
+        return value
+    if key == "sensing":
+        if value not in _SENSING:
+            raise ValueError(f"{where}: {value!r} is not one of {', '.join(_SENSING)}")
+        return value
+    if key == "rule":
+        if not isinstance(value, str):
+            raise ValueError(f"{where}: expected a rule name, got {value!r}")
+        return value
+    if key in ("reciprocal", "inequalities"):
+        if not isinstance(value, bool):
+            raise ValueError(f"{where}: expected true or false, got {value!r}")
+        return value
+    if key in ("neighbours", "lidar_points", "threads"):
+        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+            if not (key == "neighbours" and value == 0):
+                raise ValueError(f"{where}: expected a whole number ≥ 1, got {value!r}")
+        return value
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"{where}: expected a number, got {value!r}")
+    value = float(value)
+    if not math.isfinite(value):
+        raise ValueError(f"{where}: must be finite, got {value}")
+    if key in ("escape", "jitter"):
+        if value < 0:
+            raise ValueError(f"{where}: must be ≥ 0, got {value}")
+    elif value <= 0:
+        raise ValueError(f"{where}: must be > 0, got {value}")
+    return value

@@ -1,0 +1,306 @@
+"""One nsb swarm stepping every robot that shares the behaviour.
+
+The simulator owns the states: each step the driver hands IR-SIM's states
+to :meth:`nsb.Swarm.command` and turns the commands into IR-SIM actions.
+The swarm is built once (on the first step, when every object exists) and
+kept, so each robot's tasks keep their state from step to step.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Optional
+
+import numpy as np
+
+from .._nsb import Obstacle, Swarm
+from . import _scene
+from ._config import Config
+
+# With no wheel limit of its own in IR-SIM, the look-ahead model's command
+# is handed over exact: the swarm's wheel limit is set above anything a
+# command within max speed needs (see nsb_swarm::unlimited_unicycle).
+_WHEEL_BASE = 0.3
+
+
+def speed_limit(obj: Any) -> float:
+    """The fastest an object can go in every direction: a diff robot's
+    forward limit, an omni robot's smaller component limit."""
+    vmax = np.asarray(obj.vel_max, dtype=float).reshape(-1)
+    if obj.kinematics == "omni":
+        return float(min(vmax[0], vmax[1]))
+    return float(vmax[0])
+
+
+def look_ahead(members: list[Any], config: Config) -> float:
+    """The look-ahead b of diff robots: given, else a third of the smallest
+    goal threshold (the point on the goal then puts the robot well within
+    it, so IR-SIM sees it arrive) and at most half the smallest radius."""
+    if config.look_ahead is not None:
+        return config.look_ahead
+    threshold = min(float(getattr(m, "goal_threshold", 0.1)) for m in members)
+    radius = min(float(m.radius) for m in members)
+    return min(threshold / 3.0, radius / 2.0)
+
+
+def diff_action(obj: Any, v: float, w: float) -> np.ndarray:
+    """(v, ω) each clipped at its own limit (see nsb_swarm::Command::clipped:
+    scaling both at the turn limit stalls sideways motion)."""
+    lo, hi = (np.asarray(x, dtype=float).reshape(-1) for x in obj.get_vel_range())
+    return np.array([[min(max(v, lo[0]), hi[0])], [min(max(w, lo[1]), hi[1])]])
+
+
+def omni_action(obj: Any, vx: float, vy: float) -> np.ndarray:
+    """A world velocity in the omni robot's body frame (IR-SIM 2.12
+    commands omni robots in their own frame), within its limits."""
+    theta = float(obj.state[2, 0])
+    c, s = np.cos(theta), np.sin(theta)
+    body = np.array([vx * c + vy * s, -vx * s + vy * c])
+    lo, hi = (np.asarray(x, dtype=float).reshape(-1) for x in obj.get_vel_range())
+    return np.clip(body, lo[:2], hi[:2]).reshape(2, 1)
+
+
+def _goal(obj: Any) -> Optional[np.ndarray]:
+    g = obj.goal
+    if g is None:
+        return None
+    return np.asarray(g, dtype=float).reshape(-1)[:2]
+
+
+def _done(obj: Any) -> bool:
+    return bool(obj.arrive or obj.collision or getattr(obj, "stop_flag", False))
+
+
+class Driver:
+    """Drives ``members`` (same kinematics, one configuration) with one
+    :class:`nsb.Swarm`; every other object is something they avoid.
+
+    Args:
+        kinematics: "omni" or "diff".
+        config: The behaviour's parameters.
+    """
+
+    def __init__(self, kinematics: str, config: Config) -> None:
+        if kinematics not in ("omni", "diff"):
+            raise ValueError(
+                f"behavior nsb: kinematics {kinematics!r} is not supported (omni or diff)"
+            )
+        self.kinematics = kinematics
+        self.config = config
+        self.swarm: Optional[Swarm] = None
+        self._members: list[Any] = []
+        self._passive: list[Any] = []
+        self._outlines: list[_scene.Outline] = []
+        self._goals: list[Optional[np.ndarray]] = []
+        self._b = 0.0
+        self._lidar: Optional[list[Swarm]] = None
+
+    # -- building -----------------------------------------------------------
+
+    def _build(self, members: list[Any]) -> None:
+        if self.config.sensing == "lidar":
+            self._build_lidar(members)
+            return
+        ids = {id(m) for m in members}
+        everything = [members[0], *members[0].external_objects]
+        others = [o for o in everything if id(o) not in ids]
+        self._members = list(members)
+        self._passive = [o for o in others if o.shape == "circle"]
+        shapes: list[Obstacle] = []
+        self._outlines = []
+        for o in others:
+            if o.shape == "circle" or o.vertices is None:
+                continue
+            parts, closed = _scene.shapes(o)
+            self._outlines.append(
+                _scene.Outline(o, list(range(len(shapes), len(shapes) + len(parts))), closed)
+            )
+            shapes.extend(parts)
+        robots = self._members + self._passive
+        self._b = look_ahead(members, self.config) if self.kinematics == "diff" else 0.0
+        starts = np.array([self._point(o) for o in robots]).reshape(-1, 2)
+        self._goals = [_goal(m) for m in members]
+        goals = [g if g is not None else starts[i] for i, g in enumerate(self._goals)]
+        goals += [starts[len(members) + j] for j in range(len(self._passive))]
+        radius = np.array([float(o.radius) for o in robots])
+        speeds = [self._max_speed(m) for m in members]
+        speeds += [max(float(o.max_speed), 1e-3) for o in self._passive]
+        kw = self.config.swarm_options()
+        if self.kinematics == "diff":
+            top = max(speeds)
+            kw.update(
+                model="unicycle",
+                look_ahead=self._b,
+                wheel_base=_WHEEL_BASE,
+                max_wheel_speed=2.0 * top * (1.0 + _WHEEL_BASE / (2.0 * self._b)),
+            )
+        self.swarm = Swarm(
+            starts,
+            np.array(goals).reshape(-1, 2),
+            radius=radius,
+            max_speed=np.array(speeds),
+            dt=float(members[0]._world_param.step_time),
+            obstacles=shapes,
+            **kw,
+        )
+
+    def _max_speed(self, m: Any) -> float:
+        limit = speed_limit(m)
+        if self.config.max_speed is not None:
+            return min(self.config.max_speed, limit)
+        return limit
+
+    def _point(self, o: Any) -> np.ndarray:
+        """An object's controlled point: the centre, or b ahead of a diff robot's axle."""
+        s = np.asarray(o.state, dtype=float).reshape(-1)
+        if self._b == 0.0:
+            return s[:2]
+        return s[:2] + self._b * np.array([np.cos(s[2]), np.sin(s[2])])
+
+    # -- stepping -------------------------------------------------------------
+
+    def __call__(self, members: list[Any]) -> list[np.ndarray]:
+        """One action per member, from one snapshot of the world."""
+        if not members:
+            return []
+        if self.swarm is None and self._lidar is None or len(members) != len(self._members):
+            self._build(members)
+        if self._lidar is not None:
+            return self._step_lidar(members)
+        assert self.swarm is not None
+        self._members = list(members)
+        robots = self._members + self._passive
+        states = np.array([np.asarray(o.state, dtype=float).reshape(-1)[:3] for o in robots])
+        velocities = np.array([self._point_velocity(o) for o in robots])
+        active = [not _done(m) and self._goals[i] is not None for i, m in enumerate(members)]
+        active += [False] * len(self._passive)
+        for i, m in enumerate(members):
+            g = _goal(m)
+            if g is not None and (self._goals[i] is None or not np.array_equal(g, self._goals[i])):
+                self.swarm.set_goal(i, g)
+                self._goals[i] = g
+                active[i] = not _done(m)
+        for outline in self._outlines:
+            if _scene.moves(outline.obj):
+                parts, _ = _scene.shapes(outline.obj)
+                v = _scene.world_velocity(outline.obj)
+                for index, part in zip(outline.indices, parts):
+                    self.swarm.move_obstacle(index, part, v)
+        commands = self.swarm.command(
+            states[:, :2],
+            headings=states[:, 2] if self.kinematics == "diff" else None,
+            velocities=velocities,
+            active=active,
+        )
+        return [self._action(m, commands[i], active[i]) for i, m in enumerate(members)]
+
+    def _point_velocity(self, o: Any) -> np.ndarray:
+        """The world velocity of an object's controlled point."""
+        v = _scene.world_velocity(o)
+        if self._b == 0.0 or o.kinematics != "diff":
+            return v
+        theta = float(np.asarray(o.state).reshape(-1)[2])
+        w = float(np.asarray(o.velocity).reshape(-1)[1])
+        return v + self._b * w * np.array([-np.sin(theta), np.cos(theta)])
+
+    def _action(self, m: Any, c: np.ndarray, active: bool) -> np.ndarray:
+        if not active:
+            return np.zeros((2, 1))
+        if self.kinematics == "diff":
+            return diff_action(m, float(c[0]), float(c[1]))
+        return omni_action(m, float(c[0]), float(c[1]))
+
+    # -- lidar only -----------------------------------------------------------
+
+    def _build_lidar(self, members: list[Any]) -> None:
+        """One single-robot swarm per member, whose obstacles are the
+        ``lidar_points`` nearest returns of its own scan (one per sector)."""
+        self._members = list(members)
+        self._b = look_ahead(members, self.config) if self.kinematics == "diff" else 0.0
+        self._goals = [_goal(m) for m in members]
+        self._lidar = []
+        k = self.config.lidar_points
+        kw = self.config.swarm_options()
+        for i, m in enumerate(members):
+            if m.lidar is None:
+                raise ValueError(
+                    f"behavior.sensing: 'lidar' needs a lidar on every robot; {m.name} has none"
+                )
+            start = self._point(m)
+            goal = self._goals[i] if self._goals[i] is not None else start
+            speed = self._max_speed(m)
+            extra = dict(kw)
+            if self.kinematics == "diff":
+                extra.update(
+                    model="unicycle",
+                    look_ahead=self._b,
+                    wheel_base=_WHEEL_BASE,
+                    max_wheel_speed=2.0 * speed * (1.0 + _WHEEL_BASE / (2.0 * self._b)),
+                )
+            parked = [Obstacle(self._parked(m, s), 1.0, 2.0) for s in range(k)]
+            self._lidar.append(
+                Swarm(
+                    [start],
+                    [goal],
+                    radius=float(m.radius),
+                    max_speed=speed,
+                    dt=float(m._world_param.step_time),
+                    obstacles=parked,
+                    **extra,
+                )
+            )
+
+    def _parked(self, m: Any, sector: int) -> np.ndarray:
+        """Where an unused scan point waits: far beyond any detection distance."""
+        s = np.asarray(m.state, dtype=float).reshape(-1)
+        return s[:2] + np.array([1e4 + 10.0 * sector, 1e4])
+
+    def _step_lidar(self, members: list[Any]) -> list[np.ndarray]:
+        assert self._lidar is not None
+        out = []
+        k = self.config.lidar_points
+        for i, m in enumerate(members):
+            swarm = self._lidar[i]
+            g = _goal(m)
+            if g is not None and (self._goals[i] is None or not np.array_equal(g, self._goals[i])):
+                swarm.set_goal(0, g)
+                self._goals[i] = g
+            active = not _done(m) and self._goals[i] is not None
+            points = scan_points(m.lidar, k)
+            for s in range(k):
+                at = points[s] if points[s] is not None else self._parked(m, s)
+                swarm.move_obstacle(s, Obstacle(at, 1.0, 2.0), (0.0, 0.0))
+            state = np.asarray(m.state, dtype=float).reshape(-1)
+            c = swarm.command(
+                state[None, :2],
+                headings=state[None, 2] if self.kinematics == "diff" else None,
+                velocities=self._point_velocity(m)[None, :],
+                active=[active],
+            )
+            out.append(self._action(m, c[0], active))
+        return out
+
+
+def scan_points(lidar: Any, sectors: int) -> list[Optional[np.ndarray]]:
+    """The nearest valid return of each of ``sectors`` equal angular sectors
+    of a lidar's scan, in world coordinates (None where a sector has none).
+
+    A return counts if the lidar marks it valid, its range is finite and
+    below ``range_max`` (a max-range reading is no obstacle).
+    """
+    scan = lidar.get_scan()
+    ranges = np.asarray(scan["ranges"], dtype=float)
+    n = len(ranges)
+    angles = scan["angle_min"] + scan["angle_increment"] * np.arange(n)
+    valid = np.asarray(scan.get("valid", np.ones(n, bool)), dtype=bool)
+    valid &= np.isfinite(ranges) & (ranges < scan["range_max"] - 1e-6)
+    pose = np.asarray(lidar.state, dtype=float).reshape(-1)
+    sector = np.minimum((np.arange(n) * sectors) // max(n, 1), sectors - 1)
+    out: list[Optional[np.ndarray]] = [None] * sectors
+    for s in range(sectors):
+        pick = np.flatnonzero(valid & (sector == s))
+        if len(pick) == 0:
+            continue
+        j = pick[np.argmin(ranges[pick])]
+        a = pose[2] + angles[j]
+        out[s] = pose[:2] + ranges[j] * np.array([np.cos(a), np.sin(a)])
+    return out
