@@ -195,6 +195,10 @@ fn copy_pairs<'py>(py: Python<'py>, flat: &[f64]) -> PyResult<Bound<'py, PyArray
 ///     gain: λ of the keep-apart tasks. None: 1/dt (at most that for "damper").
 ///     escape: The tangential escape speed as a fraction of max speed;
 ///         0 turns it off. None: 0.25.
+///     obstacle_escape: The same for the tasks that keep apart from static
+///         obstacles; 0 turns it off. None: escape. A larger one takes a
+///         robot farther along a long face before the goal's pull back
+///         balances it (1: past faces seen at up to 30° from the goal).
 ///     reciprocal: Whether two running robots each take half of their
 ///         avoidance. None: True.
 ///     inequalities: Whether the keep-apart level is enforced as
@@ -245,7 +249,7 @@ impl PySwarm {
     #[pyo3(signature = (
         starts, goals, *, radius, max_speed, dt, scheme = "nsb", neighbours = None,
         clearance = None, detection = None, activation = "damper", band = None, gain = None,
-        escape = None, reciprocal = None, inequalities = None, goal_gain = None,
+        escape = None, obstacle_escape = None, reciprocal = None, inequalities = None, goal_gain = None,
         goal_tolerance = None, speed_limit = None, stall_window = None, stall_distance = None,
         jitter = None, obstacles = None, model = "holonomic", look_ahead = None,
         wheel_base = None, max_wheel_speed = None, threads = None
@@ -266,6 +270,7 @@ impl PySwarm {
         #[pyo3(from_py_with = optional_real)] band: Option<f64>,
         #[pyo3(from_py_with = optional_real)] gain: Option<f64>,
         #[pyo3(from_py_with = optional_real)] escape: Option<f64>,
+        #[pyo3(from_py_with = optional_real)] obstacle_escape: Option<f64>,
         reciprocal: Option<bool>,
         inequalities: Option<bool>,
         #[pyo3(from_py_with = optional_real)] goal_gain: Option<f64>,
@@ -305,6 +310,10 @@ impl PySwarm {
         if let Some(e) = escape {
             options.escape = (e != 0.0).then_some(e);
         }
+        options.obstacle_escape = match obstacle_escape {
+            Some(e) => (e != 0.0).then_some(e),
+            None => options.escape,
+        };
         options.reciprocal = reciprocal.unwrap_or(defaults.reciprocal);
         options.inequalities = inequalities.unwrap_or(defaults.inequalities);
         options.speed_limit = speed_limit.unwrap_or(defaults.speed_limit);

@@ -85,6 +85,8 @@ pub(crate) struct Recipe {
     /// A keep-apart task with everything but its shape, velocity and escape.
     pub prototype: Obstacle<f64, 2>,
     pub escape: Option<f64>,
+    /// The escape of the tasks for static obstacles.
+    pub obstacle_escape: Option<f64>,
     pub reciprocal: bool,
     pub inequalities: bool,
     pub stall_window: Option<usize>,
@@ -335,7 +337,11 @@ impl Agent {
     /// A fresh keep-apart task for `key`, seen from robot `i` at `p`.
     fn new_task(&self, i: usize, key: Key, world: &World<'_>) -> Option<Obstacle<f64, 2>> {
         let r = world.recipe;
-        let escape = match r.escape {
+        let fraction = match key {
+            Key::Robot(_) => r.escape,
+            Key::Obstacle(_) => r.obstacle_escape,
+        };
+        let escape = match fraction {
             Some(f) => Escape::Tangential {
                 speed: f * self.max_speed,
             },

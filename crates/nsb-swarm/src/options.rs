@@ -84,6 +84,13 @@ pub struct SwarmOptions {
     /// [`Escape::Tangential`](nsb_core::task::Escape)), as a fraction of the
     /// robot's max speed; `None`: no escape.
     pub escape: Option<f64>,
+    /// The tangential escape of the tasks that keep apart from static
+    /// obstacles, as a fraction of max speed; `None`: `escape`. A robot that
+    /// keeps its escape side along a long face slides until the goal's pull
+    /// back along the face, `|s| V`, balances the faded bias `(1 − |s|) e V`
+    /// and stalls there: the larger `e`, the farther it gets (1 takes it
+    /// past faces seen at up to 30° from its goal).
+    pub obstacle_escape: Option<f64>,
     /// The reciprocal damper: two running robots each take half of their
     /// avoidance (see the crate docs), so neither overreacts to the other's
     /// velocity of the step before; a stopped robot is avoided in full.
@@ -136,6 +143,7 @@ impl Default for SwarmOptions {
             rule: Rule::Damper,
             gain: None,
             escape: Some(0.25),
+            obstacle_escape: None,
             reciprocal: true,
             inequalities: true,
             goal_gain: None,

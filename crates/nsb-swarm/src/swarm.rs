@@ -465,13 +465,15 @@ fn resolve(
             "at most 1/dt for the damper rule",
         )?;
     }
-    if let Some(e) = o.escape {
-        option(
-            "escape",
-            e,
-            e > 0.0 && e <= 10.0,
-            "in (0, 10] (a fraction of max speed)",
-        )?;
+    for (what, escape) in [("escape", o.escape), ("obstacle_escape", o.obstacle_escape)] {
+        if let Some(e) = escape {
+            option(
+                what,
+                e,
+                e > 0.0 && e <= 10.0,
+                "in (0, 10] (a fraction of max speed)",
+            )?;
+        }
     }
     option(
         "jitter",
@@ -497,6 +499,7 @@ fn resolve(
         largest_radius,
         prototype,
         escape: o.escape,
+        obstacle_escape: o.obstacle_escape.or(o.escape),
         reciprocal: o.reciprocal,
         inequalities: o.inequalities && o.rule == nsb_core::activation::Rule::Damper,
         stall_window: o.stall_window,

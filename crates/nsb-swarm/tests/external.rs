@@ -330,3 +330,27 @@ fn one_and_two_threads_agree_bit_for_bit_when_a_host_drives() {
     assert!(one.iter().any(|b| f64::from_bits(*b) != 0.0));
     assert!(one == fingerprint(2));
 }
+
+#[test]
+fn a_larger_obstacle_escape_takes_a_robot_past_a_long_face() {
+    // A wall 6 long across the way, the goal straight behind its middle: the
+    // robot picks a side and slides along the face. With the default escape
+    // (0.25 V) the faded bias meets the goal's pull back along the face at
+    // |s| = 0.2, about 1 from the middle and far from the wall's end: it
+    // stalls there. With 1, only at |s| = 0.5, past the end.
+    let wall = Shape::Segment {
+        a: Vector2::new(2.0, -3.0),
+        b: Vector2::new(2.0, 3.0),
+    };
+    let run = |obstacle_escape| {
+        let o = SwarmOptions {
+            obstacles: vec![wall],
+            obstacle_escape,
+            ..SwarmOptions::default()
+        };
+        let mut s = Swarm::new(&[[0.0, 0.0]], &[[6.0, 0.0]], 0.2, 1.0, 0.1, o).unwrap();
+        s.run(600).reached
+    };
+    assert_eq!(run(Some(1.0)), 1);
+    assert_eq!(run(None), 0);
+}

@@ -333,6 +333,7 @@ class Swarm:
         band: float | None = None,
         gain: float | None = None,
         escape: float | None = None,
+        obstacle_escape: float | None = None,
         reciprocal: bool | None = None,
         inequalities: bool | None = None,
         goal_gain: float | None = None,

@@ -29,7 +29,12 @@ class Config:
         detection: thr, the gap within which something gets a task.
         gain: λ of the keep-apart tasks (at most 1/Δt with the damper rule).
         goal_gain: Λ of the goal task.
-        escape: Tangential escape speed as a fraction of max speed; 0: none.
+        escape: Tangential escape speed as a fraction of max speed, from
+            other robots; 0: none. None: 0.25.
+        obstacle_escape: The same from obstacles: 1 by default, so that a
+            robot whose goal lies behind a long face gets past it (with less,
+            it stalls where the goal's pull back along the face balances the
+            escape; see nsb_swarm::SwarmOptions::obstacle_escape).
         rule: The keep-apart activation rule: "damper" (default),
             "geometric" (the paper's), "hysteresis", ...
         band: The band of the "hysteresis" and "smooth" rules.
@@ -55,6 +60,7 @@ class Config:
     gain: Optional[float] = None
     goal_gain: Optional[float] = None
     escape: Optional[float] = None
+    obstacle_escape: float = 1.0
     rule: str = "damper"
     band: Optional[float] = None
     neighbours: Optional[int] = None
@@ -97,6 +103,7 @@ class Config:
             "gain",
             "goal_gain",
             "escape",
+            "obstacle_escape",
             "band",
             "neighbours",
             "reciprocal",
@@ -138,7 +145,7 @@ def _checked(key: str, value: Any) -> Any:
     value = float(value)
     if not math.isfinite(value):
         raise ValueError(f"{where}: must be finite, got {value}")
-    if key in ("escape", "jitter"):
+    if key in ("escape", "obstacle_escape", "jitter"):
         if value < 0:
             raise ValueError(f"{where}: must be ≥ 0, got {value}")
     elif value <= 0:

@@ -93,6 +93,7 @@ class Driver:
         self._goals: list[Optional[np.ndarray]] = []
         self._b = 0.0
         self._lidar: Optional[list[Swarm]] = None
+        self._last: list[list[Optional[np.ndarray]]] = []
 
     # -- building -----------------------------------------------------------
 
@@ -219,6 +220,7 @@ class Driver:
         self._goals = [_goal(m) for m in members]
         self._lidar = []
         k = self.config.lidar_points
+        self._last = [[None] * k for _ in members]
         kw = self.config.swarm_options()
         for i, m in enumerate(members):
             if m.lidar is None:
@@ -249,6 +251,26 @@ class Driver:
                 )
             )
 
+    def _assign(self, i: int, points: list[np.ndarray]) -> list[Optional[np.ndarray]]:
+        """Each point to the slot that held the nearest point last step (so
+        a task keeps following the same object, with its escape side), the
+        rest to free slots."""
+        k = self.config.lidar_points
+        last = self._last[i]
+        slots: list[Optional[np.ndarray]] = [None] * k
+        for p in points:
+            free = [s for s in range(k) if slots[s] is None]
+            held = [s for s in free if last[s] is not None]
+            if held:
+                s = min(held, key=lambda s: float(np.hypot(*(last[s] - p))))
+                if np.hypot(*(last[s] - p)) < 0.5:
+                    slots[s] = p
+                    continue
+            spare = [s for s in free if last[s] is None] or free
+            slots[spare[0]] = p
+        self._last[i] = slots
+        return slots
+
     def _parked(self, m: Any, sector: int) -> np.ndarray:
         """Where an unused scan point waits: far beyond any detection distance."""
         s = np.asarray(m.state, dtype=float).reshape(-1)
@@ -265,9 +287,11 @@ class Driver:
                 swarm.set_goal(0, g)
                 self._goals[i] = g
             active = not _done(m) and self._goals[i] is not None
-            points = scan_points(m.lidar, k)
-            for s in range(k):
-                at = points[s] if points[s] is not None else self._parked(m, s)
+            gap = 2.0 * float(m.radius) + (self.config.clearance or 0.0)
+            slots = self._assign(i, scan_points(m.lidar, k, gap))
+            for s, at in enumerate(slots):
+                if at is None:
+                    at = self._parked(m, s)
                 swarm.move_obstacle(s, Obstacle(at, 1.0, 2.0), (0.0, 0.0))
             state = np.asarray(m.state, dtype=float).reshape(-1)
             c = swarm.command(
@@ -280,27 +304,53 @@ class Driver:
         return out
 
 
-def scan_points(lidar: Any, sectors: int) -> list[Optional[np.ndarray]]:
-    """The nearest valid return of each of ``sectors`` equal angular sectors
-    of a lidar's scan, in world coordinates (None where a sector has none).
+def scan_points(lidar: Any, most: int, gap: float) -> list[np.ndarray]:
+    """Point obstacles from a lidar scan, in world coordinates: the nearest
+    return of each cluster, the ``most`` nearest clusters, nearest first.
 
-    A return counts if the lidar marks it valid, its range is finite and
-    below ``range_max`` (a max-range reading is no obstacle).
+    A return counts if the lidar marks it valid and its range is finite and
+    below ``range_max`` (a max-range reading is no obstacle; NaN and inf are
+    ignored). Returns of neighbouring beams less than ``gap`` apart are one
+    cluster (nothing of that width passes between them), over the wrap-around
+    too when the scan covers the full turn. One point per cluster gives one
+    task, and one escape side, per object seen.
     """
     scan = lidar.get_scan()
     ranges = np.asarray(scan["ranges"], dtype=float)
     n = len(ranges)
+    if n == 0:
+        return []
     angles = scan["angle_min"] + scan["angle_increment"] * np.arange(n)
-    valid = np.asarray(scan.get("valid", np.ones(n, bool)), dtype=bool)
-    valid &= np.isfinite(ranges) & (ranges < scan["range_max"] - 1e-6)
+    valid = np.asarray(scan.get("valid", np.ones(n, bool)), dtype=bool).copy()
+    with np.errstate(invalid="ignore"):
+        valid &= np.isfinite(ranges) & (ranges < scan["range_max"] - 1e-6)
     pose = np.asarray(lidar.state, dtype=float).reshape(-1)
-    sector = np.minimum((np.arange(n) * sectors) // max(n, 1), sectors - 1)
-    out: list[Optional[np.ndarray]] = [None] * sectors
-    for s in range(sectors):
-        pick = np.flatnonzero(valid & (sector == s))
-        if len(pick) == 0:
+    a = pose[2] + angles
+    r = np.where(valid, ranges, 0.0)
+    points = pose[:2] + r[:, None] * np.c_[np.cos(a), np.sin(a)]
+    label = np.full(n, -1)
+    clusters = 0
+    for j in range(n):
+        if not valid[j]:
             continue
-        j = pick[np.argmin(ranges[pick])]
-        a = pose[2] + angles[j]
-        out[s] = pose[:2] + ranges[j] * np.array([np.cos(a), np.sin(a)])
-    return out
+        if j > 0 and valid[j - 1] and np.hypot(*(points[j] - points[j - 1])) < gap:
+            label[j] = label[j - 1]
+        else:
+            label[j] = clusters
+            clusters += 1
+    full_turn = abs(scan["angle_increment"]) * n >= 2 * np.pi - 1e-6
+    if (
+        full_turn
+        and clusters > 1
+        and valid[0]
+        and valid[-1]
+        and np.hypot(*(points[0] - points[-1])) < gap
+    ):
+        label[label == label[-1]] = label[0]
+    nearest: dict[int, int] = {}
+    for j in np.flatnonzero(label >= 0):
+        c = int(label[j])
+        if c not in nearest or ranges[j] < ranges[nearest[c]]:
+            nearest[c] = int(j)
+    picks = sorted(nearest.values(), key=lambda j: (ranges[j], j))[:most]
+    return [points[j] for j in picks]
