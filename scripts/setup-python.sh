@@ -13,7 +13,8 @@ if [ ! -x .venv/bin/python ]; then
 fi
 .venv/bin/python -m pip install --quiet --upgrade pip
 # maturin builds the wheel here; `maturin develop` works from this venv too.
-.venv/bin/python -m pip install --quiet "maturin>=1.9,<2" "numpy>=1.21" pytest mypy matplotlib
+.venv/bin/python -m pip install --quiet "maturin>=1.9,<2" "numpy>=1.21" pytest mypy matplotlib \
+  "ir-sim>=2.12,<2.13"
 # Rebuilt every time (cargo makes it cheap when nothing changed): the Rust
 # sources may have changed since the last build. No `--release`: it would
 # override the `wheel` profile (LTO) with plain `release`.

@@ -35,9 +35,15 @@ def look_ahead(members: list[Any], config: Config) -> float:
     """The look-ahead b of diff robots: given, else a third of the smallest
     goal threshold (the point on the goal then puts the robot well within
     it, so IR-SIM sees it arrive) and at most half the smallest radius."""
-    if config.look_ahead is not None:
-        return config.look_ahead
     threshold = min(float(getattr(m, "goal_threshold", 0.1)) for m in members)
+    if config.look_ahead is not None:
+        if config.look_ahead >= threshold:
+            raise ValueError(
+                f"behavior.look_ahead: {config.look_ahead:g} is not below the robots' "
+                f"goal_threshold {threshold:g}: a diff robot drives the point b ahead "
+                "of its axle to the goal, and would stop b from it, never arriving"
+            )
+        return config.look_ahead
     radius = min(float(m.radius) for m in members)
     return min(threshold / 3.0, radius / 2.0)
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Optional
 
 import numpy as np
 
@@ -14,17 +14,23 @@ _registered = False
 
 
 class GroupBehavior:
-    """IR-SIM's group hook: built once per group, called once per step."""
+    """IR-SIM's group hook: built once per group, called once per step.
+
+    The parameters are read on the first step, not here: IR-SIM logs an
+    exception raised while it builds a behaviour and leaves the robots
+    standing, where one raised by a step reaches the caller.
+    """
 
     def __init__(self, members: list[Any], **behavior: Any) -> None:
-        self.config = Config.from_yaml(behavior)
-        self.driver: Driver | None = None
+        self.behavior = behavior
+        self.driver: Optional[Driver] = None
 
     def __call__(self, members: list[Any], **behavior: Any) -> list[np.ndarray]:
         if not members:
             return []
         if self.driver is None:
-            self.driver = Driver(members[0].kinematics, self.config)
+            config = Config.from_yaml(self.behavior)
+            self.driver = Driver(members[0].kinematics, config)
         return self.driver(members)
 
 
@@ -35,9 +41,13 @@ class RobotBehavior:
     others get theirs from that."""
 
     def __init__(self, object_info: Any, **behavior: Any) -> None:
-        self.config = Config.from_yaml(behavior)
+        self.behavior = behavior
+        self.config: Optional[Config] = None
 
     def __call__(self, ego_object: Any, external_objects: Any, **behavior: Any) -> np.ndarray:
+        if self.config is None:
+            # Read here, not in __init__ (see GroupBehavior).
+            self.config = Config.from_yaml(self.behavior)
         env = ego_object._env
         shared = env.__dict__.setdefault("_nsb_irsim", {})
         key = (ego_object.kinematics, self.config)
