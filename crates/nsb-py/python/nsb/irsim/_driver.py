@@ -51,8 +51,10 @@ def look_ahead(members: list[Any], config: Config) -> float:
 def diff_action(obj: Any, v: float, w: float) -> np.ndarray:
     """(v, ω) each clipped at its own limit (see nsb_swarm::Command::clipped:
     scaling both at the turn limit stalls sideways motion)."""
-    lo, hi = (np.asarray(x, dtype=float).reshape(-1) for x in obj.get_vel_range())
-    return np.array([[min(max(v, lo[0]), hi[0])], [min(max(w, lo[1]), hi[1])]])
+    lo, hi = obj.get_vel_range()
+    v = min(max(v, float(lo[0, 0])), float(hi[0, 0]))
+    w = min(max(w, float(lo[1, 0])), float(hi[1, 0]))
+    return np.array([[v], [w]])
 
 
 def omni_action(obj: Any, vx: float, vy: float) -> np.ndarray:
@@ -176,13 +178,14 @@ class Driver:
         assert self.swarm is not None
         self._members = list(members)
         robots = self._members + self._passive
-        states = np.array([np.asarray(o.state, dtype=float).reshape(-1)[:3] for o in robots])
-        velocities = np.array([self._point_velocity(o) for o in robots])
+        states = np.hstack([o.state[:3] for o in robots]).T.astype(float)
+        velocities = self._point_velocities(robots, states)
         active = [not _done(m) and self._goals[i] is not None for i, m in enumerate(members)]
         active += [False] * len(self._passive)
         for i, m in enumerate(members):
             g = _goal(m)
-            if g is not None and (self._goals[i] is None or not np.array_equal(g, self._goals[i])):
+            last = self._goals[i]
+            if g is not None and (last is None or g[0] != last[0] or g[1] != last[1]):
                 self.swarm.set_goal(i, g)
                 self._goals[i] = g
                 active[i] = not _done(m)
@@ -198,23 +201,37 @@ class Driver:
             velocities=velocities,
             active=active,
         )
-        return [self._action(m, commands[i], active[i]) for i, m in enumerate(members)]
+        return self._actions(members, commands, active)
 
-    def _point_velocity(self, o: Any) -> np.ndarray:
-        """The world velocity of an object's controlled point."""
-        v = _scene.world_velocity(o)
-        if self._b == 0.0 or o.kinematics != "diff":
-            return v
-        theta = float(np.asarray(o.state).reshape(-1)[2])
-        w = float(np.asarray(o.velocity).reshape(-1)[1])
-        return v + self._b * w * np.array([-np.sin(theta), np.cos(theta)])
+    def _point_velocities(self, robots: list[Any], states: np.ndarray) -> np.ndarray:
+        """The world velocity of each object's controlled point: a diff
+        object's `v f + b ω f⊥` (f its heading), an omni object's body-frame
+        velocity turned into the world frame, zero for a static one."""
+        out = np.zeros((len(robots), 2))
+        c, s = np.cos(states[:, 2]), np.sin(states[:, 2])
+        for i, o in enumerate(robots):
+            if o.kinematics is None or getattr(o, "static", False):
+                continue
+            v = o.velocity
+            if o.kinematics == "diff":
+                forward, turn = float(v[0, 0]), float(v[1, 0])
+                out[i, 0] = forward * c[i] - self._b * turn * s[i]
+                out[i, 1] = forward * s[i] + self._b * turn * c[i]
+            else:
+                out[i] = _scene.world_velocity(o)
+        return out
 
-    def _action(self, m: Any, c: np.ndarray, active: bool) -> np.ndarray:
-        if not active:
-            return np.zeros((2, 1))
-        if self.kinematics == "diff":
-            return diff_action(m, float(c[0]), float(c[1]))
-        return omni_action(m, float(c[0]), float(c[1]))
+    def _actions(self, members: list[Any], commands: np.ndarray, active: list[bool]) -> list[np.ndarray]:
+        """IR-SIM's action for each member (zero for one that does not run)."""
+        out = []
+        for i, m in enumerate(members):
+            if not active[i]:
+                out.append(np.zeros((2, 1)))
+            elif self.kinematics == "diff":
+                out.append(diff_action(m, float(commands[i, 0]), float(commands[i, 1])))
+            else:
+                out.append(omni_action(m, float(commands[i, 0]), float(commands[i, 1])))
+        return out
 
     # -- lidar only -----------------------------------------------------------
 
@@ -234,7 +251,8 @@ class Driver:
                     f"behavior.sensing: 'lidar' needs a lidar on every robot; {m.name} has none"
                 )
             start = self._point(m)
-            goal = self._goals[i] if self._goals[i] is not None else start
+            own = self._goals[i]
+            goal = own if own is not None else start
             speed = self._max_speed(m)
             extra = dict(kw)
             if self.kinematics == "diff":
@@ -289,7 +307,8 @@ class Driver:
         for i, m in enumerate(members):
             swarm = self._lidar[i]
             g = _goal(m)
-            if g is not None and (self._goals[i] is None or not np.array_equal(g, self._goals[i])):
+            last = self._goals[i]
+            if g is not None and (last is None or g[0] != last[0] or g[1] != last[1]):
                 swarm.set_goal(0, g)
                 self._goals[i] = g
             active = not _done(m) and self._goals[i] is not None
@@ -303,10 +322,10 @@ class Driver:
             c = swarm.command(
                 state[None, :2],
                 headings=state[None, 2] if self.kinematics == "diff" else None,
-                velocities=self._point_velocity(m)[None, :],
+                velocities=self._point_velocities([m], state[None, :3]),
                 active=[active],
             )
-            out.append(self._action(m, c[0], active))
+            out.extend(self._actions([m], c, [active]))
         return out
 
 
@@ -354,9 +373,9 @@ def scan_points(lidar: Any, most: int, gap: float) -> list[np.ndarray]:
     ):
         label[label == label[-1]] = label[0]
     nearest: dict[int, int] = {}
-    for j in np.flatnonzero(label >= 0):
+    for j in map(int, np.flatnonzero(label >= 0)):
         c = int(label[j])
         if c not in nearest or ranges[j] < ranges[nearest[c]]:
-            nearest[c] = int(j)
+            nearest[c] = j
     picks = sorted(nearest.values(), key=lambda j: (ranges[j], j))[:most]
     return [points[j] for j in picks]

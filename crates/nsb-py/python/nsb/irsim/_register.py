@@ -80,7 +80,10 @@ def register() -> None:
     global _registered
     if _registered:
         return
-    from irsim.lib import register_behavior_class, register_group_behavior_class
+    from irsim.lib import (  # type: ignore[import-untyped]
+        register_behavior_class,
+        register_group_behavior_class,
+    )
 
     for kinematics in _KINEMATICS:
         register_group_behavior_class(kinematics, "nsb")(GroupBehavior)
