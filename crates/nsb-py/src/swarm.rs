@@ -11,6 +11,7 @@ use pyo3::types::{PyDict, PyList};
 use crate::convert::{check_points, optional_real, points_array, real};
 use crate::error::{invalid, swarm as swarm_err, wrong_type};
 use crate::scheme::scheme_from;
+use crate::swarm_scenario::PySwarmScenario;
 use crate::task::{PyObstacle, rule_from};
 
 /// Rows of two floats from an (N, 2) array-like, checked within the core's range.
@@ -109,7 +110,9 @@ fn model_from(
     }
 }
 
-/// The static obstacles' shapes, from a sequence of `nsb.Obstacle`.
+/// The static obstacles' shapes, from a sequence of `nsb.Obstacle`; an
+/// outline longer than the swarm's capacity goes in as polylines (the same
+/// distance outside: see `Shape::pieces`).
 fn obstacle_shapes(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<nsb_core::task::Shape<f64, 2>>> {
     let Some(obj) = obj.filter(|o| !o.is_none()) else {
         return Ok(Vec::new());
@@ -118,15 +121,15 @@ fn obstacle_shapes(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<nsb_core::tas
     let iter = obj
         .try_iter()
         .map_err(|_| wrong_type("obstacles", expected, obj))?;
-    iter.enumerate()
-        .map(|(i, item)| {
-            let item = item?;
-            let o = item
-                .cast::<PyObstacle>()
-                .map_err(|_| wrong_type(&format!("obstacles[{i}]"), "an nsb.Obstacle", &item))?;
-            Ok(*o.get().inner.shape())
-        })
-        .collect()
+    let mut shapes = Vec::new();
+    for (i, item) in iter.enumerate() {
+        let item = item?;
+        let o = item
+            .cast::<PyObstacle>()
+            .map_err(|_| wrong_type(&format!("obstacles[{i}]"), "an nsb.Obstacle", &item))?;
+        shapes.extend(o.get().inner.shape().pieces());
+    }
+    Ok(shapes)
 }
 
 /// The report as a new dict (see `Swarm.run`).
@@ -474,29 +477,34 @@ impl PySwarm {
         PyArray1::from_vec(py, flat).reshape([commands.len(), 2])
     }
 
-    /// Moves static obstacle `i` (given in `obstacles`) to a new shape and
-    /// sets its velocity, fed forward by the tasks that follow it.
+    /// Moves static obstacle `i` to a new shape: from the next step every
+    /// robot keeps apart from it there, and the tasks that follow it keep
+    /// their state. Its velocity is not fed forward (a moving disc whose
+    /// velocity is known is better a robot that does not run, see
+    /// `command`'s `active`).
     ///
     /// Args:
-    ///     i: The obstacle's index in `obstacles`.
+    ///     i: The obstacle's index in the engine's list: an `nsb.Obstacle`
+    ///         given to the constructor in several pieces (a polygon or
+    ///         polyline of more than 8 vertices, see `pieces`) takes that many
+    ///         consecutive indices; pass the first, and a shape of as many pieces.
     ///     obstacle: An `nsb.Obstacle`: only its shape is used.
-    ///     velocity: Its world velocity, shape (2,).
-    #[pyo3(signature = (i, obstacle, velocity = None))]
-    fn move_obstacle(
-        &mut self,
-        i: i64,
-        obstacle: &Bound<'_, PyObstacle>,
-        velocity: Option<&Bound<'_, PyAny>>,
-    ) -> PyResult<()> {
+    fn move_obstacle(&mut self, i: i64, obstacle: &Bound<'_, PyObstacle>) -> PyResult<()> {
         let i = count(i, "obstacle", 0)?;
-        let v = match velocity.filter(|v| !v.is_none()) {
-            Some(v) => crate::convert::point(v, "velocity")?,
-            None => nsb_core::nalgebra::Vector2::zeros(),
-        };
-        let shape = *obstacle.get().inner.shape();
-        self.inner
-            .move_obstacle(i, shape, [v.x, v.y])
-            .map_err(swarm_err)
+        for (k, piece) in obstacle.get().inner.shape().pieces().enumerate() {
+            self.inner.move_obstacle(i + k, piece).map_err(swarm_err)?;
+        }
+        Ok(())
+    }
+
+    /// How many of the engine's obstacles an `nsb.Obstacle` becomes (a
+    /// polygon or polyline of more than 8 vertices is cut into pieces, each
+    /// its own keep-apart task): the indices it takes in `move_obstacle`.
+    #[staticmethod]
+    fn pieces(obstacle: &Bound<'_, PyObstacle>) -> usize {
+        let pieces: Vec<nsb_core::task::Shape<f64, 2>> =
+            obstacle.get().inner.shape().pieces().collect();
+        pieces.len()
     }
 
     /// The controlled points (a unicycle's look-ahead point), a read-only
@@ -561,5 +569,67 @@ impl PySwarm {
             self.inner.len(),
             self.inner.steps()
         )
+    }
+
+    // ---- Swarm scenarios (`nsb.SwarmScenario`): one contiguous block. ----
+
+    /// The swarm a swarm scenario file describes, at its start, exactly as
+    /// `nsb run` builds it: `from_scenario(s, scheme).run(s.max_steps)` is
+    /// the run whose results `nsb run` writes, bit for bit.
+    ///
+    /// Args:
+    ///     scenario: An `nsb.SwarmScenario`, or the path of its file.
+    ///     scheme: "nsb", "nsb-strict", "lcs" or "msc"; None: the scheme
+    ///         the file lists, if it lists exactly one.
+    ///     threads: Threads to step with (≥ 1); None: rayon's global pool.
+    ///
+    /// Raises:
+    ///     ScenarioError: The file is not a valid swarm scenario.
+    ///     NsbError: No scheme given and the file lists several.
+    #[staticmethod]
+    #[pyo3(signature = (scenario, scheme = None, threads = None))]
+    fn from_scenario(
+        py: Python<'_>,
+        scenario: &Bound<'_, PyAny>,
+        scheme: Option<&str>,
+        threads: Option<i64>,
+    ) -> PyResult<Self> {
+        let read;
+        let s = match scenario.cast::<PySwarmScenario>() {
+            Ok(s) => &s.get().inner,
+            Err(_) => {
+                let path: std::path::PathBuf = scenario.extract().map_err(|_| {
+                    wrong_type("scenario", "an nsb.SwarmScenario or a path", scenario)
+                })?;
+                read = PySwarmScenario::read(py, path)?;
+                &read.inner
+            }
+        };
+        let scheme = match (scheme, s.schemes()) {
+            (Some(name), _) => scheme_from(name)?,
+            (None, [only]) => *only,
+            (None, listed) => {
+                let names: Vec<&str> = listed.iter().map(|k| k.name()).collect();
+                return Err(invalid(
+                    "Swarm.from_scenario: scheme",
+                    format!(
+                        "the scenario lists {} schemes ({}); name the one to run",
+                        names.len(),
+                        names.join(", ")
+                    ),
+                ));
+            }
+        };
+        let pool = match threads {
+            None => None,
+            Some(t) => Some(Arc::new(
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(count(t, "threads", 1)?)
+                    .build()
+                    .map_err(|e| invalid("Swarm: threads", e))?,
+            )),
+        };
+        let inner = py.detach(|| s.swarm(scheme));
+        Ok(Self { inner, pool })
     }
 }

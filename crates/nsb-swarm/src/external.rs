@@ -16,7 +16,7 @@ use nsb_core::nalgebra::Vector2;
 use nsb_core::prelude::*;
 
 use super::Swarm;
-use crate::agent::{Body, Key};
+use crate::agent::Body;
 use crate::error::SwarmError;
 use crate::options::Model;
 
@@ -160,40 +160,23 @@ impl Swarm {
         Ok(commands)
     }
 
-    /// Moves static obstacle `index` (any shape, e.g. a moving box) and sets
-    /// how fast it moves; the keep-apart tasks that follow it keep their
-    /// state and feed its velocity forward.
-    pub fn move_obstacle(
-        &mut self,
-        index: usize,
-        shape: Shape<f64, 2>,
-        velocity: [f64; 2],
-    ) -> Result<(), SwarmError> {
-        let robots = self.obstacles.len();
-        if index >= robots {
+    /// Moves static obstacle `index` (any shape, e.g. a box carried along):
+    /// from the next step every robot keeps apart from it where it is now,
+    /// and the levels that follow it keep their state (memory, escape side).
+    /// Its velocity is not fed forward: a host that knows a moving disc's
+    /// velocity does better to make it a robot that does not run (see
+    /// [`Sensed::active`]).
+    pub fn move_obstacle(&mut self, index: usize, shape: Shape<f64, 2>) -> Result<(), SwarmError> {
+        let count = self.obstacles.len();
+        if index >= count {
             return Err(SwarmError::Length {
                 what: "obstacles",
                 expected: index + 1,
-                got: robots,
+                got: count,
             });
         }
         super::check_shape(&shape).map_err(|error| SwarmError::Obstacle { index, error })?;
-        let velocity = check_vector(Vector2::from(velocity), Param::Velocity)
-            .map_err(|error| SwarmError::Obstacle { index, error })?;
         self.obstacles[index] = shape;
-        for a in &mut self.agents {
-            let slots = a
-                .keys()
-                .iter()
-                .position(|k| *k == Key::Obstacle(index as u32));
-            if let Some(s) = slots
-                && let Builtin::Obstacle(o) = &mut a.stack.slots_mut()[s].task
-            {
-                o.set_shape(shape);
-                o.set_velocity(velocity)
-                    .map_err(|error| SwarmError::Obstacle { index, error })?;
-            }
-        }
         Ok(())
     }
 

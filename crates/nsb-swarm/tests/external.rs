@@ -143,7 +143,7 @@ fn a_moving_obstacle_pushes_the_robot_and_its_slot_keeps_following_it() {
     let mut p = vec![[0.0, 0.0]];
     let mut x = 1.2;
     for _ in 0..10 {
-        s.move_obstacle(0, at(x), [-1.0, 0.0]).unwrap();
+        s.move_obstacle(0, at(x)).unwrap();
         let c = s
             .command(&Sensed {
                 positions: &p,
@@ -276,7 +276,6 @@ fn wrong_input_names_the_argument_and_leaves_the_swarm_as_it_was() {
             centre: Vector2::zeros(),
             radius: 1.0,
         },
-        [0.0; 2],
     );
     assert!(matches!(
         none,

@@ -1,4 +1,4 @@
-//! Obstacle avoidance, eq. (10)–(15), for points, circles, segments and convex polygons.
+//! Obstacle avoidance, eq. (10)–(15), for points, circles, segments, polygons and polylines.
 
 use nalgebra::SVector;
 
@@ -8,7 +8,8 @@ use crate::limits::{check, check_vector};
 use crate::linalg::Jacobian;
 use crate::real::{Real, norm, to_f64, tolerance};
 use crate::task::escape::Escape;
-use crate::task::shape::{Polygon, Shape};
+use crate::task::outline::{DEFAULT_VERTICES, OutlineError, Polygon, Polyline};
+use crate::task::shape::{Nearest, Shape};
 use crate::task::{Context, Measure, Task, TaskOutput};
 
 /// Keep a clearance `d` from an obstacle [`Shape`] (a point in the paper).
@@ -40,8 +41,8 @@ use crate::task::{Context, Measure, Task, TaskOutput};
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct Obstacle<T: Real, const N: usize> {
-    shape: Shape<T, N>,
+pub struct Obstacle<T: Real, const N: usize, const V: usize = DEFAULT_VERTICES> {
+    shape: Shape<T, N, V>,
     velocity: SVector<T, N>,
     desired: T,
     detection: T,
@@ -55,7 +56,8 @@ pub struct Obstacle<T: Real, const N: usize> {
 }
 
 impl<T: Real, const N: usize> Obstacle<T, N> {
-    /// A point obstacle at `centre` with desired clearance `d` and detection
+    /// A point obstacle at `centre` (default capacity: see
+    /// [`outline`](crate::task::outline)) with desired clearance `d` and detection
     /// distance `thr` (`0 < d < thr`), gain [`defaults::GAIN`](crate::defaults::GAIN), the paper's geometric rule and
     /// the lower-priority reference velocity.
     pub fn point(centre: SVector<T, N>, d: T, thr: T) -> Result<Self, Error> {
@@ -64,21 +66,48 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
 
     /// A circular obstacle of `radius ≥ 0`; `d` and `thr` are measured from its surface.
     pub fn circle(centre: SVector<T, N>, radius: T, d: T, thr: T) -> Result<Self, Error> {
-        Self::new(Shape::circle(centre, radius)?, d, thr)
+        Self::new(Shape::new_circle(centre, radius)?, d, thr)
     }
 
     /// A wall from `a` to `b`.
     pub fn segment(a: SVector<T, N>, b: SVector<T, N>, d: T, thr: T) -> Result<Self, Error> {
-        Self::new(Shape::segment(a, b)?, d, thr)
+        Self::new(Shape::new_segment(a, b)?, d, thr)
     }
+}
 
-    /// A convex polygon (a box).
-    pub fn polygon(polygon: Polygon<T, N>, d: T, thr: T) -> Result<Self, Error> {
+impl<T: Real, const N: usize, const V: usize> Obstacle<T, N, V> {
+    /// A simple polygon, convex or concave (a box, an L-shaped room).
+    pub fn polygon(polygon: Polygon<T, N, V>, d: T, thr: T) -> Result<Self, Error> {
         Self::new(Shape::Polygon(polygon), d, thr)
     }
 
+    /// A polyline (an open chain of walls).
+    pub fn polyline(polyline: Polyline<T, N, V>, d: T, thr: T) -> Result<Self, Error> {
+        Self::new(Shape::Polyline(polyline), d, thr)
+    }
+
+    /// Inflates the shape by `radius ≥ 0` (see [`Shape::inflated`]): give
+    /// the robot's own radius here and `d`, `thr` stay clearances between
+    /// the two surfaces, for every shape.
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::prelude::*;
+    /// use nsb_core::nalgebra::Vector2;
+    /// let square = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)].map(|(x, y)| Vector2::new(x, y));
+    /// let o = Obstacle::<f64, 2>::polygon(Polygon::new(&square).unwrap(), 0.1, 0.5).unwrap()
+    ///     .inflated(0.2).unwrap();
+    /// assert_eq!(o.radius(), 0.2);
+    /// let out = o.clone().evaluate(&Context::at(Vector2::new(1.5, 0.5)));
+    /// assert!((out.approach().unwrap().clearance - 0.3).abs() < 1e-12);
+    /// ```
+    pub fn inflated(mut self, radius: T) -> Result<Self, Error> {
+        self.shape = self.shape.inflated(radius)?;
+        Ok(self)
+    }
+
     /// An obstacle of any `shape`, with the defaults of [`Obstacle::point`].
-    pub fn new(shape: Shape<T, N>, d: T, thr: T) -> Result<Self, Error> {
+    pub fn new(shape: Shape<T, N, V>, d: T, thr: T) -> Result<Self, Error> {
         let (desired, detection) = zones(d, thr)?;
         Ok(Self {
             shape,
@@ -144,7 +173,7 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
     /// o.set_shape(Shape::circle(Vector2::new(3.0, 4.0), 0.5).unwrap());
     /// assert_eq!((o.centre(), o.radius()), (Vector2::new(3.0, 4.0), 0.5));
     /// ```
-    pub fn set_shape(&mut self, shape: Shape<T, N>) {
+    pub fn set_shape(&mut self, shape: Shape<T, N, V>) {
         self.shape = shape;
     }
 
@@ -155,8 +184,25 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
         Ok(())
     }
 
+    /// The same obstacle with vertex capacity `W` (refused if its outline
+    /// has more than `W` vertices); its state is kept.
+    pub fn to_capacity<const W: usize>(self) -> Result<Obstacle<T, N, W>, OutlineError> {
+        Ok(Obstacle {
+            shape: self.shape.to_capacity()?,
+            velocity: self.velocity,
+            desired: self.desired,
+            detection: self.detection,
+            gain: self.gain,
+            rule: self.rule,
+            reference: self.reference,
+            escape: self.escape,
+            was_active: self.was_active,
+            escape_side: self.escape_side,
+        })
+    }
+
     /// The shape.
-    pub fn shape(&self) -> &Shape<T, N> {
+    pub fn shape(&self) -> &Shape<T, N, V> {
         &self.shape
     }
 
@@ -170,12 +216,9 @@ impl<T: Real, const N: usize> Obstacle<T, N> {
         self.velocity
     }
 
-    /// The radius `R` of a circle (0 for other shapes).
+    /// The radius `R` of a circle, an outline's inflation radius, 0 for a segment.
     pub fn radius(&self) -> T {
-        match self.shape {
-            Shape::Circle { radius, .. } => radius,
-            _ => T::zero(),
-        }
+        self.shape.radius()
     }
 
     /// The desired clearance `d`.
@@ -224,48 +267,25 @@ pub(crate) fn zones<T: Real>(d: T, thr: T) -> Result<(T, T), Error> {
     Ok((desired, detection))
 }
 
-impl<T: Real, const N: usize> Task<T, N> for Obstacle<T, N> {
+impl<T: Real, const N: usize, const V: usize> Task<T, N> for Obstacle<T, N, V> {
     fn evaluate(&mut self, ctx: &Context<T, N>) -> TaskOutput<T, N> {
-        let v_ref = ctx.reference(self.reference);
         let near = self.shape.nearest(&ctx.position);
-        // Eq. (13); where it is undefined, a documented finite direction.
-        let r_hat = near.normal.unwrap_or_else(|| {
-            let speed = norm(&v_ref);
-            if speed > tolerance::<T>() {
-                -v_ref / speed
-            } else {
-                let mut e = SVector::zeros();
-                e[0] = T::one();
-                e
-            }
-        });
-        let (distance, radius) = near.reach;
-        let towards = r_hat.dot(&self.velocity);
-        let approach = Approach::new(
-            distance,
-            radius,
-            self.desired,
-            self.detection,
-            -r_hat.dot(&v_ref),
-            v_ref.norm_squared(),
-        )
-        .with_motion(-towards, self.gain);
-        let activation = self.rule.level(&approach, self.was_active);
-        self.was_active = activation > T::zero();
-        // Eq. (14) with the feed-forward of eq. (4): v1 = r̂ (λ1 (d − σ1) + r̂·u).
-        let rate = self.gain * (self.desired - approach.clearance) + towards;
-        let (bias, side) = self.escape.bias(&r_hat, &v_ref, self.escape_side);
-        if !approach.detected() {
-            self.escape_side = None;
-        } else if self.was_active {
-            self.escape_side = side;
-        }
-        TaskOutput {
-            velocity: r_hat * rate + bias,
-            jacobian: Jacobian::from_row(r_hat),
-            activation,
-            measure: Measure::Distance(approach),
-        }
+        let mut memory = Memory {
+            was_active: self.was_active,
+            escape_side: self.escape_side,
+        };
+        let params = Distance {
+            desired: self.desired,
+            detection: self.detection,
+            gain: self.gain,
+            rule: self.rule,
+            reference: self.reference,
+            escape: self.escape,
+        };
+        let out = params.evaluate(&near, &self.velocity, &mut memory, ctx);
+        self.was_active = memory.was_active;
+        self.escape_side = memory.escape_side;
+        out
     }
 
     /// Memoryless unless it keeps hysteresis memory, an escape side, or reads
@@ -284,4 +304,162 @@ impl<T: Real, const N: usize> Task<T, N> for Obstacle<T, N> {
     fn advance(&mut self, dt: T) {
         self.shape.translate(&(self.velocity * dt));
     }
+}
+
+/// An obstacle task's parameters apart from its shape and velocity (eq.
+/// 10–15): what an engine that keeps many distance tasks in compact form (a
+/// swarm's neighbours) needs to evaluate one exactly as [`Obstacle`] does.
+///
+/// # Example
+/// ```
+/// use nsb_core::prelude::*;
+/// use nsb_core::task::{Distance, Memory};
+/// use nsb_core::nalgebra::Vector2;
+/// let mut o = Obstacle::<f64, 2>::point(Vector2::new(20.0, -5.0), 8.0, 10.0)?.with_gain(10.0)?;
+/// let ctx = Context { lower: Vector2::new(5.0, 0.0), ..Context::at(Vector2::new(13.2, -1.0)) };
+/// let params = Distance { desired: 8.0, detection: 10.0, gain: 10.0, rule: o.rule(),
+///     reference: o.reference(), escape: o.escape() };
+/// let near = o.shape().nearest(&ctx.position);
+/// let out = params.evaluate(&near, &Vector2::zeros(), &mut Memory::default(), &ctx);
+/// assert_eq!(out, o.evaluate(&ctx));
+/// # Ok::<(), nsb_core::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Distance<T> {
+    /// `d`, the desired clearance (eq. 11).
+    pub desired: T,
+    /// `thr`, the detection distance.
+    pub detection: T,
+    /// λ (eq. 14).
+    pub gain: T,
+    /// When the task is active.
+    pub rule: Rule<T>,
+    /// Which velocity the activation tests read.
+    pub reference: ReferenceVelocity,
+    /// The local-minimum remedy.
+    pub escape: Escape<T>,
+}
+
+/// What a distance task remembers from step to step.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Memory<T> {
+    /// Whether it was active at the latest step (the hysteresis rule reads it).
+    pub was_active: bool,
+    /// The escape side chosen while in the detection zone.
+    pub escape_side: Option<T>,
+}
+
+impl<T: Real> Distance<T> {
+    /// One step of the task at the shape's nearest point `near` (eq. 10–15),
+    /// the obstacle moving at `velocity` (fed forward, eq. 4); updates `memory`.
+    #[inline]
+    pub fn evaluate<const N: usize>(
+        &self,
+        near: &Nearest<T, N>,
+        velocity: &SVector<T, N>,
+        memory: &mut Memory<T>,
+        ctx: &Context<T, N>,
+    ) -> TaskOutput<T, N> {
+        let m = self.measure(near, velocity, memory, ctx);
+        self.finish(&m, memory)
+    }
+
+    /// The first half of [`Distance::evaluate`]: the normal, the approach and
+    /// the activation level. An engine whose scheme ignores an inactive
+    /// task's velocity (NSB: `N = I`, no contribution) stops here for an
+    /// inactive one and only [forgets](Distance::forget) what it must.
+    #[inline]
+    pub fn measure<const N: usize>(
+        &self,
+        near: &Nearest<T, N>,
+        velocity: &SVector<T, N>,
+        memory: &Memory<T>,
+        ctx: &Context<T, N>,
+    ) -> Measured<T, N> {
+        let v_ref = ctx.reference(self.reference);
+        // Eq. (13); where it is undefined, a documented finite direction.
+        let r_hat = near.normal.unwrap_or_else(|| {
+            let speed = norm(&v_ref);
+            if speed > tolerance::<T>() {
+                -v_ref / speed
+            } else {
+                let mut e = SVector::zeros();
+                e[0] = T::one();
+                e
+            }
+        });
+        let (distance, radius) = near.reach;
+        let towards = r_hat.dot(velocity);
+        let approach = Approach::new(
+            distance,
+            radius,
+            self.desired,
+            self.detection,
+            -r_hat.dot(&v_ref),
+            v_ref.norm_squared(),
+        )
+        .with_motion(-towards, self.gain);
+        let activation = self.rule.level(&approach, memory.was_active);
+        Measured {
+            r_hat,
+            v_ref,
+            towards,
+            approach,
+            activation,
+        }
+    }
+
+    /// The second half of [`Distance::evaluate`]: the task's velocity (eq. 14
+    /// with the feed-forward of eq. 4 and the escape bias) and its memory.
+    #[inline]
+    pub fn finish<const N: usize>(
+        &self,
+        m: &Measured<T, N>,
+        memory: &mut Memory<T>,
+    ) -> TaskOutput<T, N> {
+        memory.was_active = m.activation > T::zero();
+        // Eq. (14) with the feed-forward of eq. (4): v1 = r̂ (λ1 (d − σ1) + r̂·u).
+        let rate = self.gain * (self.desired - m.approach.clearance) + m.towards;
+        let (bias, side) = self.escape.bias(&m.r_hat, &m.v_ref, memory.escape_side);
+        if !m.approach.detected() {
+            memory.escape_side = None;
+        } else if memory.was_active {
+            memory.escape_side = side;
+        }
+        TaskOutput {
+            velocity: m.r_hat * rate + bias,
+            jacobian: Jacobian::from_row(m.r_hat),
+            activation: m.activation,
+            measure: Measure::Distance(m.approach),
+        }
+    }
+
+    /// What [`Distance::finish`] leaves in `memory` for a measured task that
+    /// is inactive, without computing its velocity.
+    #[inline]
+    pub fn forget<const N: usize>(&self, m: &Measured<T, N>, memory: &mut Memory<T>) {
+        memory.was_active = m.activation > T::zero();
+        if !m.approach.detected() {
+            memory.escape_side = None;
+        } else if memory.was_active {
+            // Active after all: the side comes from the velocity's computation.
+            let (_, side) = self.escape.bias(&m.r_hat, &m.v_ref, memory.escape_side);
+            memory.escape_side = side;
+        }
+    }
+}
+
+/// A distance task measured at one step (see [`Distance::measure`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Measured<T, const N: usize> {
+    /// r̂, the outward unit normal (eq. 13): the task's Jacobian row.
+    pub r_hat: SVector<T, N>,
+    /// The reference velocity the tests read.
+    pub v_ref: SVector<T, N>,
+    /// `r̂·u`, the obstacle's velocity along r̂.
+    pub towards: T,
+    /// The distance geometry.
+    pub approach: Approach<T>,
+    /// The activation level.
+    pub activation: T,
 }

@@ -1,6 +1,6 @@
 # Type stubs of the Rust extension module `nsb._nsb` (checked by `mypy.stubtest nsb`).
 import os
-from typing import Any, Literal, Sequence, final
+from typing import Any, Iterator, Literal, NoReturn, Sequence, final, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -15,11 +15,15 @@ __all__ = [
     "ScenarioError",
     "Step",
     "Swarm",
+    "SwarmScenario",
     "TaskStep",
+    "Tasks",
+    "TeamScenario",
     "TaskTrace",
     "WallFollow",
     "DEFAULTS",
     "__version__",
+    "load",
     "simulate",
 ]
 
@@ -29,7 +33,7 @@ DEFAULTS: dict[str, float]
 _SchemeName = Literal["lcs", "msc", "nsb", "nsb-strict"]
 _ActivationName = Literal["always", "inside", "geometric", "hysteresis", "smooth", "damper"]
 _ReferenceName = Literal["lower_priority", "previous"]
-_ShapeName = Literal["circle", "segment", "polygon"]
+_ShapeName = Literal["circle", "segment", "polygon", "polyline"]
 _KindName = Literal["goal", "obstacle", "wall_follow"]
 _OutcomeName = Literal["reached", "stuck", "timed_out"]
 _RobotOutcomeName = Literal["running", "reached", "stuck", "timed_out", "diverged"]
@@ -87,6 +91,7 @@ class Obstacle:
         d: float,
         thr: float,
         *,
+        radius: float = 0.0,
         gain: float = 1.0,
         activation: _ActivationName = "geometric",
         band: float | None = None,
@@ -102,6 +107,7 @@ class Obstacle:
         d: float,
         thr: float,
         *,
+        radius: float = 0.0,
         gain: float = 1.0,
         activation: _ActivationName = "geometric",
         band: float | None = None,
@@ -111,6 +117,45 @@ class Obstacle:
         weight: float = 1.0,
         dead_band: float = 0.0,
     ) -> Obstacle: ...
+    @staticmethod
+    def polyline(
+        vertices: ArrayLike,
+        d: float,
+        thr: float,
+        *,
+        radius: float = 0.0,
+        gain: float = 1.0,
+        activation: _ActivationName = "geometric",
+        band: float | None = None,
+        reference: _ReferenceName = "lower_priority",
+        velocity: ArrayLike | None = None,
+        escape: dict[str, float] | None = None,
+        weight: float = 1.0,
+        dead_band: float = 0.0,
+    ) -> Obstacle: ...
+    @staticmethod
+    def from_scan(
+        ranges: ArrayLike,
+        angle_min: float,
+        angle_increment: float,
+        range_max: float,
+        position: ArrayLike,
+        d: float,
+        thr: float,
+        *,
+        heading: float = 0.0,
+        k: int = 8,
+        gap: float | None = None,
+        range_min: float = 0.0,
+        radius: float = 0.0,
+        gain: float = 1.0,
+        activation: _ActivationName = "geometric",
+        band: float | None = None,
+        reference: _ReferenceName = "lower_priority",
+        escape: dict[str, float] | None = None,
+        weight: float = 1.0,
+        dead_band: float = 0.0,
+    ) -> list[Obstacle]: ...
     @property
     def shape(self) -> _ShapeName: ...
     @property
@@ -218,7 +263,7 @@ class Controller:
     @property
     def speed_limit(self) -> float | None: ...
     @property
-    def tasks(self) -> list[_Task]: ...
+    def tasks(self) -> Tasks: ...
     @property
     def last_command(self) -> NDArray[np.float64]: ...
     def __len__(self) -> int: ...
@@ -258,9 +303,81 @@ class Scenario:
     @property
     def goal_tolerance(self) -> float: ...
     @property
-    def tasks(self) -> list[_Task]: ...
+    def tasks(self) -> Tasks: ...
     @property
     def task_names(self) -> list[str]: ...
+
+@final
+class Tasks:
+    def __len__(self) -> int: ...
+    @overload
+    def __getitem__(self, key: int, /) -> _Task: ...
+    @overload
+    def __getitem__(self, key: slice, /) -> tuple[_Task, ...]: ...
+    def __setitem__(self, key: Any, value: Any, /) -> NoReturn: ...
+    def __delitem__(self, key: Any, /) -> NoReturn: ...
+    def __iter__(self) -> Iterator[_Task]: ...
+    def __contains__(self, key: object, /) -> bool: ...
+    def __eq__(self, value: object, /) -> bool: ...
+
+@final
+class TeamScenario:
+    @staticmethod
+    def from_toml(path: str | os.PathLike[str]) -> TeamScenario: ...
+    @staticmethod
+    def from_str(text: str, origin: str = "<string>") -> TeamScenario: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def origin(self) -> str: ...
+    @property
+    def schemes(self) -> list[_SchemeName]: ...
+    @property
+    def robots(self) -> int: ...
+    @property
+    def starts(self) -> NDArray[np.float64]: ...
+    @property
+    def goal(self) -> NDArray[np.float64]: ...
+    @property
+    def dt(self) -> float: ...
+    @property
+    def duration(self) -> float: ...
+    @property
+    def task_names(self) -> list[str]: ...
+    def simulate(self, scheme: _SchemeName) -> dict[str, Any]: ...
+
+@final
+class SwarmScenario:
+    @staticmethod
+    def from_toml(path: str | os.PathLike[str]) -> SwarmScenario: ...
+    @staticmethod
+    def from_str(text: str, origin: str = "<string>") -> SwarmScenario: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def origin(self) -> str: ...
+    @property
+    def schemes(self) -> list[_SchemeName]: ...
+    @property
+    def robots(self) -> int: ...
+    @property
+    def starts(self) -> NDArray[np.float64]: ...
+    @property
+    def goals(self) -> NDArray[np.float64]: ...
+    @property
+    def radii(self) -> NDArray[np.float64]: ...
+    @property
+    def max_speeds(self) -> NDArray[np.float64]: ...
+    @property
+    def dt(self) -> float: ...
+    @property
+    def duration(self) -> float: ...
+    @property
+    def max_steps(self) -> int: ...
+    @property
+    def clearance(self) -> float: ...
+
+def load(path: str | os.PathLike[str]) -> Scenario | TeamScenario | SwarmScenario: ...
 
 @final
 class TaskTrace:
@@ -359,9 +476,9 @@ class Swarm:
         velocities: ArrayLike | None = None,
         active: Sequence[bool] | None = None,
     ) -> NDArray[np.float64]: ...
-    def move_obstacle(
-        self, i: int, obstacle: Obstacle, velocity: ArrayLike | None = None
-    ) -> None: ...
+    def move_obstacle(self, i: int, obstacle: Obstacle) -> None: ...
+    @staticmethod
+    def pieces(obstacle: Obstacle) -> int: ...
     @property
     def report(self) -> dict[str, Any]: ...
     @property
@@ -381,3 +498,9 @@ class Swarm:
     @property
     def threads(self) -> int | None: ...
     def __len__(self) -> int: ...
+    @staticmethod
+    def from_scenario(
+        scenario: SwarmScenario | str | os.PathLike[str],
+        scheme: _SchemeName | None = None,
+        threads: int | None = None,
+    ) -> Swarm: ...

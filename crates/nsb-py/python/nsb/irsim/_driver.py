@@ -116,14 +116,15 @@ class Driver:
         self._passive = [o for o in others if o.shape == "circle"]
         shapes: list[Obstacle] = []
         self._outlines = []
+        taken = 0
         for o in others:
             if o.shape == "circle" or o.vertices is None:
                 continue
-            parts, closed = _scene.shapes(o)
-            self._outlines.append(
-                _scene.Outline(o, list(range(len(shapes), len(shapes) + len(parts))), closed)
-            )
-            shapes.extend(parts)
+            outline = _scene.shape(o)
+            pieces = Swarm.pieces(outline)
+            self._outlines.append(_scene.Outline(o, list(range(taken, taken + pieces))))
+            shapes.append(outline)
+            taken += pieces
         robots = self._members + self._passive
         self._b = look_ahead(members, self.config) if self.kinematics == "diff" else 0.0
         starts = np.array([self._point(o) for o in robots]).reshape(-1, 2)
@@ -191,10 +192,7 @@ class Driver:
                 active[i] = not _done(m)
         for outline in self._outlines:
             if _scene.moves(outline.obj):
-                parts, _ = _scene.shapes(outline.obj)
-                v = _scene.world_velocity(outline.obj)
-                for index, part in zip(outline.indices, parts):
-                    self.swarm.move_obstacle(index, part, v)
+                self.swarm.move_obstacle(outline.indices[0], _scene.shape(outline.obj))
         commands = self.swarm.command(
             states[:, :2],
             headings=states[:, 2] if self.kinematics == "diff" else None,
@@ -317,7 +315,7 @@ class Driver:
             for s, at in enumerate(slots):
                 if at is None:
                     at = self._parked(m, s)
-                swarm.move_obstacle(s, Obstacle(at, 1.0, 2.0), (0.0, 0.0))
+                swarm.move_obstacle(s, Obstacle(at, 1.0, 2.0))
             state = np.asarray(m.state, dtype=float).reshape(-1)
             c = swarm.command(
                 state[None, :2],
@@ -330,52 +328,31 @@ class Driver:
 
 
 def scan_points(lidar: Any, most: int, gap: float) -> list[np.ndarray]:
-    """Point obstacles from a lidar scan, in world coordinates: the nearest
-    return of each cluster, the ``most`` nearest clusters, nearest first.
-
-    A return counts if the lidar marks it valid and its range is finite and
-    below ``range_max`` (a max-range reading is no obstacle; NaN and inf are
-    ignored). Returns of neighbouring beams less than ``gap`` apart are one
-    cluster (nothing of that width passes between them), over the wrap-around
-    too when the scan covers the full turn. One point per cluster gives one
-    task, and one escape side, per object seen.
-    """
+    """Point obstacles from an IR-SIM lidar's scan, in world coordinates: the
+    nearest return of each cluster, the ``most`` nearest clusters, nearest
+    first (``nsb.Obstacle.from_scan``, nsb-core's rule: NaN, infinite and
+    max-range returns are no obstacle; ``gap`` separates clusters). Beams
+    IR-SIM marks invalid are ignored. One point per cluster gives one task,
+    and one escape side, per object seen."""
     scan = lidar.get_scan()
-    ranges = np.asarray(scan["ranges"], dtype=float)
-    n = len(ranges)
-    if n == 0:
+    ranges = np.asarray(scan["ranges"], dtype=float).copy()
+    if len(ranges) == 0:
         return []
-    angles = scan["angle_min"] + scan["angle_increment"] * np.arange(n)
-    valid = np.asarray(scan.get("valid", np.ones(n, bool)), dtype=bool).copy()
-    with np.errstate(invalid="ignore"):
-        valid &= np.isfinite(ranges) & (ranges < scan["range_max"] - 1e-6)
+    valid = scan.get("valid")
+    if valid is not None:
+        ranges[~np.asarray(valid, dtype=bool)] = np.nan
     pose = np.asarray(lidar.state, dtype=float).reshape(-1)
-    a = pose[2] + angles
-    r = np.where(valid, ranges, 0.0)
-    points = pose[:2] + r[:, None] * np.c_[np.cos(a), np.sin(a)]
-    label = np.full(n, -1)
-    clusters = 0
-    for j in range(n):
-        if not valid[j]:
-            continue
-        if j > 0 and valid[j - 1] and np.hypot(*(points[j] - points[j - 1])) < gap:
-            label[j] = label[j - 1]
-        else:
-            label[j] = clusters
-            clusters += 1
-    full_turn = abs(scan["angle_increment"]) * n >= 2 * np.pi - 1e-6
-    if (
-        full_turn
-        and clusters > 1
-        and valid[0]
-        and valid[-1]
-        and np.hypot(*(points[0] - points[-1])) < gap
-    ):
-        label[label == label[-1]] = label[0]
-    nearest: dict[int, int] = {}
-    for j in map(int, np.flatnonzero(label >= 0)):
-        c = int(label[j])
-        if c not in nearest or ranges[j] < ranges[nearest[c]]:
-            nearest[c] = j
-    picks = sorted(nearest.values(), key=lambda j: (ranges[j], j))[:most]
-    return [points[j] for j in picks]
+    found = Obstacle.from_scan(
+        ranges,
+        float(scan["angle_min"]),
+        float(scan["angle_increment"]),
+        float(scan["range_max"]),
+        pose[:2],
+        1.0,
+        2.0,
+        heading=float(pose[2]),
+        k=most,
+        gap=gap,
+        range_min=float(scan.get("range_min", 0.0)),
+    )
+    return [np.asarray(o.centre, dtype=float) for o in found]

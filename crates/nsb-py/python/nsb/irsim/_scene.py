@@ -9,10 +9,6 @@ import numpy as np
 
 from .._nsb import Obstacle
 
-# nsb-core's polygons: convex, 3 to 8 vertices; anything else is kept apart
-# from edge by edge.
-_MAX_VERTICES = 8
-
 
 @dataclass
 class Passive:
@@ -25,44 +21,32 @@ class Passive:
 
 @dataclass
 class Outline:
-    """A polygon, rectangle or linestring: one or more static nsb shapes
-    (``indices`` in the swarm's obstacle list), moved each step if it moves."""
+    """A polygon, rectangle or linestring: one nsb obstacle, which the swarm
+    may hold as several pieces (``indices``), moved each step if it moves."""
 
     obj: Any
     indices: list[int]
-    closed: bool
 
 
 def vertices(obj: Any) -> np.ndarray:
     """An object's outline as an (n, 2) array (IR-SIM keeps (2, n))."""
     v = np.asarray(obj.vertices, dtype=float)
-    if v.ndim == 2 and v.shape[0] == 2 and v.shape[1] != 2:
-        v = v.T
-    elif v.ndim == 2 and v.shape == (2, 2):
+    if v.ndim == 2 and v.shape[0] == 2:
         v = v.T
     return v
 
 
-def _convex(v: np.ndarray) -> bool:
-    d = np.roll(v, -1, axis=0) - v
-    cross = d[:, 0] * np.roll(d, -1, axis=0)[:, 1] - d[:, 1] * np.roll(d, -1, axis=0)[:, 0]
-    return bool(np.all(cross > 1e-12) or np.all(cross < -1e-12))
-
-
-def shapes(obj: Any) -> tuple[list[Obstacle], bool]:
-    """The nsb shapes that stand for a non-circular object, and whether the
-    outline is closed: one convex polygon if it is one (at most 8 vertices),
-    else one segment per edge (a robot outside never needs the inside)."""
+def shape(obj: Any) -> Obstacle:
+    """The nsb obstacle for a non-circular object: a polygon (convex or not)
+    for IR-SIM's polygons and rectangles, a polyline for a linestring. One
+    task, so one escape side, per object (a larger one is cut into pieces,
+    see ``nsb.Swarm.pieces``)."""
     v = vertices(obj)
-    closed = obj.shape != "linestring"
-    if closed and len(v) > 1 and np.allclose(v[0], v[-1]):
+    if obj.shape == "linestring":
+        return Obstacle.polyline(v, 1.0, 2.0)
+    if len(v) > 3 and np.allclose(v[0], v[-1]):
         v = v[:-1]
-    if closed and 3 <= len(v) <= _MAX_VERTICES and _convex(v):
-        return [Obstacle.polygon(v, 1.0, 2.0)], True
-    edges = list(zip(v[:-1], v[1:]))
-    if closed and len(v) > 2:
-        edges.append((v[-1], v[0]))
-    return [Obstacle.segment(a, b, 1.0, 2.0) for a, b in edges], closed
+    return Obstacle.polygon(v, 1.0, 2.0)
 
 
 def moves(obj: Any) -> bool:
