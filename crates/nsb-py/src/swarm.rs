@@ -198,6 +198,10 @@ fn copy_pairs<'py>(py: Python<'py>, flat: &[f64]) -> PyResult<Bound<'py, PyArray
 ///     gain: λ of the keep-apart tasks. None: 1/dt (at most that for "damper").
 ///     escape: The tangential escape speed as a fraction of max speed;
 ///         0 turns it off. None: 0.25.
+///     obstacle_escape: The same for the tasks that keep apart from static
+///         obstacles; 0 turns it off. None: escape. A larger one takes a
+///         robot farther along a long face before the goal's pull back
+///         balances it (1: past faces seen at up to 30° from the goal).
 ///     reciprocal: Whether two running robots each take half of their
 ///         avoidance. None: True.
 ///     inequalities: Whether the keep-apart level is enforced as
@@ -248,7 +252,7 @@ impl PySwarm {
     #[pyo3(signature = (
         starts, goals, *, radius, max_speed, dt, scheme = "nsb", neighbours = None,
         clearance = None, detection = None, activation = "damper", band = None, gain = None,
-        escape = None, reciprocal = None, inequalities = None, goal_gain = None,
+        escape = None, obstacle_escape = None, reciprocal = None, inequalities = None, goal_gain = None,
         goal_tolerance = None, speed_limit = None, stall_window = None, stall_distance = None,
         jitter = None, obstacles = None, model = "holonomic", look_ahead = None,
         wheel_base = None, max_wheel_speed = None, threads = None
@@ -269,6 +273,7 @@ impl PySwarm {
         #[pyo3(from_py_with = optional_real)] band: Option<f64>,
         #[pyo3(from_py_with = optional_real)] gain: Option<f64>,
         #[pyo3(from_py_with = optional_real)] escape: Option<f64>,
+        #[pyo3(from_py_with = optional_real)] obstacle_escape: Option<f64>,
         reciprocal: Option<bool>,
         inequalities: Option<bool>,
         #[pyo3(from_py_with = optional_real)] goal_gain: Option<f64>,
@@ -308,6 +313,10 @@ impl PySwarm {
         if let Some(e) = escape {
             options.escape = (e != 0.0).then_some(e);
         }
+        options.obstacle_escape = match obstacle_escape {
+            Some(e) => (e != 0.0).then_some(e),
+            None => options.escape,
+        };
         options.reciprocal = reciprocal.unwrap_or(defaults.reciprocal);
         options.inequalities = inequalities.unwrap_or(defaults.inequalities);
         options.speed_limit = speed_limit.unwrap_or(defaults.speed_limit);
@@ -391,6 +400,111 @@ impl PySwarm {
         let i = count(i, "robot", 0)?;
         let g = crate::convert::point(goal, "goal")?;
         self.inner.set_goal(i, [g.x, g.y]).map_err(swarm_err)
+    }
+
+    /// One step driven by an external simulator, which owns the states:
+    /// the robots take the states given, every running robot's controller
+    /// steps once from them (its tasks keep their state between calls), and
+    /// the commands come back. With the GIL released.
+    ///
+    /// Args:
+    ///     positions: The centre of each robot's disc (a unicycle's axle),
+    ///         shape (n, 2).
+    ///     headings: Each robot's heading, rad, shape (n,): needed for
+    ///         model="unicycle".
+    ///     velocities: The world velocity of each robot's controlled point
+    ///         (a unicycle's look-ahead point), shape (n, 2), fed forward to
+    ///         its neighbours. None: the velocity last commanded.
+    ///     active: Whether each robot still runs, a sequence of n bools. One
+    ///         that does not (arrived, or not driven by this swarm: a moving
+    ///         obstacle) gets a zero command and is kept apart from in full.
+    ///         None: all run.
+    ///
+    /// Returns:
+    ///     A float64 array of shape (n, 2): each holonomic robot's world
+    ///     velocity; each unicycle's (v, ω), the look-ahead model's exact
+    ///     inverse (within the wheel limit; apply your own limits to v and
+    ///     ω apart: scaling both at the turn limit stalls sideways motion).
+    #[pyo3(signature = (positions, headings = None, velocities = None, active = None))]
+    fn command<'py>(
+        &mut self,
+        py: Python<'py>,
+        positions: &Bound<'py, PyAny>,
+        headings: Option<&Bound<'py, PyAny>>,
+        velocities: Option<&Bound<'py, PyAny>>,
+        active: Option<Vec<bool>>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let positions = rows(positions, "positions")?;
+        let velocities = velocities
+            .filter(|v| !v.is_none())
+            .map(|v| rows(v, "velocities"))
+            .transpose()?;
+        let headings = match headings.filter(|h| !h.is_none()) {
+            None => None,
+            Some(h) => match Values::read(h, "headings")? {
+                Values::Each(v) => Some(v),
+                Values::All(_) => {
+                    return Err(invalid("Swarm.command: headings", "expected shape (n,)"));
+                }
+            },
+        };
+        let sensed = nsb_swarm::Sensed {
+            positions: &positions,
+            headings: headings.as_deref(),
+            velocities: velocities.as_deref(),
+            active: active.as_deref(),
+        };
+        let unicycle = self.inner.unicycle_look_ahead().is_some();
+        let commands = py
+            .detach(|| {
+                let swarm = &mut self.inner;
+                match &self.pool {
+                    Some(pool) => pool.install(|| swarm.command(&sensed)),
+                    None => swarm.command(&sensed),
+                }
+            })
+            .map_err(swarm_err)?;
+        let flat: Vec<f64> = commands
+            .iter()
+            .flat_map(|c| {
+                if unicycle {
+                    [c.forward, c.turn_rate]
+                } else {
+                    c.velocity
+                }
+            })
+            .collect();
+        PyArray1::from_vec(py, flat).reshape([commands.len(), 2])
+    }
+
+    /// Moves static obstacle `i` to a new shape: from the next step every
+    /// robot keeps apart from it there, and the tasks that follow it keep
+    /// their state. Its velocity is not fed forward (a moving disc whose
+    /// velocity is known is better a robot that does not run, see
+    /// `command`'s `active`).
+    ///
+    /// Args:
+    ///     i: The obstacle's index in the engine's list: an `nsb.Obstacle`
+    ///         given to the constructor in several pieces (a polygon or
+    ///         polyline of more than 8 vertices, see `pieces`) takes that many
+    ///         consecutive indices; pass the first, and a shape of as many pieces.
+    ///     obstacle: An `nsb.Obstacle`: only its shape is used.
+    fn move_obstacle(&mut self, i: i64, obstacle: &Bound<'_, PyObstacle>) -> PyResult<()> {
+        let i = count(i, "obstacle", 0)?;
+        for (k, piece) in obstacle.get().inner.shape().pieces().enumerate() {
+            self.inner.move_obstacle(i + k, piece).map_err(swarm_err)?;
+        }
+        Ok(())
+    }
+
+    /// How many of the engine's obstacles an `nsb.Obstacle` becomes (a
+    /// polygon or polyline of more than 8 vertices is cut into pieces, each
+    /// its own keep-apart task): the indices it takes in `move_obstacle`.
+    #[staticmethod]
+    fn pieces(obstacle: &Bound<'_, PyObstacle>) -> usize {
+        let pieces: Vec<nsb_core::task::Shape<f64, 2>> =
+            obstacle.get().inner.shape().pieces().collect();
+        pieces.len()
     }
 
     /// The controlled points (a unicycle's look-ahead point), a read-only

@@ -25,6 +25,11 @@ use crate::grid::Grid;
 use crate::options::{MAX_TASKS, Model, SwarmOptions};
 use crate::report::Report;
 
+// A child of this module, so that the external-simulator API reaches the
+// swarm's fields without widening them.
+#[path = "external.rs"]
+pub(crate) mod external;
+
 /// One value for every robot, or one each.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum PerRobot<'a> {
@@ -462,13 +467,15 @@ fn resolve(
             "at most 1/dt for the damper rule",
         )?;
     }
-    if let Some(e) = o.escape {
-        option(
-            "escape",
-            e,
-            e > 0.0 && e <= 10.0,
-            "in (0, 10] (a fraction of max speed)",
-        )?;
+    for (what, escape) in [("escape", o.escape), ("obstacle_escape", o.obstacle_escape)] {
+        if let Some(e) = escape {
+            option(
+                what,
+                e,
+                e > 0.0 && e <= 10.0,
+                "in (0, 10] (a fraction of max speed)",
+            )?;
+        }
     }
     option(
         "jitter",
@@ -495,6 +502,7 @@ fn resolve(
         largest_radius,
         prototype,
         escape: o.escape,
+        obstacle_escape: o.obstacle_escape.or(o.escape),
         reciprocal: o.reciprocal,
         inequalities: o.inequalities && o.rule == nsb_core::activation::Rule::Damper,
         stall_window: o.stall_window,
@@ -552,6 +560,12 @@ fn agent(
         .unwrap_or((max_speed * r.dt).max(2.0 * r.look_ahead));
     let tolerance = check(tolerance, Param::Tolerance).map_err(core_err("goal_tolerance"))?;
     let mut a = Agent::new(goal_task, escape, speed_limit, body, tolerance, max_speed);
+    a.obstacle_escape = match r.obstacle_escape {
+        Some(f) => Escape::Tangential {
+            speed: f * max_speed,
+        },
+        None => Escape::None,
+    };
     a.stall_distance = o.stall_distance.unwrap_or(radius);
     Ok(a)
 }

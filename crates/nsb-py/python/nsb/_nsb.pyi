@@ -450,6 +450,7 @@ class Swarm:
         band: float | None = None,
         gain: float | None = None,
         escape: float | None = None,
+        obstacle_escape: float | None = None,
         reciprocal: bool | None = None,
         inequalities: bool | None = None,
         goal_gain: float | None = None,
@@ -468,6 +469,16 @@ class Swarm:
     def step(self) -> bool: ...
     def run(self, max_steps: int) -> dict[str, Any]: ...
     def set_goal(self, i: int, goal: ArrayLike) -> None: ...
+    def command(
+        self,
+        positions: ArrayLike,
+        headings: ArrayLike | None = None,
+        velocities: ArrayLike | None = None,
+        active: Sequence[bool] | None = None,
+    ) -> NDArray[np.float64]: ...
+    def move_obstacle(self, i: int, obstacle: Obstacle) -> None: ...
+    @staticmethod
+    def pieces(obstacle: Obstacle) -> int: ...
     @property
     def report(self) -> dict[str, Any]: ...
     @property
