@@ -17,7 +17,8 @@ def _has_table(path: Path, table: str) -> bool:
     return any(line.strip() == f"[{table}]" for line in path.read_text().splitlines())
 
 
-SHIPPED = sorted((ROOT / "scenarios").glob("*.toml"))
+# Sweep files (`sweep-*.toml`, docs/sweep-format.md) are nsb.sweep's.
+SHIPPED = sorted(p for p in (ROOT / "scenarios").glob("*.toml") if not p.name.startswith("sweep-"))
 # The shipped scenarios of each kind: one robot, a team (`[team]`), a swarm (`[swarm]`).
 TEAMS = [p for p in SHIPPED if _has_table(p, "team")]
 SWARMS = [p for p in SHIPPED if _has_table(p, "swarm")]
