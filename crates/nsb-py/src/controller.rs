@@ -3,7 +3,6 @@
 
 use nsb_core::Slot;
 use nsb_core::nalgebra::Vector2;
-use nsb_core::task::Builtin;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
@@ -14,8 +13,17 @@ use crate::error::{core, invalid, out_of_memory, warn_shadowed, wrong_type};
 use crate::scenario::PyScenario;
 use crate::scheme::scheme_from;
 use crate::task::{extract_task, task_object};
+use crate::tasks::PyTasks;
 
 use nsb_scenario::TaskRow;
+
+/// From this many rows on, `step_many` splits them over rayon's threads
+/// (`RAYON_NUM_THREADS`, else one per core); below, a thread's start costs
+/// more than it saves.
+const PARALLEL_ROWS: usize = 32_768;
+
+/// Rows per parallel work item of `step_many`.
+const RUN: usize = 8192;
 pub use nsb_scenario::{MAX_TASKS, PlanarController as Planar};
 
 /// What one task contributed at one step: its kind and the scenario
@@ -30,7 +38,7 @@ pub struct Contribution {
 
 impl Contribution {
     /// Reads a slot's latest output, evaluated at `position`.
-    pub fn of(slot: &Slot<f64, Builtin<f64, 2>, 2>, position: &Vector2<f64>) -> Self {
+    pub fn of(slot: &Slot<f64, nsb_scenario::PlanarTask, 2>, position: &Vector2<f64>) -> Self {
         Self {
             kind: slot.task.kind().name(),
             row: TaskRow::from_output(&slot.task, slot.output(), position),
@@ -268,7 +276,9 @@ impl PyController {
     /// `c.step_many(points)[i]` equals `copy.copy(c).step(points[i])`; for
     /// controllers without state (the default "geometric" rule and
     /// "lower_priority" reference) it equals a loop of `c.step(points[i])`.
-    /// Use it for velocity fields, not to simulate a trajectory.
+    /// Use it for velocity fields, not to simulate a trajectory. From 32 768
+    /// rows on, the rows are split over threads (``RAYON_NUM_THREADS``, else
+    /// one per core), with the same result.
     ///
     /// Args:
     ///     points: Robot positions, an array-like of shape (N, 2), finite.
@@ -310,19 +320,33 @@ impl PyController {
         // other threads may step this controller meanwhile.
         let base = slf.try_borrow()?.inner.clone();
         let flat = py.detach(move || {
-            // One scratch controller. A memoryless one gives every row its own
-            // command as it is; otherwise it is reset to `base` before each row
-            // (`clone_from` copies only the tasks in use, where `clone` would
-            // move all 64 slots).
+            // One scratch controller per run of rows. A memoryless one gives
+            // every row its own command as it is; otherwise it is reset to
+            // `base` before each row (`clone_from` copies only the tasks in
+            // use, where `clone` would move all 64 slots). Rows are
+            // independent, so runs of them on rayon's threads give the same
+            // bits as one loop.
             let memoryless = base.is_memoryless();
-            let mut scratch = base.clone();
-            for row in ps.chunks_exact(2) {
-                if !memoryless {
-                    scratch.clone_from(&base);
+            let run = |rows: &[f64], into: &mut [f64]| {
+                let mut scratch = base.clone();
+                for (row, v_out) in rows.chunks_exact(2).zip(into.chunks_exact_mut(2)) {
+                    if !memoryless {
+                        scratch.clone_from(&base);
+                    }
+                    let v = scratch.step(&Vector2::new(row[0], row[1]));
+                    v_out[0] = v.x;
+                    v_out[1] = v.y;
                 }
-                let v = scratch.step(&Vector2::new(row[0], row[1]));
-                out.push(v.x);
-                out.push(v.y);
+            };
+            // Reserved above: no reallocation.
+            out.resize(2 * n, 0.0);
+            if n >= PARALLEL_ROWS && rayon::current_num_threads() > 1 {
+                use rayon::prelude::*;
+                ps.par_chunks(2 * RUN)
+                    .zip(out.par_chunks_mut(2 * RUN))
+                    .for_each(|(rows, into)| run(rows, into));
+            } else {
+                run(ps, &mut out);
             }
             out
         });
@@ -370,16 +394,18 @@ impl PyController {
     }
 
     /// The tasks in priority order (highest first), as `nsb.Goal` /
-    /// `nsb.Obstacle` / `nsb.WallFollow` values (a moving obstacle where it is now).
+    /// `nsb.Obstacle` / `nsb.WallFollow` values (a moving obstacle where it
+    /// is now): an `nsb.Tasks`, a read-only snapshot (`c.tasks[0] = x`
+    /// raises `TypeError`, naming what to write instead).
     #[getter]
-    fn tasks<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+    fn tasks(&self, py: Python<'_>) -> PyResult<PyTasks> {
         let items = self
             .inner
             .slots()
             .iter()
             .map(|s| task_object(py, &s.task, *s.tuning()))
             .collect::<PyResult<Vec<_>>>()?;
-        PyList::new(py, items)
+        PyTasks::new(py, items)
     }
 
     /// The velocity commanded at the latest step, shape (2,) (zero before the first).

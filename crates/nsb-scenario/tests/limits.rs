@@ -31,7 +31,7 @@ fn the_default_limit_passes_every_shipped_scenario() {
             .file_name()
             .is_some_and(|n| n.to_string_lossy().starts_with("sweep-"));
         if path.extension().is_some_and(|e| e == "toml") && !sweep {
-            // One-robot and team scenarios alike.
+            // One-robot, team and swarm scenarios alike.
             AnyScenario::from_path_with(&path, &Limits::default())
                 .unwrap_or_else(|e| panic!("{e}"));
         }

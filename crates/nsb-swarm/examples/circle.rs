@@ -1,7 +1,10 @@
 //! The RVO2 "Circle" benchmark under nsb: prints steps until all arrived,
 //! collisions, robots never arriving and the closest pair.
 //!
-//! `cargo run --release -p nsb-swarm --example circle [copies] [max_steps]`
+//! A fingerprint of the final state (FNV-1a over the positions' bits) tells
+//! whether a change to the engine kept every bit of the run.
+//!
+//! `cargo run --release -p nsb-swarm --example circle [copies|crowd=N] [max_steps] [detection gap]`
 
 use std::time::Instant;
 
@@ -9,14 +12,25 @@ use nsb_swarm::{Swarm, SwarmOptions, layout};
 
 fn main() {
     let mut args = std::env::args().skip(1);
-    let copies: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(1);
+    // `16`: sixteen tiled copies; `crowd=1000`: one circle of 1000 robots
+    // as far apart along it as the classic 250 (`layout::crowd`).
+    let first = args.next().unwrap_or_else(|| "1".into());
     let max_steps: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(20_000);
-    let (starts, goals) = layout::tiled_circles(copies, 250, 200.0, 450.0);
-    // RVO2's 10 neighbours within 15 m (centre to centre) are a detection gap
-    // of 15 − 2·1.5 = 12 m here.
+    let detection: Option<f64> = args.next().and_then(|x| x.parse().ok());
+    let (starts, goals) = match first.strip_prefix("crowd=") {
+        Some(n) => layout::crowd(
+            n.parse().unwrap_or(1000),
+            std::f64::consts::TAU * 200.0 / 250.0,
+            [0.0, 0.0],
+        ),
+        None => layout::tiled_circles(first.parse().unwrap_or(1), 250, 200.0, 450.0),
+    };
+    // nsb's default detection gap d + 6 V Δt (4.5 m) unless given: RVO2's 10
+    // neighbours within 15 m (centre to centre) are a detection gap of
+    // 15 − 2·1.5 = 12 m here.
     let options = SwarmOptions {
         neighbours: 10,
-        detection: Some(15.0 - 3.0),
+        detection,
         ..SwarmOptions::default()
     };
     let mut swarm = match Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, options) {
@@ -31,6 +45,13 @@ fn main() {
     let secs = t.elapsed().as_secs_f64();
     println!("{report}");
     println!("robots never arriving: {}", report.not_arrived());
+    let fingerprint = swarm
+        .positions_flat()
+        .iter()
+        .fold(0xcbf2_9ce4_8422_2325_u64, |h, x| {
+            (h ^ x.to_bits()).wrapping_mul(0x100_0000_01b3)
+        });
+    println!("state fingerprint {fingerprint:016x}");
     println!(
         "{:.2} s, {:.3} M agent-steps/s",
         secs,

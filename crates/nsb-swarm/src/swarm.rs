@@ -18,12 +18,17 @@ use nsb_core::prelude::*;
 use rayon::prelude::*;
 
 use crate::CHUNK;
-use crate::agent::{Agent, Body, Key, Recipe, Stack, World};
+use crate::agent::{Agent, Body, KeepApart, Recipe, World};
 use crate::contacts::{Bodies, Contacts};
 use crate::error::SwarmError;
 use crate::grid::Grid;
 use crate::options::{MAX_TASKS, Model, SwarmOptions};
 use crate::report::Report;
+
+// A child of this module, so that the external-simulator API reaches the
+// swarm's fields without widening them.
+#[path = "external.rs"]
+pub(crate) mod external;
 
 /// One value for every robot, or one each.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -195,14 +200,22 @@ impl Swarm {
             recipe: &self.recipe,
             step: self.steps,
         };
-        self.agents
-            .par_chunks_mut(CHUNK)
-            .enumerate()
-            .for_each(|(c, chunk)| {
-                for (o, a) in chunk.iter_mut().enumerate() {
-                    a.step(c * CHUNK + o, &world);
-                }
-            });
+        let step_chunk = |(c, chunk): (usize, &mut [Agent])| {
+            for (o, a) in chunk.iter_mut().enumerate() {
+                a.step(c * CHUNK + o, &world);
+            }
+        };
+        if crate::parallel() {
+            self.agents
+                .par_chunks_mut(CHUNK)
+                .enumerate()
+                .for_each(step_chunk);
+        } else {
+            self.agents
+                .chunks_mut(CHUNK)
+                .enumerate()
+                .for_each(step_chunk);
+        }
         self.steps += 1;
         self.publish();
         true
@@ -249,7 +262,7 @@ impl Swarm {
         let r = &self.recipe;
         let reach = r.detection + 2.0 * (r.largest_radius + r.look_ahead);
         let present = &self.present;
-        self.grid = Grid::build(&self.positions, reach, |i| present[i]);
+        self.grid = Grid::build(&self.positions, reach / 3.0, |i| present[i]);
         let bodies = Bodies {
             positions: &self.positions,
             centres: &self.centres,
@@ -336,10 +349,9 @@ impl Swarm {
             return Err(SwarmError::NoRobot { index: i, robots });
         };
         let target = Vector2::from(goal);
-        let last = a.stack.slots().len() - 1;
-        if let Builtin::Goal(g) = &mut a.stack.slots_mut()[last].task {
-            g.set_target(target).map_err(robot_err(i, "goals"))?;
-        }
+        a.goal_task
+            .set_target(target)
+            .map_err(robot_err(i, "goals"))?;
         a.goal = target;
         if a.outcome == Outcome::Reached {
             a.outcome = Outcome::Running;
@@ -349,24 +361,18 @@ impl Swarm {
         Ok(())
     }
 
-    /// Robot `i`'s controller, with each task's latest output (its
-    /// keep-apart slots first, in the order of [`Swarm::followed`], the goal last).
-    pub fn controller(&self, i: usize) -> Option<&Controller<f64, Builtin<f64, 2>, 2, MAX_TASKS>> {
-        self.agents.get(i).map(|a| &a.stack)
+    /// Robot `i`'s keep-apart levels, highest priority first, each with its
+    /// task's state and latest output (its goal task lies below them all).
+    pub fn keep_apart(&self, i: usize) -> Option<&[KeepApart]> {
+        self.agents.get(i).map(|a| a.levels())
     }
 
-    /// What robot `i`'s keep-apart slots follow, highest priority first (the
-    /// controller's slots in the same order): `(true, j)` for robot j,
-    /// `(false, s)` for static obstacle s.
+    /// What robot `i`'s keep-apart levels follow, highest priority first (as
+    /// [`Swarm::keep_apart`]): `(true, j)` for robot j, `(false, s)` for
+    /// static obstacle s.
     pub fn followed(&self, i: usize) -> Vec<(bool, usize)> {
         self.agents.get(i).map_or_else(Vec::new, |a| {
-            a.keys()
-                .iter()
-                .map(|k| match *k {
-                    Key::Robot(j) => (true, j as usize),
-                    Key::Obstacle(s) => (false, s as usize),
-                })
-                .collect()
+            a.levels().iter().map(KeepApart::followed).collect()
         })
     }
 
@@ -414,10 +420,11 @@ fn check_shape(shape: &Shape<f64, 2>) -> Result<(), nsb_core::Error> {
             check_vector(*a, Param::Position)?;
             check_vector(*b, Param::Position).map(|_| ())
         }
-        Shape::Polygon(p) => p
-            .vertices()
+        Shape::Polygon(_) | Shape::Polyline(_) => shape
+            .outline()
             .iter()
-            .try_for_each(|v| check_vector(*v, Param::Position).map(|_| ())),
+            .try_for_each(|v| check_vector(*v, Param::Position).map(|_| ()))
+            .and_then(|()| check(shape.radius(), Param::Radius).map(|_| ())),
     }
 }
 
@@ -460,13 +467,15 @@ fn resolve(
             "at most 1/dt for the damper rule",
         )?;
     }
-    if let Some(e) = o.escape {
-        option(
-            "escape",
-            e,
-            e > 0.0 && e <= 10.0,
-            "in (0, 10] (a fraction of max speed)",
-        )?;
+    for (what, escape) in [("escape", o.escape), ("obstacle_escape", o.obstacle_escape)] {
+        if let Some(e) = escape {
+            option(
+                what,
+                e,
+                e > 0.0 && e <= 10.0,
+                "in (0, 10] (a fraction of max speed)",
+            )?;
+        }
     }
     option(
         "jitter",
@@ -485,6 +494,7 @@ fn resolve(
         .with_rule(o.rule);
     Ok(Recipe {
         dt,
+        scheme: o.scheme,
         neighbours: o.neighbours,
         clearance,
         detection,
@@ -492,6 +502,7 @@ fn resolve(
         largest_radius,
         prototype,
         escape: o.escape,
+        obstacle_escape: o.obstacle_escape.or(o.escape),
         reciprocal: o.reciprocal,
         inequalities: o.inequalities && o.rule == nsb_core::activation::Rule::Damper,
         stall_window: o.stall_window,
@@ -528,25 +539,33 @@ fn agent(
             Body::Unicycle(u)
         }
     };
-    let mut stack: Stack = Controller::new(o.scheme);
-    if o.speed_limit {
-        stack = stack
-            .with_speed_limit(max_speed)
-            .map_err(robot_err(i, "max_speeds"))?;
-    }
+    let speed_limit = if o.speed_limit {
+        Some(check(max_speed, Param::SpeedLimit).map_err(robot_err(i, "max_speeds"))?)
+    } else {
+        None
+    };
     let cruise = max_speed * (1.0 - o.jitter * unit_hash(i));
     let goal_task = Goal::new(goal, o.goal_gain.unwrap_or(1.0 / r.dt))
         .map_err(robot_err(i, "goals"))?
         .with_max_speed(cruise)
         .map_err(robot_err(i, "max_speeds"))?;
-    stack
-        .push(goal_task.into())
-        .map_err(core_err("neighbours"))?;
+    let escape = match r.escape {
+        Some(f) => Escape::Tangential {
+            speed: f * max_speed,
+        },
+        None => Escape::None,
+    };
     let tolerance = o
         .goal_tolerance
         .unwrap_or((max_speed * r.dt).max(2.0 * r.look_ahead));
     let tolerance = check(tolerance, Param::Tolerance).map_err(core_err("goal_tolerance"))?;
-    let mut a = Agent::new(stack, body, goal, tolerance, max_speed);
+    let mut a = Agent::new(goal_task, escape, speed_limit, body, tolerance, max_speed);
+    a.obstacle_escape = match r.obstacle_escape {
+        Some(f) => Escape::Tangential {
+            speed: f * max_speed,
+        },
+        None => Escape::None,
+    };
     a.stall_distance = o.stall_distance.unwrap_or(radius);
     Ok(a)
 }

@@ -61,15 +61,14 @@ fn each_slot_follows_its_neighbour_and_keeps_its_state() {
             break;
         }
         if s.followed(0) == [(true, 1)] {
-            let c = s.controller(0).unwrap();
-            assert_eq!(c.slots().len(), 2); // keep-apart, goal
-            let task = format!("{:?}", c.slots()[0].task);
-            let side = task.split("escape_side: ").nth(1).unwrap();
-            sides.push(side.split(' ').next().unwrap().to_owned());
+            let levels = s.keep_apart(0).unwrap();
+            assert_eq!(levels.len(), 1);
+            assert_eq!(levels[0].followed(), (true, 1));
+            sides.push(levels[0].memory().escape_side);
         }
     }
     assert_eq!(s.report().reached, 2);
-    let chosen: Vec<&String> = sides.iter().filter(|x| x.starts_with("Some")).collect();
+    let chosen: Vec<f64> = sides.iter().flatten().copied().collect();
     assert!(chosen.len() > 5, "{sides:?}");
     assert!(chosen.windows(2).all(|w| w[0] == w[1]), "{sides:?}");
 }
@@ -263,4 +262,37 @@ fn the_paper_rule_runs_too_and_is_told_apart() {
     let report = s.run(2000);
     assert_eq!(report.robots, 20);
     assert_eq!(report.reached + report.timed_out + report.stuck, 20);
+}
+
+#[test]
+fn robots_that_start_inside_the_clearance_but_apart_never_touch() {
+    // d = 3 V Δt = 0.3 by default. Inside d the damper asks for more than
+    // the speed gives when neighbours press from both sides (a packed ring);
+    // the contact guard, taken before the dampers, still lets no pair touch.
+    // A ring packed inside d jams (robots time out, as the crate docs say of
+    // rings that arrive together), so arrival is asserted for the pair only.
+    for gap in [0.01, 0.1, 0.25] {
+        let pair = (
+            vec![[0.0, 0.0], [1.0 + gap, 0.0]],
+            vec![[6.0, 0.0], [-5.0, 0.0]],
+        );
+        let n = 50;
+        let ring = layout::crowd(n, 1.0 + gap, [0.0, 0.0]);
+        for (starts, goals) in [pair, ring] {
+            let mut s =
+                Swarm::new(&starts, &goals, 0.5, 1.0, 0.1, SwarmOptions::default()).unwrap();
+            let first = s.contacts().closest.unwrap().gap;
+            // (A ring's chord is a little shorter than its arc.)
+            assert!(first > 0.0 && first < gap + 1e-9, "{first}");
+            let report = s.run(2000);
+            if starts.len() == 2 {
+                assert_eq!(report.reached, 2, "gap {gap}: {report}");
+            }
+            assert_eq!(report.contacts.pair_steps, 0, "gap {gap}: {report}");
+            assert!(
+                report.contacts.closest.unwrap().gap > 0.0,
+                "gap {gap}: {report}"
+            );
+        }
+    }
 }

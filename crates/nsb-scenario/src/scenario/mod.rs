@@ -26,6 +26,7 @@
 mod any;
 mod build;
 mod error;
+mod lidar;
 mod limits;
 mod locate;
 mod meta;
@@ -36,6 +37,7 @@ mod read;
 mod robot;
 mod simulation;
 mod source;
+pub(crate) mod swarm;
 mod task;
 pub(crate) mod team;
 mod warning;
@@ -50,6 +52,7 @@ use crate::robot::PlanarRobot;
 
 pub use any::AnyScenario;
 pub use error::{ErrorKind, ScenarioError};
+pub use lidar::{LidarSpec, MAX_BEAMS, MAX_POINTS};
 pub use limits::{DEFAULT_MAX_RECORDS, Limits};
 pub use model::{Model, ModelKind, UnicycleSpec};
 use read::parse_file;
@@ -59,8 +62,26 @@ pub use warning::Warning;
 /// The most tasks a scenario may list (the capacity of [`PlanarController`]).
 pub const MAX_TASKS: usize = 64;
 
+/// The most vertices a polygon or polyline of a scenario (or of Python's
+/// `nsb.Obstacle`) holds: a 64-point circle outline fits. Every task of a
+/// [`PlanarController`] pays for it (about 1 KiB a task; see
+/// [`nsb_core::task::outline`]), a small price off a microcontroller.
+pub const MAX_VERTICES: usize = 64;
+
+/// A task of a scenario: any built-in planar task, outlines of up to [`MAX_VERTICES`].
+pub type PlanarTask = Builtin<f64, 2, MAX_VERTICES>;
+
+/// An obstacle task of a scenario.
+pub type PlanarObstacle = Obstacle<f64, 2, MAX_VERTICES>;
+
+/// A wall-following task of a scenario.
+pub type PlanarWallFollow = WallFollow<f64, 2, MAX_VERTICES>;
+
+/// An obstacle shape of a scenario.
+pub type PlanarShape = Shape<f64, 2, MAX_VERTICES>;
+
 /// The controller a scenario builds: any mix of built-in planar tasks.
-pub type PlanarController = Controller<f64, Builtin<f64, 2>, 2, MAX_TASKS>;
+pub type PlanarController = Controller<f64, PlanarTask, 2, MAX_TASKS>;
 
 /// One task of the list, in priority order (highest first).
 #[derive(Clone, Debug, PartialEq)]
@@ -68,14 +89,14 @@ pub struct TaskSpec {
     /// The task's name: used in CSV column names, plot legends and messages.
     pub name: String,
     /// The task, built with nsb-core's validated constructors.
-    pub task: Builtin<f64, 2>,
+    pub task: PlanarTask,
     /// Its MSC weight and LCS dead-band.
     pub tuning: Tuning<f64>,
 }
 
 impl TaskSpec {
     /// The obstacle, for an obstacle task.
-    pub fn obstacle(&self) -> Option<&Obstacle<f64, 2>> {
+    pub fn obstacle(&self) -> Option<&PlanarObstacle> {
         match &self.task {
             Builtin::Obstacle(o) => Some(o),
             _ => None,
@@ -91,7 +112,7 @@ impl TaskSpec {
     }
 
     /// The wall-following task, for a `wall_follow` task.
-    pub fn wall_follow(&self) -> Option<&WallFollow<f64, 2>> {
+    pub fn wall_follow(&self) -> Option<&PlanarWallFollow> {
         match &self.task {
             Builtin::WallFollow(w) => Some(w),
             _ => None,
@@ -114,10 +135,11 @@ pub struct ObstacleInfo {
     /// Centre `p_o` of a circle; the representative point of other shapes
     /// (a segment's midpoint, a polygon's vertex mean), at the start.
     pub centre: [f64; 2],
-    /// Radius `R` (0 for a point obstacle and for segments and polygons).
+    /// Radius `R` of a circle (0 for a point obstacle), the inflation
+    /// radius of other shapes (0 for a segment).
     pub radius: f64,
     /// The shape at the start of a run.
-    pub shape: Shape<f64, 2>,
+    pub shape: PlanarShape,
     /// The obstacle's own velocity (zero for a fixed obstacle), cm/s.
     pub velocity: [f64; 2],
     /// Desired clearance `d` from the surface (eq. 11): the forbidden zone is `σ < d`.
@@ -157,6 +179,7 @@ pub struct Scenario {
     /// The index of the goal task in `tasks`.
     goal: usize,
     warnings: Vec<Warning>,
+    lidar: Option<LidarSpec>,
 }
 
 impl Scenario {
@@ -290,6 +313,12 @@ impl Scenario {
     /// The robot at its start (see [`PlanarRobot::for_scenario`]).
     pub(crate) fn robot(&self) -> PlanarRobot {
         self.robot
+    }
+
+    /// `[robot.lidar]`, if given: the robot then sees the obstacles only
+    /// through a simulated scan (see [`crate::lidar`]).
+    pub fn lidar(&self) -> Option<LidarSpec> {
+        self.lidar
     }
 
     /// The stall detector, if on.
