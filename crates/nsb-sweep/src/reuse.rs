@@ -17,7 +17,7 @@ use nsb_core::nalgebra::Vector2;
 use nsb_core::robot::Holonomic;
 use nsb_core::task::{Builtin, Shape};
 use nsb_scenario::robot::PlanarRobot;
-use nsb_scenario::scenario::{Model, PlanarController, Scenario};
+use nsb_scenario::scenario::{MAX_VERTICES, Model, PlanarController, Scenario};
 
 use crate::spec::SweepSpec;
 use crate::world::World;
@@ -31,7 +31,7 @@ pub(crate) struct Prototypes {
 /// controller for each scheme.
 pub(crate) struct Placed {
     /// The drawn obstacles' shapes and velocities, in task order.
-    obstacles: Vec<(Shape<f64, 2>, Option<Vector2<f64>>)>,
+    obstacles: Vec<(Shape<f64, 2, MAX_VERTICES>, Option<Vector2<f64>>)>,
     /// The goal task's index in the controller, and the drawn goal.
     goal: Option<(usize, Vector2<f64>)>,
     /// The robot at the world's start.
@@ -118,7 +118,7 @@ pub(crate) fn place(spec: &SweepSpec, proto: &Scenario, world: &World) -> Option
         .obstacles
         .iter()
         .map(|c| {
-            let shape = Shape::circle(Vector2::from(c.centre), c.radius).ok()?;
+            let shape = Shape::new_circle(Vector2::from(c.centre), c.radius).ok()?;
             Some((shape, c.velocity.map(Vector2::from)))
         })
         .collect::<Option<Vec<_>>>()?;
