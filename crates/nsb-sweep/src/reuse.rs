@@ -22,9 +22,18 @@ use nsb_scenario::scenario::{MAX_VERTICES, Model, PlanarController, Scenario};
 use crate::spec::SweepSpec;
 use crate::world::World;
 
+/// A prototype: a world's scenario and its controller for each of its
+/// schemes, built once (building one copies its 29 kB several times).
+pub(crate) struct Prototype {
+    /// The scenario as the reader built it.
+    pub scenario: Scenario,
+    /// `scenario.controller(scheme)` for each of `scenario.schemes()`.
+    pub controllers: Vec<PlanarController>,
+}
+
 /// The prototypes of a sweep: `[count * points + point]`.
 pub(crate) struct Prototypes {
-    scenarios: Vec<Option<Scenario>>,
+    scenarios: Vec<Option<Prototype>>,
 }
 
 /// A world's positions, checked, ready to be written into the prototype's
@@ -72,7 +81,7 @@ impl Prototypes {
     pub(crate) fn new(spec: &SweepSpec) -> Self {
         let counts = spec.obstacles.as_ref().map_or(0, |o| o.count[1] as usize) + 1;
         let points = spec.points();
-        let mut scenarios: Vec<Option<Scenario>> = vec![None; counts * points];
+        let mut scenarios: Vec<Option<Prototype>> = (0..counts * points).map(|_| None).collect();
         let mut missing = spec
             .obstacles
             .as_ref()
@@ -90,7 +99,11 @@ impl Prototypes {
                 (0..points).map(|p| spec.scenario(&world, p).ok()).collect();
             if let Some(read) = read {
                 for (p, s) in read.into_iter().enumerate() {
-                    scenarios[n * points + p] = Some(s);
+                    let controllers = s.schemes().iter().map(|&k| s.controller(k)).collect();
+                    scenarios[n * points + p] = Some(Prototype {
+                        scenario: s,
+                        controllers,
+                    });
                 }
                 missing -= 1;
             }
@@ -100,12 +113,17 @@ impl Prototypes {
 
     /// The prototype for `world` at point `p`, if there is one and the
     /// world may use it.
-    pub(crate) fn for_world(&self, spec: &SweepSpec, world: &World, p: usize) -> Option<&Scenario> {
+    pub(crate) fn for_world(
+        &self,
+        spec: &SweepSpec,
+        world: &World,
+        p: usize,
+    ) -> Option<&Prototype> {
         let s = self
             .scenarios
             .get(world.obstacles.len() * spec.points() + p)?
             .as_ref()?;
-        let holonomic = matches!(s.model(), Model::Holonomic);
+        let holonomic = matches!(s.scenario.model(), Model::Holonomic);
         (holonomic || world.start.is_none()).then_some(s)
     }
 }

@@ -192,12 +192,18 @@ impl SweepSpec {
         let world = self.world(k)?;
         let mut rows = Vec::with_capacity(self.points() * self.base.schemes().len());
         for p in 0..self.points() {
-            if let Some(proto) = prototypes.for_world(self, &world, p)
-                && let Some(placed) = reuse::place(self, proto, &world)
+            if let Some(prototype) = prototypes.for_world(self, &world, p)
+                && let Some(placed) = reuse::place(self, &prototype.scenario, &world)
             {
+                let proto = &prototype.scenario;
                 let mut point = Vec::with_capacity(proto.schemes().len());
-                for (s, &scheme) in proto.schemes().iter().enumerate() {
-                    let mut controller = proto.controller(scheme);
+                for (s, (&scheme, built)) in proto
+                    .schemes()
+                    .iter()
+                    .zip(&prototype.controllers)
+                    .enumerate()
+                {
+                    let mut controller = built.clone();
                     if !placed.apply(&mut controller) {
                         break;
                     }
