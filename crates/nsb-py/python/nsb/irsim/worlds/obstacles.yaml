@@ -27,10 +27,11 @@ obstacle:
     state: [3.4, 8.6, 0.5]
   - shape: {name: 'polygon', vertices: [[7.6, 3.4], [8.6, 3.9], [8.3, 4.9], [7.3, 4.7]]}
     state: [0, 0, 0]  # vertices in world coordinates
-  # Concave (an L), off every robot's straight path: kept apart from edge
-  # by edge (its pocket, like any concave pocket, can hold a robot whose
-  # goal lies behind it: a reactive controller's local minimum).
+  # Concave (an L), off every robot's straight path: a deep pocket, like
+  # any, can hold a robot whose goal lies behind it (a reactive
+  # controller's local minimum).
   - shape: {name: 'polygon', vertices: [[9.0, 7.0], [9.8, 7.0], [9.8, 7.3], [9.3, 7.3], [9.3, 7.8], [9.0, 7.8]]}
     state: [0, 0, 0]  # vertices in world coordinates
-  - shape: {name: 'linestring', vertices: [[3.0, 5.4], [3.0, 6.6]]}
+  # A bent linestring across a path, its pocket facing the robots from the right.
+  - shape: {name: 'linestring', vertices: [[3.2, 5.3], [2.9, 6.0], [3.2, 6.7]]}
     state: [0, 0, 0]  # vertices in world coordinates
