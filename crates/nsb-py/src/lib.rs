@@ -11,7 +11,9 @@
 //! scheme names of the last two; [`swarm`] wraps the swarm engine
 //! (`nsb-swarm`) on [`convert`] and [`task`]; [`team`] and
 //! [`swarm_scenario`] read the team and swarm scenario files (their run
-//! summaries through [`summary`]); [`tasks`] is the read-only task list.
+//! summaries through [`summary`]); [`tasks`] is the read-only task list;
+//! [`sweep`] runs Monte-Carlo sweeps (`nsb-sweep`) for `nsb.sweep`
+//! (`python/nsb/_sweep.py`).
 #![deny(missing_docs)]
 
 pub mod controller;
@@ -23,6 +25,7 @@ pub mod simulate;
 pub mod summary;
 pub mod swarm;
 pub mod swarm_scenario;
+pub mod sweep;
 pub mod task;
 pub mod tasks;
 pub mod team;
@@ -53,6 +56,10 @@ fn nsb_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<swarm_scenario::PySwarmScenario>()?;
     m.add_function(wrap_pyfunction!(scenario::load, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::_sweep_read, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::_sweep_info, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::_sweep_run, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::_sweep_summary, m)?)?;
     Ok(())
 }
 

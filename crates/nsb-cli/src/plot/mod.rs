@@ -21,7 +21,7 @@ mod error;
 mod figures;
 mod framing;
 mod panels;
-mod style;
+pub(crate) mod style;
 mod swarm;
 mod team;
 mod team_figures;

@@ -12,6 +12,8 @@ NumPy interface:
 - :func:`simulate`: one closed-loop run as NumPy arrays (:class:`Result`);
 - :class:`Swarm`: thousands of robots, one NSB stack each, stepped in Rust
   (``Swarm.from_scenario(path)`` for a swarm scenario file);
+- :func:`sweep`: Monte-Carlo sweeps over random worlds and parameter grids,
+  on every core or a Dask cluster (``pip install nsb[dask]``);
 - :func:`plot`: the paper's figures with matplotlib (``pip install nsb[plot]``),
   and a swarm's paths from :func:`record`; :func:`animate` the swarm moving
   (GIF, or MP4 with ffmpeg).
@@ -49,6 +51,7 @@ from ._nsb import (
 from ._animate import animate
 from ._plot import plot
 from ._swarm import SwarmRecord, record
+from ._sweep import SweepResult, sweep
 
 __all__ = [
     "DEFAULTS",
@@ -63,6 +66,7 @@ __all__ = [
     "Swarm",
     "SwarmRecord",
     "SwarmScenario",
+    "SweepResult",
     "TaskStep",
     "Tasks",
     "TeamScenario",
@@ -74,4 +78,5 @@ __all__ = [
     "plot",
     "record",
     "simulate",
+    "sweep",
 ]
