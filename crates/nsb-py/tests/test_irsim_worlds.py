@@ -137,3 +137,25 @@ def test_an_omni_robot_is_commanded_in_its_body_frame(tmp_path: Path) -> None:
     env, _ = run(str(path), 10)
     x, y = env.robot_list[0].state[:2, 0]
     assert x > 1.5 and abs(y - 5) < 0.05, (x, y)
+
+
+@pytest.mark.parametrize("kinematics", ["omni", "diff"])
+def test_irsim_default_robots_need_no_tuning(kinematics: str, tmp_path: Path) -> None:
+    # IR-SIM's defaults: speed limits [1, 1] (a diff robot turns at most
+    # 1 rad/s), goal threshold 0.1; nsb's: nothing but the name.
+    world = {
+        "world": {"height": 10, "width": 10, "step_time": 0.1},
+        "robot": [
+            {
+                "number": 10,
+                "distribution": {"name": "circle", "radius": 4.0, "center": [5, 5]},
+                "kinematics": {"name": kinematics},
+                "shape": [{"name": "circle", "radius": 0.2}],
+                "group_behavior": {"name": "nsb"},
+            }
+        ],
+    }
+    path = tmp_path / "defaults.yaml"
+    path.write_text(yaml.safe_dump(world))
+    env, taken = run(str(path), 1000)
+    assert outcome(env) == (10, 10, 0), taken
