@@ -136,9 +136,9 @@ def _checked(key: str, value: Any) -> Any:
             raise ValueError(f"{where}: expected true or false, got {value!r}")
         return value
     if key in ("neighbours", "lidar_points", "threads"):
-        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-            if not (key == "neighbours" and value == 0):
-                raise ValueError(f"{where}: expected a whole number ≥ 1, got {value!r}")
+        least = 0 if key == "neighbours" else 1
+        if isinstance(value, bool) or not isinstance(value, int) or value < least:
+            raise ValueError(f"{where}: expected a whole number ≥ {least}, got {value!r}")
         return value
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ValueError(f"{where}: expected a number, got {value!r}")

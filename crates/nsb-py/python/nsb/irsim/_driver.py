@@ -172,7 +172,8 @@ class Driver:
         """One action per member, from one snapshot of the world."""
         if not members:
             return []
-        if self.swarm is None and self._lidar is None or len(members) != len(self._members):
+        built = self.swarm is not None or self._lidar is not None
+        if not built or len(members) != len(self._members):
             self._build(members)
         if self._lidar is not None:
             return self._step_lidar(members)
