@@ -15,7 +15,8 @@
 
 use nsb_core::nalgebra::Vector2;
 use nsb_core::robot::Holonomic;
-use nsb_core::task::{Builtin, Shape};
+use nsb_core::task::Builtin;
+use nsb_scenario::PlanarShape;
 use nsb_scenario::robot::PlanarRobot;
 use nsb_scenario::scenario::{Model, PlanarController, Scenario};
 
@@ -31,7 +32,7 @@ pub(crate) struct Prototypes {
 /// controller for each scheme.
 pub(crate) struct Placed {
     /// The drawn obstacles' shapes and velocities, in task order.
-    obstacles: Vec<(Shape<f64, 2>, Option<Vector2<f64>>)>,
+    obstacles: Vec<(PlanarShape, Option<Vector2<f64>>)>,
     /// The goal task's index in the controller, and the drawn goal.
     goal: Option<(usize, Vector2<f64>)>,
     /// The robot at the world's start.
@@ -118,7 +119,7 @@ pub(crate) fn place(spec: &SweepSpec, proto: &Scenario, world: &World) -> Option
         .obstacles
         .iter()
         .map(|c| {
-            let shape = Shape::circle(Vector2::from(c.centre), c.radius).ok()?;
+            let shape = PlanarShape::new_circle(Vector2::from(c.centre), c.radius).ok()?;
             Some((shape, c.velocity.map(Vector2::from)))
         })
         .collect::<Option<Vec<_>>>()?;

@@ -128,11 +128,11 @@ impl SweepSpec {
         let sweep_span = sweep.span();
         let base = match AnyScenario::from_toml_str(&parts.scenario, origin)? {
             AnyScenario::Robot(s) => *s,
-            AnyScenario::Team(_) => {
+            AnyScenario::Team(_) | AnyScenario::Swarm(_) => {
                 return Err(src.invalid(
                     Some(sweep_span),
                     "sweep",
-                    "sweeps run one-robot scenarios; a [team] base is not supported yet",
+                    "sweeps run one-robot scenarios; a [team] or [swarm] base is not supported yet",
                 ));
             }
         };
