@@ -217,9 +217,9 @@ fn refusals_name_the_key_and_place() {
         ),
         (
             &format!(
-                "{BASE}[[obstacles]]\nshape = \"segment\"\na = [0.0, 0.0]\nb = [1.0, 0.0]\nradius = 1.0\n"
+                "{BASE}[[obstacles]]\nshape = \"segment\"\na = [0.0, 0.0]\nb = [1.0, 0.0]\ncentre = [1.0, 0.0]\n"
             ),
-            "12:10: obstacles[0].radius: not a key of a shape \"segment\"",
+            "12:10: obstacles[0].centre: not a key of a shape \"segment\"",
         ),
         (
             &format!("{BASE}[simulation]\ndt = 0.001\nduration = 1e6\n"),
@@ -233,6 +233,18 @@ fn refusals_name_the_key_and_place() {
             "expected `{expected}…`, got `{got}`"
         );
     }
+}
+
+#[test]
+fn a_shape_other_than_a_circle_is_inflated_by_its_radius() {
+    let wall = "[[obstacles]]\nshape = \"segment\"\na = [-20.0, 20.0]\nb = [20.0, 20.0]\n";
+    let thin = SwarmScenario::from_toml_str(&format!("{BASE}{wall}"), "s.toml").unwrap();
+    let thick =
+        SwarmScenario::from_toml_str(&format!("{BASE}{wall}radius = 1.5\n"), "s.toml").unwrap();
+    let p = nsb_core::nalgebra::Vector2::new(0.0, 25.0);
+    let gap = |s: &SwarmScenario| s.obstacles()[0].shape.nearest(&p).clearance;
+    assert_eq!(gap(&thin), 5.0);
+    assert_eq!(gap(&thick), 3.5);
 }
 
 #[test]

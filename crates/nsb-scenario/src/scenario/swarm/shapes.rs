@@ -48,7 +48,32 @@ fn given(e: &RawShape) -> Vec<(&'static str, std::ops::Range<usize>)> {
     keys
 }
 
+/// Entry `e`'s shape: a circle's `radius` is its own, any other shape's
+/// inflates it (as an obstacle task's does).
 fn shape(
+    src: &Source<'_>,
+    base: &str,
+    e: &Spanned<RawShape>,
+) -> Result<PlanarShape, ScenarioError> {
+    let shape = geometry(src, base, e)?;
+    if shape.kind() == ShapeKind::Circle {
+        return Ok(shape);
+    }
+    let field = format!("{base}.radius");
+    let radius = src.or(&field, &e.get_ref().radius, Param::Radius, 0.0)?;
+    shape.inflated(radius).map_err(|err| {
+        let span = e
+            .get_ref()
+            .radius
+            .as_ref()
+            .map(Spanned::span)
+            .unwrap_or(e.span());
+        src.invalid(Some(span), &field, err.to_string())
+    })
+}
+
+/// Entry `e`'s geometry, uninflated.
+fn geometry(
     src: &Source<'_>,
     base: &str,
     e: &Spanned<RawShape>,
