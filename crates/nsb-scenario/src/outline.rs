@@ -6,7 +6,7 @@
 //! polygon's corners), so the offset outline is that hull of sampled circles:
 //! straight edges shifted out by `r`, joined by round corners. A concave
 //! polygon or a polyline of more than two points is traced on a grid
-//! instead ([`contour`]). Offsets are from the inflated surface (σ = offset).
+//! instead (marching squares). Offsets are from the inflated surface (σ = offset).
 
 mod contour;
 
@@ -160,7 +160,14 @@ mod tests {
     }
 
     fn l_shape() -> crate::PlanarShape {
-        let l = [(0.0, 0.0), (4.0, 0.0), (4.0, 1.0), (1.0, 1.0), (1.0, 4.0), (0.0, 4.0)];
+        let l = [
+            (0.0, 0.0),
+            (4.0, 0.0),
+            (4.0, 1.0),
+            (1.0, 1.0),
+            (1.0, 4.0),
+            (0.0, 4.0),
+        ];
         let v: Vec<_> = l.iter().map(|&(x, y)| Vector2::new(x, y)).collect();
         Shape::Polygon(nsb_core::task::Polygon::from_vertices(&v).unwrap())
     }
@@ -176,7 +183,10 @@ mod tests {
             assert!((d - 0.5).abs() < 0.03, "({x}, {y}) at {d}");
         }
         // It passes through the crook, which a convex hull would span.
-        assert!(zone.iter().any(|&(x, y)| (x - 1.5).abs() < 0.05 && y > 1.0 && y < 4.0));
+        assert!(
+            zone.iter()
+                .any(|&(x, y)| (x - 1.5).abs() < 0.05 && y > 1.0 && y < 4.0)
+        );
         // Inflation counts: a 0.5 radius and offset 0 trace the same zone.
         let fat = l.inflated(0.5).unwrap();
         let same = outline(&fat, 0.0);
