@@ -68,6 +68,7 @@ crates:
 	$(CLIPPY_ALONE) -p nsb-cli --all-targets -- -D warnings
 	$(CLIPPY_ALONE) -p nsb-cli --no-default-features -- -D warnings
 	$(CLIPPY_ALONE) -p nsb-cli --no-default-features --features plot -- -D warnings
+	$(CLIPPY_ALONE) -p nsb-sweep --all-targets -- -D warnings
 	$(CLIPPY_ALONE) -p nsb-py --all-targets -- -D warnings
 	$(CLIPPY_ALONE) -p nsb --all-targets -- -D warnings
 	$(CLIPPY_ALONE) -p nsb-firmware-report --all-targets -- -D warnings
@@ -125,7 +126,15 @@ python:
 sdist:
 	bash scripts/check-sdist.sh
 
-.PHONY: bench bench-test bench-python-test
+.PHONY: bench bench-test bench-python-test bench-sweep
+
+## The sweep's speed (BENCHMARKS.md, not part of `check`): runs/s of the
+## headline sweep (scenarios/sweep-paper.toml, 10 000 worlds) on 1 and 2
+## threads and the share of time in simulation steps; then the same sweep
+## from Python locally and on a Dask LocalCluster of 2 workers.
+bench-sweep:
+	$(CARGO) run --release -q -p nsb-sweep --example throughput
+	.venv/bin/python benches/python/sweep_dask.py
 
 ## Benchmarks (not part of `check`): criterion, Python vs NumPy, CLI process;
 ## rewrites the core/Python/CLI section of BENCHMARKS.md and benches/growth.svg.
@@ -144,6 +153,7 @@ bench:
 	  'target/release/nsb run scenarios/paper.toml --scheme all'
 	.venv/bin/python benches/report.py
 	.venv/bin/python benches/python/swarm_vs_orca.py | tee target/bench/swarm.md
+	.venv/bin/python benches/python/irsim_vs_rvo.py --figure docs/img/irsim-circle50.png | tee target/bench/irsim.md
 
 ## Compiles every bench and runs each benchmark once, untimed, so they cannot rot.
 bench-test:
@@ -152,7 +162,9 @@ bench-test:
 ## The NumPy comparison once, quickly: checks the baseline still agrees with
 ## nsb (same commands, same trajectories) and that the script runs; the swarm
 ## race once on small circles (ORCA skipped when pyrvo is not installed, as in
-## CI: `make bench` installs it). Needs the venv of `make python`.
+## CI: `make bench` installs it); nsb against IR-SIM's rvo once on the
+## 12-robot circle. Needs the venv of `make python`.
 bench-python-test:
 	.venv/bin/python benches/python/compare.py --quick --n 10000
 	.venv/bin/python benches/python/swarm_vs_orca.py --quick
+	.venv/bin/python benches/python/irsim_vs_rvo.py --quick

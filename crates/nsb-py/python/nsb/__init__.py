@@ -7,11 +7,16 @@ NumPy interface:
   not), :class:`WallFollow`: the built-in tasks (eq. 10-22 of the paper);
 - :class:`Controller`: prioritised tasks combined by ``"nsb"``, ``"nsb-strict"``,
   ``"lcs"`` or ``"msc"``; ``step``, ``step_detailed``, ``step_many``;
-- :class:`Scenario`: the TOML scenario files of the ``nsb`` command line;
+- :class:`Scenario`, :class:`TeamScenario`, :class:`SwarmScenario`: the TOML
+  scenario files of the ``nsb`` command line (:func:`load` reads any kind);
 - :func:`simulate`: one closed-loop run as NumPy arrays (:class:`Result`);
-- :class:`Swarm`: thousands of robots, one NSB stack each, stepped in Rust;
+- :class:`Swarm`: thousands of robots, one NSB stack each, stepped in Rust
+  (``Swarm.from_scenario(path)`` for a swarm scenario file);
+- :func:`sweep`: Monte-Carlo sweeps over random worlds and parameter grids,
+  on every core or a Dask cluster (``pip install nsb[dask]``);
 - :func:`plot`: the paper's figures with matplotlib (``pip install nsb[plot]``),
-  and a swarm's paths from :func:`record`.
+  and a swarm's paths from :func:`record`; :func:`animate` the swarm moving
+  (GIF, or MP4 with ffmpeg).
 
 Example:
     >>> import nsb
@@ -33,14 +38,20 @@ from ._nsb import (
     ScenarioError,
     Step,
     Swarm,
+    SwarmScenario,
     TaskStep,
+    Tasks,
+    TeamScenario,
     TaskTrace,
     WallFollow,
     __version__,
+    load,
     simulate,
 )
+from ._animate import animate
 from ._plot import plot
 from ._swarm import SwarmRecord, record
+from ._sweep import SweepResult, sweep
 
 __all__ = [
     "DEFAULTS",
@@ -54,11 +65,18 @@ __all__ = [
     "Step",
     "Swarm",
     "SwarmRecord",
+    "SwarmScenario",
+    "SweepResult",
     "TaskStep",
+    "Tasks",
+    "TeamScenario",
     "TaskTrace",
     "WallFollow",
     "__version__",
+    "animate",
+    "load",
     "plot",
     "record",
     "simulate",
+    "sweep",
 ]

@@ -37,6 +37,7 @@ mod read;
 mod robot;
 mod simulation;
 mod source;
+pub(crate) mod swarm;
 mod task;
 pub(crate) mod team;
 mod warning;
