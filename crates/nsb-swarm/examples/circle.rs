@@ -4,7 +4,7 @@
 //! A fingerprint of the final state (FNV-1a over the positions' bits) tells
 //! whether a change to the engine kept every bit of the run.
 //!
-//! `cargo run --release -p nsb-swarm --example circle [copies|crowd=N] [max_steps] [detection gap]`
+//! `cargo run --release -p nsb-swarm --example circle [copies|crowd=N] [max_steps] [gap|default]`
 
 use std::time::Instant;
 
@@ -16,7 +16,14 @@ fn main() {
     // as far apart along it as the classic 250 (`layout::crowd`).
     let first = args.next().unwrap_or_else(|| "1".into());
     let max_steps: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(20_000);
-    let detection: Option<f64> = args.next().and_then(|x| x.parse().ok());
+    // RVO2's 10 neighbours within 15 m (centre to centre) are a detection
+    // gap of 15 − 2·1.5 = 12 m here (the default, which Python's test of
+    // the same run reads); `default` is nsb's own, d + 6 V Δt (4.5 m).
+    let detection: Option<f64> = match args.next().as_deref() {
+        Some("default") => None,
+        Some(x) => Some(x.parse().unwrap_or(12.0)),
+        None => Some(12.0),
+    };
     let (starts, goals) = match first.strip_prefix("crowd=") {
         Some(n) => layout::crowd(
             n.parse().unwrap_or(1000),
@@ -25,9 +32,6 @@ fn main() {
         ),
         None => layout::tiled_circles(first.parse().unwrap_or(1), 250, 200.0, 450.0),
     };
-    // nsb's default detection gap d + 6 V Δt (4.5 m) unless given: RVO2's 10
-    // neighbours within 15 m (centre to centre) are a detection gap of
-    // 15 − 2·1.5 = 12 m here.
     let options = SwarmOptions {
         neighbours: 10,
         detection,

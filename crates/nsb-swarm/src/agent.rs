@@ -82,14 +82,20 @@ pub struct KeepApart {
     detection: f64,
     memory: Memory<f64>,
     activation: f64,
-    /// The latest gap σ and, if detected, the damper half-plane.
+    /// The latest gap σ.
     gap: f64,
-    plane: Option<HalfPlane>,
-    /// The task's σ at contact (half the clearance for a neighbour that takes
-    /// half, see the crate docs; the body's radius for a static obstacle) and,
-    /// inside `d`, the contact guard's half-plane.
+    /// The task's σ at contact: half the clearance for a neighbour that
+    /// takes half (see the crate docs), the body's radius for a static obstacle.
     contact: f64,
-    guard: Option<HalfPlane>,
+}
+
+/// A step's half-planes, by level (see [`Agent::settle`]): computed with the
+/// command, used once, never stored with the robot.
+struct Planes {
+    /// The damper's, for a detected level.
+    damper: [Option<HalfPlane>; LEVELS],
+    /// The contact guard's, for a level inside `d`.
+    guard: [Option<HalfPlane>; LEVELS],
 }
 
 impl KeepApart {
@@ -221,8 +227,16 @@ impl Agent {
         let mut near = heapless::Vec::<Candidate, MAX_TASKS>::new();
         self.gather(i, &p, world, &mut near);
         self.update_levels(i, world, &near);
-        let v = self.command(&p, world);
-        let v = if r.inequalities { self.settle(v) } else { v };
+        let mut planes = Planes {
+            damper: [None; LEVELS],
+            guard: [None; LEVELS],
+        };
+        let v = self.command(&p, world, &mut planes);
+        let v = if r.inequalities {
+            self.settle(v, &planes)
+        } else {
+            v
+        };
         self.body.apply(&v, r.dt);
         let moved = self.body.position();
         if !nsb_core::limits::in_range(&moved) {
@@ -253,7 +267,12 @@ impl Agent {
     /// the goal, then each keep-apart level from the lowest priority up, each
     /// seeing what the levels below it propose; saturated at the speed limit;
     /// zero if not finite.
-    fn command(&mut self, p: &Vector2<f64>, world: &World<'_>) -> Vector2<f64> {
+    fn command(
+        &mut self,
+        p: &Vector2<f64>,
+        world: &World<'_>,
+        planes: &mut Planes,
+    ) -> Vector2<f64> {
         if !nsb_core::limits::in_range(p) {
             self.previous = Vector2::zeros();
             return self.previous;
@@ -295,7 +314,7 @@ impl Agent {
             level.activation = m.activation;
             level.gap = a.clearance;
             let fed = m.r_hat.dot(&level.velocity);
-            level.plane = a.detected().then_some(HalfPlane {
+            planes.damper[s] = a.detected().then_some(HalfPlane {
                 normal: m.r_hat,
                 bound: a.gain * (a.desired - a.clearance) + fed,
             });
@@ -304,7 +323,7 @@ impl Agent {
             // before every damper plane, lets this robot's share of the gap
             // close by at most half in a step, so no pair touches whatever
             // the dampers give up.
-            level.guard = (a.clearance < a.desired).then_some(HalfPlane {
+            planes.guard[s] = (a.clearance < a.desired).then_some(HalfPlane {
                 normal: m.r_hat,
                 bound: -0.5 * (a.clearance - level.contact) / r.dt + fed,
             });
@@ -435,13 +454,13 @@ impl Agent {
     /// The keep-apart level enforced as inequalities over the stack's command
     /// `v` (see [`crate::halfplane`]): every detected neighbour's and
     /// obstacle's damper constraint `r̂·v ≥ λ (d − σ) + r̂·u`, nearest first.
-    fn settle(&self, v: Vector2<f64>) -> Vector2<f64> {
+    fn settle(&self, v: Vector2<f64>, planes: &Planes) -> Vector2<f64> {
         let levels = &self.levels;
         // The detected levels by gap, nearest first; ties keep the level order.
         let mut order = [0usize; LEVELS];
         let mut n = 0;
         for (l, level) in levels.iter().enumerate() {
-            if level.plane.is_some() {
+            if planes.damper[l].is_some() {
                 let mut at = n;
                 while at > 0 && level.gap < levels[order[at - 1]].gap {
                     order[at] = order[at - 1];
@@ -456,8 +475,8 @@ impl Agent {
             normal: Vector2::zeros(),
             bound: 0.0,
         }; halfplane::MAX_PLANES];
-        let guards = order[..n].iter().filter_map(|&l| levels[l].guard);
-        let dampers = order[..n].iter().filter_map(|&l| levels[l].plane);
+        let guards = order[..n].iter().filter_map(|&l| planes.guard[l]);
+        let dampers = order[..n].iter().filter_map(|&l| planes.damper[l]);
         let mut count = 0;
         for (to, plane) in sorted.iter_mut().zip(guards.chain(dampers)) {
             *to = plane;
@@ -531,9 +550,7 @@ impl Agent {
             memory: Memory::default(),
             activation: 0.0,
             gap: f64::INFINITY,
-            plane: None,
             contact: desired - r.clearance,
-            guard: None,
         })
     }
 

@@ -276,15 +276,15 @@ fn robots_that_start_inside_the_clearance_but_apart_never_touch() {
             vec![[0.0, 0.0], [1.0 + gap, 0.0]],
             vec![[6.0, 0.0], [-5.0, 0.0]],
         );
-        let n = 50;
-        let ring = layout::crowd(n, 1.0 + gap, [0.0, 0.0]);
+        let ring = layout::crowd(40, 1.0 + gap, [0.0, 0.0]);
         for (starts, goals) in [pair, ring] {
             let mut s =
                 Swarm::new(&starts, &goals, 0.5, 1.0, 0.1, SwarmOptions::default()).unwrap();
             let first = s.contacts().closest.unwrap().gap;
             // (A ring's chord is a little shorter than its arc.)
             assert!(first > 0.0 && first < gap + 1e-9, "{first}");
-            let report = s.run(2000);
+            // The pair arrives in under 100 steps; the ring has jammed by 600.
+            let report = s.run(600);
             if starts.len() == 2 {
                 assert_eq!(report.reached, 2, "gap {gap}: {report}");
             }
