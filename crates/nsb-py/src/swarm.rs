@@ -226,6 +226,7 @@ fn copy_pairs<'py>(py: Python<'py>, flat: &[f64]) -> PyResult<Bound<'py, PyArray
 pub struct PySwarm {
     inner: Swarm,
     pool: Option<Arc<rayon::ThreadPool>>,
+    threads: Option<usize>,
 }
 
 impl PySwarm {
@@ -312,10 +313,12 @@ impl PySwarm {
             options.stall_window = Some(count(w, "stall_window", 1)?);
         }
         options.jitter = jitter.unwrap_or(defaults.jitter);
+        let threads = threads.map(|t| count(t, "threads", 1)).transpose()?;
+        // One thread steps on the caller's: a pool of one would hand every
+        // step over to its thread and back.
         let pool = match threads {
-            None => None,
+            None | Some(1) => None,
             Some(t) => {
-                let t = count(t, "threads", 1)?;
                 let pool = rayon::ThreadPoolBuilder::new()
                     .num_threads(t)
                     .build()
@@ -335,7 +338,13 @@ impl PySwarm {
                 )
             })
             .map_err(swarm_err)?;
-        Ok(Self { inner, pool })
+        let mut inner = inner;
+        inner.set_serial(threads == Some(1));
+        Ok(Self {
+            inner,
+            pool,
+            threads,
+        })
     }
 
     /// One step for every running robot, with the GIL released: each
@@ -438,7 +447,7 @@ impl PySwarm {
     /// The threads given to the constructor, or None (rayon's global pool).
     #[getter]
     fn threads(&self) -> Option<usize> {
-        self.pool.as_ref().map(|p| p.current_num_threads())
+        self.threads
     }
 
     /// The number of robots.

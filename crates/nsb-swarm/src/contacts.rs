@@ -60,7 +60,14 @@ pub(crate) struct Bodies<'a> {
 
 impl Contacts {
     /// Adds the state `step` of `bodies`; `touched[i]` records robot i's contacts.
-    pub(crate) fn record(&mut self, step: usize, bodies: &Bodies<'_>, touched: &mut [bool]) {
+    /// With `parallel`, robots are counted in chunks on rayon's threads.
+    pub(crate) fn record(
+        &mut self,
+        step: usize,
+        bodies: &Bodies<'_>,
+        touched: &mut [bool],
+        parallel: bool,
+    ) {
         let count = |(c, chunk): (usize, &mut [bool])| {
             let mut tally = Tally::default();
             for (o, flag) in chunk.iter_mut().enumerate() {
@@ -78,7 +85,7 @@ impl Contacts {
             total.closest = nearer(total.closest, t.closest);
             total
         };
-        let total = if crate::parallel() {
+        let total = if parallel {
             let tallies: Vec<Tally> = touched
                 .par_chunks_mut(CHUNK)
                 .enumerate()

@@ -98,6 +98,7 @@ pub struct Swarm {
     steps: usize,
     last_arrival: Option<usize>,
     contacts: Contacts,
+    serial: bool,
 }
 
 fn robot_err(index: usize, what: &'static str) -> impl Fn(nsb_core::Error) -> SwarmError {
@@ -172,6 +173,7 @@ impl Swarm {
             steps: 0,
             last_arrival: None,
             contacts: Contacts::default(),
+            serial: false,
             agents,
         };
         swarm.publish();
@@ -200,7 +202,7 @@ impl Swarm {
                 a.step(c * CHUNK + o, &world);
             }
         };
-        if crate::parallel() {
+        if !self.serial && crate::parallel() {
             self.agents
                 .par_chunks_mut(CHUNK)
                 .enumerate()
@@ -268,7 +270,16 @@ impl Swarm {
             reach: r.clearance,
             largest_radius: r.largest_radius,
         };
-        self.contacts.record(self.steps, &bodies, &mut self.touched);
+        let parallel = !self.serial && crate::parallel();
+        self.contacts
+            .record(self.steps, &bodies, &mut self.touched, parallel);
+    }
+
+    /// With `serial`, every step runs on the calling thread alone, whatever
+    /// rayon's pools: one thread without a pool's hand-off each step (which
+    /// costs more than a small swarm's step). The same bits either way.
+    pub fn set_serial(&mut self, serial: bool) {
+        self.serial = serial;
     }
 
     /// The number of robots.
