@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import platform
 import statistics
 import sys
@@ -246,6 +247,9 @@ def race(kind, layout, max_steps: int, threads):
         "rate": n * steps / total,
         "busy_rate": n * len(busy) / sum(busy),
         "median_step_us": statistics.median(seconds) * 1e6,
+        # The median step while all run: what a step costs when this process
+        # has the core (a loaded machine preempts it; means absorb that).
+        "busy_median_rate": n / statistics.median(busy),
         "steps": steps,
         "makespan": makespan,
         "never": int((~c.arrived()).sum()),
@@ -260,8 +264,8 @@ def main() -> int:
     ap.add_argument("--quick", action="store_true", help="small circles, few steps: checks the script runs")
     ap.add_argument("--copies", type=int, nargs="+", default=[1, 4, 16], help="tiled copies of the circle")
     ap.add_argument("--crowd", type=int, nargs="*", default=[1000], help="agents on one big circle (as far apart as in the classic)")
-    ap.add_argument("--max-steps", type=int, default=6000)
-    ap.add_argument("--numpy-max-robots", type=int, default=1000, help="skip the all-pairs NumPy controller beyond")
+    ap.add_argument("--max-steps", type=int, default=10000)
+    ap.add_argument("--numpy-max-robots", type=int, default=250, help="skip the all-pairs NumPy controller beyond")
     ap.add_argument("--threads", type=int, default=1, help="nsb.Swarm's threads (default 1: one core)")
     args = ap.parse_args()
     per_circle, circle, copies, max_steps = 250, CIRCLE, args.copies, args.max_steps
@@ -278,13 +282,15 @@ def main() -> int:
         f"pyrvo {'missing' if pyrvo is None else 'present'}; nsb threads {args.threads}; "
         f"{per_circle} agents on a {circle:g} m circle, cap {max_steps} steps"
     )
+    print(f"load average at the start: {' '.join(f'{x:.1f}' for x in os.getloadavg())}")
     header = (
-        f"| robots | contestant | agent-steps/s, first {BUSY_STEPS} steps | agent-steps/s, whole run "
+        f"| robots | contestant | agent-steps/s, median step of the first {BUSY_STEPS} "
+        f"| agent-steps/s, first {BUSY_STEPS} steps | agent-steps/s, whole run "
         "| median step | all arrived at | never arrived "
         "| collision pair-steps | robots touched | closest pair |"
     )
     print(header)
-    print("|" + " --- |" * 10)
+    print("|" + " --- |" * 11)
     layouts = [(f"{k * per_circle}", tiled_circles(k, per_circle, circle, SPACING)) for k in copies]
     layouts += [(f"{n} crowd", crowd(n, per_circle, circle)) for n in crowds]
     for label, layout in layouts:
@@ -295,7 +301,8 @@ def main() -> int:
             r = race(kind, layout, max_steps, args.threads)
             rows.append(r)
             print(
-                f"| {label} | {r['contestant']} | {r['busy_rate'] / 1e6:.3f} M | {r['rate'] / 1e6:.3f} M | "
+                f"| {label} | {r['contestant']} | {r['busy_median_rate'] / 1e6:.3f} M "
+                f"| {r['busy_rate'] / 1e6:.3f} M | {r['rate'] / 1e6:.3f} M | "
                 f"{r['median_step_us']:.0f} µs | {r['makespan'] or '—'} | {r['never']} | "
                 f"{r['pair_steps']} | {r['touched']} | {r['closest']:.4f} m |",
                 flush=True,
@@ -311,7 +318,8 @@ def main() -> int:
                     else "—"
                 )
                 print(
-                    f"|   | {kind.name} / ORCA | {nsb_r['busy_rate'] / orca['busy_rate']:.2f}× "
+                    f"|   | {kind.name} / ORCA | {nsb_r['busy_median_rate'] / orca['busy_median_rate']:.2f}× "
+                    f"| {nsb_r['busy_rate'] / orca['busy_rate']:.2f}× "
                     f"| {nsb_r['rate'] / orca['rate']:.2f}× | | {span} | | | | |",
                     flush=True,
                 )
