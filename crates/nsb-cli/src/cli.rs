@@ -1,4 +1,5 @@
-//! The `nsb` command line: `nsb run` and `nsb check`.
+//! The `nsb` command line: `nsb run`, `nsb check` and `nsb sweep`
+//! (`crate::sweep`).
 //!
 //! Exit codes: 0 success; 1 a run-time failure (an output file or directory
 //! could not be written, a plot could not be drawn); 2 bad input (a usage
@@ -17,18 +18,21 @@ use nsb_scenario::scenario::{AnyScenario, DEFAULT_MAX_RECORDS, Limits, Scenario}
 use nsb_scenario::summary::RunSummary;
 use nsb_scenario::trace::{Trace, simulate};
 
+mod swarm;
 mod team;
 
 const EXAMPLES: &str = "\
 Examples:
   nsb run scenarios/paper.toml                 # LCS, MSC, NSB: table, CSV, JSON, SVG in out/
   nsb run scenarios/formation.toml             # a team of 4 robots keeps a square
+  nsb run scenarios/circle-swap.toml           # a swarm of 24 robots swaps places
   nsb run scenarios/paper.toml --scheme nsb    # one scheme only
   nsb run scenarios/field.toml --out results --format json
   nsb check scenarios/chatter.toml             # validate only
+  nsb sweep scenarios/sweep-paper.toml         # LCS, MSC, NSB over 10 000 random worlds
 
 Exit codes: 0 ok, 1 run-time error (cannot write output), 2 bad input (usage, invalid scenario).
-The scenario format is documented in docs/scenario-format.md.";
+The scenario format is documented in docs/scenario-format.md, sweeps in docs/sweep-format.md.";
 
 const RUN_EXAMPLES: &str = "\
 Examples:
@@ -39,7 +43,7 @@ Examples:
 Writes to DIR (default out/): <scenario>-<scheme>.csv (one row per step),
 <scenario>-summary.json (the table), <scenario>-<figure>.svg (trajectory, zoom,
 velocity, distance, angles, activation; for a team: trajectory, formation-error,
-barycenter-error, distance). The files appear all together or not at all: if
+barycenter-error, distance; for a swarm: one CSV row per robot and trajectory). The files appear all together or not at all: if
 any cannot be written, none is and the old ones stay as they were.
 
 Exit codes: 0 ok, 1 run-time error (cannot write output), 2 bad input.";
@@ -76,6 +80,9 @@ pub enum Command {
         #[arg(long, value_name = "N", default_value_t = DEFAULT_MAX_RECORDS)]
         max_records: u64,
     },
+    /// Run a scenario over many random worlds and a parameter grid: runs.csv, summary, SVG.
+    #[command(after_help = crate::sweep::command::EXAMPLES)]
+    Sweep(crate::sweep::command::SweepArgs),
 }
 
 /// Options of `nsb run`.
@@ -137,7 +144,7 @@ fn runtime(message: String) -> Failure {
     Failure { code: 1, message }
 }
 
-/// Reads and validates the scenario (one robot or a team), and prints its
+/// Reads and validates the scenario (one robot, a team or a swarm), and prints its
 /// warnings (e.g. a goal ranked above other tasks, which NSB then ignores)
 /// on stderr.
 fn read(path: &Path, max_records: u64) -> Result<AnyScenario, Failure> {
@@ -165,6 +172,9 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Command::Check { file, max_records } => check(&file, max_records),
         Command::Run(args) => run(&args),
+        Command::Sweep(args) => {
+            crate::sweep::command::run(&args).map_err(|(code, message)| Failure { code, message })
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -200,6 +210,7 @@ fn check(file: &Path, max_records: u64) -> Result<(), Failure> {
     let s = match read(file, max_records)? {
         AnyScenario::Robot(s) => s,
         AnyScenario::Team(t) => return team::check(file, &t),
+        AnyScenario::Swarm(w) => return swarm::check(file, &w),
     };
     let schemes: Vec<&str> = s.schemes().iter().map(|k| k.name()).collect();
     stdout(&format!(
@@ -227,6 +238,7 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
     let scenario: Box<Scenario> = match read(&args.file, args.max_records)? {
         AnyScenario::Robot(s) => s,
         AnyScenario::Team(t) => return team::run(args, &t),
+        AnyScenario::Swarm(w) => return swarm::run(args, &w),
     };
     let traces: Vec<Trace> = schemes(scenario.schemes(), args.scheme)
         .into_iter()

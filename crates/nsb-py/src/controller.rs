@@ -3,7 +3,6 @@
 
 use nsb_core::Slot;
 use nsb_core::nalgebra::Vector2;
-use nsb_core::task::Builtin;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
@@ -14,6 +13,7 @@ use crate::error::{core, invalid, out_of_memory, warn_shadowed, wrong_type};
 use crate::scenario::PyScenario;
 use crate::scheme::scheme_from;
 use crate::task::{extract_task, task_object};
+use crate::tasks::PyTasks;
 
 use nsb_scenario::TaskRow;
 
@@ -38,7 +38,7 @@ pub struct Contribution {
 
 impl Contribution {
     /// Reads a slot's latest output, evaluated at `position`.
-    pub fn of(slot: &Slot<f64, Builtin<f64, 2>, 2>, position: &Vector2<f64>) -> Self {
+    pub fn of(slot: &Slot<f64, nsb_scenario::PlanarTask, 2>, position: &Vector2<f64>) -> Self {
         Self {
             kind: slot.task.kind().name(),
             row: TaskRow::from_output(&slot.task, slot.output(), position),
@@ -394,16 +394,18 @@ impl PyController {
     }
 
     /// The tasks in priority order (highest first), as `nsb.Goal` /
-    /// `nsb.Obstacle` / `nsb.WallFollow` values (a moving obstacle where it is now).
+    /// `nsb.Obstacle` / `nsb.WallFollow` values (a moving obstacle where it
+    /// is now): an `nsb.Tasks`, a read-only snapshot (`c.tasks[0] = x`
+    /// raises `TypeError`, naming what to write instead).
     #[getter]
-    fn tasks<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+    fn tasks(&self, py: Python<'_>) -> PyResult<PyTasks> {
         let items = self
             .inner
             .slots()
             .iter()
             .map(|s| task_object(py, &s.task, *s.tuning()))
             .collect::<PyResult<Vec<_>>>()?;
-        PyList::new(py, items)
+        PyTasks::new(py, items)
     }
 
     /// The velocity commanded at the latest step, shape (2,) (zero before the first).

@@ -9,7 +9,11 @@
 //! The modules depend one way: [`error`] ← [`convert`] ← [`task`] ←
 //! [`scenario`] ← {[`controller`], [`simulate`]}, and [`scheme`] parses the
 //! scheme names of the last two; [`swarm`] wraps the swarm engine
-//! (`nsb-swarm`) on [`convert`] and [`task`].
+//! (`nsb-swarm`) on [`convert`] and [`task`]; [`team`] and
+//! [`swarm_scenario`] read the team and swarm scenario files (their run
+//! summaries through [`summary`]); [`tasks`] is the read-only task list;
+//! [`sweep`] runs Monte-Carlo sweeps (`nsb-sweep`) for `nsb.sweep`
+//! (`python/nsb/_sweep.py`).
 #![deny(missing_docs)]
 
 pub mod controller;
@@ -18,8 +22,13 @@ pub mod error;
 pub mod scenario;
 pub mod scheme;
 pub mod simulate;
+pub mod summary;
 pub mod swarm;
+pub mod swarm_scenario;
+pub mod sweep;
 pub mod task;
+pub mod tasks;
+pub mod team;
 
 use pyo3::prelude::*;
 
@@ -42,7 +51,15 @@ fn nsb_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<simulate::PyRunResult>()?;
     m.add_class::<simulate::PyTaskTrace>()?;
     m.add_class::<swarm::PySwarm>()?;
+    m.add_class::<tasks::PyTasks>()?;
+    m.add_class::<team::PyTeamScenario>()?;
+    m.add_class::<swarm_scenario::PySwarmScenario>()?;
+    m.add_function(wrap_pyfunction!(scenario::load, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::_sweep_read, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::_sweep_info, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::_sweep_run, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::_sweep_summary, m)?)?;
     Ok(())
 }
 

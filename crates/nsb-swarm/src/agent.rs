@@ -156,6 +156,8 @@ pub(crate) struct Recipe {
     /// A keep-apart task with everything but its shape, velocity and escape.
     pub prototype: Obstacle<f64, 2>,
     pub escape: Option<f64>,
+    /// The escape of the levels for static obstacles.
+    pub obstacle_escape: Option<f64>,
     pub reciprocal: bool,
     pub inequalities: bool,
     pub stall_window: Option<usize>,
@@ -168,6 +170,8 @@ pub(crate) struct Agent {
     levels: heapless::Vec<KeepApart, LEVELS>,
     pub goal_task: Goal<f64, 2>,
     escape: Escape<f64>,
+    /// The escape of the levels for static obstacles (`escape` unless set).
+    pub obstacle_escape: Escape<f64>,
     speed_limit: Option<f64>,
     /// The latest command (the reference of tasks that read the previous one).
     previous: Vector2<f64>,
@@ -195,6 +199,7 @@ impl Agent {
             goal: goal_task.target(),
             goal_task,
             escape,
+            obstacle_escape: escape,
             speed_limit,
             previous: Vector2::zeros(),
             checkpoint: body.position(),
@@ -300,7 +305,7 @@ impl Agent {
         };
         for (s, level) in self.levels.iter_mut().enumerate().rev() {
             let near = match level.key {
-                Key::Robot(_) => Shape::Circle {
+                Key::Robot(_) => Shape::<f64, 2>::Circle {
                     centre: level.centre,
                     radius: level.radius,
                 }
@@ -309,6 +314,10 @@ impl Agent {
             };
             params.desired = level.desired;
             params.detection = level.detection;
+            params.escape = match level.key {
+                Key::Robot(_) => self.escape,
+                Key::Obstacle(_) => self.obstacle_escape,
+            };
             let m = params.measure(&near, &level.velocity, &level.memory, &ctx);
             let a = &m.approach;
             level.activation = m.activation;

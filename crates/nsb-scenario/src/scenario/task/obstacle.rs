@@ -4,7 +4,7 @@
 use nsb_core::activation::{ReferenceVelocity, Rule};
 use nsb_core::error::UnknownName;
 use nsb_core::nalgebra::Vector2;
-use nsb_core::task::{Builtin, Escape, Obstacle, Polygon, Shape, ShapeKind};
+use nsb_core::task::{Escape, Obstacle, OutlineError, Polygon, Polyline, Shape, ShapeKind};
 use nsb_core::{Error, Param, defaults};
 use toml::Spanned;
 
@@ -37,13 +37,13 @@ const DEFAULT_RADIUS: f64 = 0.0;
 pub(crate) fn shape_keys(kind: ShapeKind) -> &'static [&'static str] {
     match kind {
         ShapeKind::Circle => &["centre", "radius"],
-        ShapeKind::Segment => &["a", "b"],
-        ShapeKind::Polygon => &["vertices"],
+        ShapeKind::Segment => &["a", "b", "radius"],
+        ShapeKind::Polygon | ShapeKind::Polyline => &["vertices", "radius"],
     }
 }
 
 /// An obstacle task.
-pub(in crate::scenario) fn obstacle(e: &Entry<'_>) -> Result<Builtin<f64, 2>, ScenarioError> {
+pub(in crate::scenario) fn obstacle(e: &Entry<'_>) -> Result<crate::PlanarTask, ScenarioError> {
     let (src, t) = (e.src, e.raw);
     let kind = shape_kind(e)?;
     let allowed: Vec<&str> = KEYS.iter().chain(shape_keys(kind)).copied().collect();
@@ -54,7 +54,20 @@ pub(in crate::scenario) fn obstacle(e: &Entry<'_>) -> Result<Builtin<f64, 2>, Sc
     let shape = match kind {
         ShapeKind::Circle => circle(e)?,
         ShapeKind::Segment => segment(e)?,
-        ShapeKind::Polygon => polygon(e)?,
+        ShapeKind::Polygon | ShapeKind::Polyline => outline(e, kind)?,
+    };
+    // A circle's `radius` is its own; any other shape's inflates it (a
+    // segment becomes a two-point polyline), e.g. by the robot's radius.
+    let shape = match kind {
+        ShapeKind::Circle => shape,
+        _ => {
+            let radius = e
+                .src
+                .or(&e.field("radius"), &t.radius, Param::Radius, 0.0)?;
+            shape
+                .inflated(radius)
+                .map_err(|err| e.core("radius", err))?
+        }
     };
     let Clearance { d, thr, gain, rule } = clearance(e, "the desired clearance `d`")?;
     let reference = reference(e)?;
@@ -136,7 +149,7 @@ fn shape_kind(e: &Entry<'_>) -> Result<ShapeKind, ScenarioError> {
     })
 }
 
-fn circle(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
+fn circle(e: &Entry<'_>) -> Result<crate::PlanarShape, ScenarioError> {
     let (src, t) = (e.src, e.raw);
     let centre = src.required(
         &e.field("centre"),
@@ -147,10 +160,10 @@ fn circle(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
     let centre = src.point(&e.field("centre"), centre, Param::Position)?;
     let radius = src.or(&e.field("radius"), &t.radius, Param::Radius, DEFAULT_RADIUS)?;
     let keys = [(Param::Position, "centre"), (Param::Radius, "radius")];
-    Shape::circle(Vector2::from(centre), radius).map_err(|err| e.core_of(&keys, "centre", err))
+    Shape::new_circle(Vector2::from(centre), radius).map_err(|err| e.core_of(&keys, "centre", err))
 }
 
-fn segment(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
+fn segment(e: &Entry<'_>) -> Result<crate::PlanarShape, ScenarioError> {
     let (src, t) = (e.src, e.raw);
     let a_raw = src.required(
         &e.field("a"),
@@ -167,16 +180,17 @@ fn segment(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
     let a = src.point(&e.field("a"), a_raw, Param::Position)?;
     let b = src.point(&e.field("b"), b_raw, Param::Position)?;
     // Coincident ends are the core's check: its error is placed at `b`.
-    Shape::segment(Vector2::from(a), Vector2::from(b)).map_err(|err| e.core("b", err))
+    Shape::new_segment(Vector2::from(a), Vector2::from(b)).map_err(|err| e.core("b", err))
 }
 
-fn polygon(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
+/// `vertices` of a polygon or polyline.
+fn outline(e: &Entry<'_>, kind: ShapeKind) -> Result<crate::PlanarShape, ScenarioError> {
     let src = e.src;
     let v_raw = src.required(
         &e.field("vertices"),
         &e.raw.vertices,
         e.span.clone(),
-        "the polygon's vertices [[x, y], ...] in order",
+        &format!("the {}'s vertices [[x, y], ...] in order", kind.name()),
     )?;
     let mut vertices = Vec::with_capacity(v_raw.get_ref().len());
     for (j, v) in v_raw.get_ref().iter().enumerate() {
@@ -186,14 +200,19 @@ fn polygon(e: &Entry<'_>) -> Result<Shape<f64, 2>, ScenarioError> {
             Param::Position,
         )?));
     }
-    let polygon = Polygon::new(&vertices).map_err(|err| {
+    let invalid = |err: OutlineError| {
         src.invalid(
             Some(v_raw.span()),
             &e.field("vertices"),
-            format!("{err} (got {} vertices)", vertices.len()),
+            format!("a {} {err}", kind.name()),
         )
-    })?;
-    Ok(Shape::Polygon(polygon))
+    };
+    Ok(match kind {
+        ShapeKind::Polyline => {
+            Shape::Polyline(Polyline::from_vertices(&vertices).map_err(invalid)?)
+        }
+        _ => Shape::Polygon(Polygon::from_vertices(&vertices).map_err(invalid)?),
+    })
 }
 
 /// The activation rule, `geometric` (the core's default) if not given;
