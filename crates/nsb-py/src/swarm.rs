@@ -170,6 +170,23 @@ fn copy_pairs<'py>(py: Python<'py>, flat: &[f64]) -> PyResult<Bound<'py, PyArray
     Ok(a)
 }
 
+/// The pool for `threads` (checked, ≥ 1), and the count. One thread steps on
+/// the caller's (see `Swarm::set_serial`): a pool of one would hand every
+/// step over to its thread and back.
+fn pool_for(threads: Option<i64>) -> PyResult<(Option<Arc<rayon::ThreadPool>>, Option<usize>)> {
+    let threads = threads.map(|t| count(t, "threads", 1)).transpose()?;
+    let pool = match threads {
+        None | Some(1) => None,
+        Some(t) => Some(Arc::new(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(t)
+                .build()
+                .map_err(|e| invalid("Swarm: threads", e))?,
+        )),
+    };
+    Ok((pool, threads))
+}
+
 /// A swarm: `n` planar robots, each running its own NSB stack (keep-apart
 /// from its nearest neighbours and the static obstacles, then its goal),
 /// stepped together by the Rust engine with the GIL released. Neighbours
@@ -233,6 +250,7 @@ fn copy_pairs<'py>(py: Python<'py>, flat: &[f64]) -> PyResult<Bound<'py, PyArray
 pub struct PySwarm {
     inner: Swarm,
     pool: Option<Arc<rayon::ThreadPool>>,
+    threads: Option<usize>,
 }
 
 impl PySwarm {
@@ -324,17 +342,7 @@ impl PySwarm {
             options.stall_window = Some(count(w, "stall_window", 1)?);
         }
         options.jitter = jitter.unwrap_or(defaults.jitter);
-        let pool = match threads {
-            None => None,
-            Some(t) => {
-                let t = count(t, "threads", 1)?;
-                let pool = rayon::ThreadPoolBuilder::new()
-                    .num_threads(t)
-                    .build()
-                    .map_err(|e| invalid("Swarm: threads", e))?;
-                Some(Arc::new(pool))
-            }
-        };
+        let (pool, threads) = pool_for(threads)?;
         let inner = py
             .detach(|| {
                 Swarm::new(
@@ -347,7 +355,13 @@ impl PySwarm {
                 )
             })
             .map_err(swarm_err)?;
-        Ok(Self { inner, pool })
+        let mut inner = inner;
+        inner.set_serial(threads == Some(1));
+        Ok(Self {
+            inner,
+            pool,
+            threads,
+        })
     }
 
     /// One step for every running robot, with the GIL released: each
@@ -555,7 +569,7 @@ impl PySwarm {
     /// The threads given to the constructor, or None (rayon's global pool).
     #[getter]
     fn threads(&self) -> Option<usize> {
-        self.pool.as_ref().map(|p| p.current_num_threads())
+        self.threads
     }
 
     /// The number of robots.
@@ -620,16 +634,13 @@ impl PySwarm {
                 ));
             }
         };
-        let pool = match threads {
-            None => None,
-            Some(t) => Some(Arc::new(
-                rayon::ThreadPoolBuilder::new()
-                    .num_threads(count(t, "threads", 1)?)
-                    .build()
-                    .map_err(|e| invalid("Swarm: threads", e))?,
-            )),
-        };
-        let inner = py.detach(|| s.swarm(scheme));
-        Ok(Self { inner, pool })
+        let (pool, threads) = pool_for(threads)?;
+        let mut inner = py.detach(|| s.swarm(scheme));
+        inner.set_serial(threads == Some(1));
+        Ok(Self {
+            inner,
+            pool,
+            threads,
+        })
     }
 }
