@@ -24,10 +24,16 @@ use criterion::{BatchSize, BenchmarkId, Criterion, Throughput, criterion_group, 
 use nsb_swarm::{Swarm, SwarmOptions, layout};
 
 /// The swarm on `starts`/`goals`, advanced to step 300.
-fn snapshot(starts: &[[f64; 2]], goals: &[[f64; 2]], detection: Option<f64>) -> Swarm {
+fn snapshot(
+    starts: &[[f64; 2]],
+    goals: &[[f64; 2]],
+    detection: Option<f64>,
+    jitter_keys: Option<Vec<u64>>,
+) -> Swarm {
     let options = SwarmOptions {
         neighbours: 10,
         detection,
+        jitter_keys,
         ..SwarmOptions::default()
     };
     let mut s = Swarm::new(starts, goals, 1.5, 2.0, 0.25, options).expect("valid benchmark");
@@ -77,7 +83,8 @@ fn circle(c: &mut Criterion) {
         .warm_up_time(Duration::from_millis(500));
     for copies in [1usize, 4, 16, 64, 256] {
         let (starts, goals) = layout::tiled_circles(copies, 250, 200.0, 450.0);
-        race(&mut group, &snapshot(&starts, &goals, None));
+        let keys = Some(layout::tiled_keys(copies, 250));
+        race(&mut group, &snapshot(&starts, &goals, None, keys));
     }
     group.finish();
 }
@@ -89,7 +96,7 @@ fn crowd(c: &mut Criterion) {
         .warm_up_time(Duration::from_millis(500));
     for n in [1000usize, 4000, 16_000, 64_000] {
         let (starts, goals) = layout::crowd(n, TAU * 200.0 / 250.0, [0.0, 0.0]);
-        race(&mut group, &snapshot(&starts, &goals, None));
+        race(&mut group, &snapshot(&starts, &goals, None, None));
     }
     group.finish();
 }
@@ -101,7 +108,10 @@ fn rvo2_thr(c: &mut Criterion) {
         .warm_up_time(Duration::from_millis(500));
     let (starts, goals) = layout::circle(250, 200.0, [0.0, 0.0]);
     // RVO2's 10 neighbours within 15 m (centre to centre): a detection gap of 12 m.
-    race(&mut group, &snapshot(&starts, &goals, Some(15.0 - 3.0)));
+    race(
+        &mut group,
+        &snapshot(&starts, &goals, Some(15.0 - 3.0), None),
+    );
     group.finish();
 }
 

@@ -29,6 +29,7 @@ fn main() {
     // `circle` example and the criterion bench.
     let options = SwarmOptions {
         neighbours: 10,
+        jitter_keys: Some(layout::tiled_keys(copies, 250)),
         ..SwarmOptions::default()
     };
     let swarm = match Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, options) {

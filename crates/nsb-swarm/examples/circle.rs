@@ -24,17 +24,27 @@ fn main() {
         Some(x) => Some(x.parse().unwrap_or(12.0)),
         None => Some(12.0),
     };
-    let (starts, goals) = match first.strip_prefix("crowd=") {
-        Some(n) => layout::crowd(
-            n.parse().unwrap_or(1000),
-            std::f64::consts::TAU * 200.0 / 250.0,
-            [0.0, 0.0],
-        ),
-        None => layout::tiled_circles(first.parse().unwrap_or(1), 250, 200.0, 450.0),
+    // Tiled copies key the speed jitter by the index within the copy, so
+    // each gets the classic circle's spread of speeds (one copy: unchanged).
+    let (starts, goals, jitter_keys) = match first.strip_prefix("crowd=") {
+        Some(n) => {
+            let (s, g) = layout::crowd(
+                n.parse().unwrap_or(1000),
+                std::f64::consts::TAU * 200.0 / 250.0,
+                [0.0, 0.0],
+            );
+            (s, g, None)
+        }
+        None => {
+            let copies = first.parse().unwrap_or(1);
+            let (s, g) = layout::tiled_circles(copies, 250, 200.0, 450.0);
+            (s, g, Some(layout::tiled_keys(copies, 250)))
+        }
     };
     let options = SwarmOptions {
         neighbours: 10,
         detection,
+        jitter_keys,
         ..SwarmOptions::default()
     };
     let mut swarm = match Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, options) {

@@ -17,7 +17,7 @@ use std::fmt;
 pub enum SwarmError {
     /// A per-robot array has the wrong length.
     Length {
-        /// The argument: `goals`, `radii` or `max_speeds`.
+        /// The argument: `goals`, `radii`, `max_speeds` or `jitter_keys`.
         what: &'static str,
         /// One per robot.
         expected: usize,

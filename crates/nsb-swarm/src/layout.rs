@@ -23,10 +23,12 @@ pub fn circle(n: usize, radius: f64, centre: [f64; 2]) -> (Vec<[f64; 2]>, Vec<[f
 /// `spacing` apart (far enough, and they never interact): the same work per
 /// robot at any scale. Robot `c · n + k` is robot k of copy c.
 ///
-/// The copies start alike but do not run alike: the engine's speed
-/// [`jitter`](crate::SwarmOptions::jitter) is a hash of the global index, so
+/// By default the copies start alike but do not run alike: the engine's
+/// speed [`jitter`](crate::SwarmOptions::jitter) hashes the global index, so
 /// each copy gets its own spread of cruising speeds (its own makespan, its
-/// own closest pair); tables of tiled runs report the worst copy.
+/// own closest pair). With [`tiled_keys`] as the
+/// [`jitter_keys`](crate::SwarmOptions::jitter_keys) every copy runs as the
+/// classic circle of `n`.
 ///
 /// # Example
 /// ```
@@ -49,6 +51,18 @@ pub fn tiled_circles(
         goals.extend(g);
     }
     (starts, goals)
+}
+
+/// The [`jitter_keys`](crate::SwarmOptions::jitter_keys) of
+/// [`tiled_circles`]`(copies, n, …)`: each robot's index within its copy, so
+/// robot k of every copy cruises at the speed of robot k of one circle.
+///
+/// # Example
+/// ```
+/// assert_eq!(nsb_swarm::layout::tiled_keys(2, 3), [0, 1, 2, 0, 1, 2]);
+/// ```
+pub fn tiled_keys(copies: usize, n: usize) -> Vec<u64> {
+    (0..copies).flat_map(|_| 0..n as u64).collect()
 }
 
 /// `n` robots on one circle swap whose circumference grows with `n`, each

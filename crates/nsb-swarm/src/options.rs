@@ -128,9 +128,16 @@ pub struct SwarmOptions {
     pub model: Model,
     /// A deterministic spread of cruising speeds: robot i's goal task is
     /// saturated at `V_i (1 − jitter · h(i))`, `h(i) ∈ [0, 1)` a hash of its
-    /// index. Breaks the symmetry of the circle swap, where robots that all
-    /// arrive together jam in a ring (see the crate docs). `0`: none.
+    /// index (or of its key in `jitter_keys`). Breaks the symmetry of the
+    /// circle swap, where robots that all arrive together jam in a ring (see
+    /// the crate docs). `0`: none.
     pub jitter: f64,
+    /// The key `h` hashes for each robot's `jitter`, one per robot in robot
+    /// order. `None` (the default): the robot's index. A layout of copies
+    /// gives each robot its index within its copy
+    /// ([`layout::tiled_keys`](crate::layout::tiled_keys)), so every copy gets
+    /// the same spread of speeds and runs as the others.
+    pub jitter_keys: Option<Vec<u64>>,
 }
 
 impl Default for SwarmOptions {
@@ -154,6 +161,7 @@ impl Default for SwarmOptions {
             obstacles: Vec::new(),
             model: Model::Holonomic,
             jitter: 0.3,
+            jitter_keys: None,
         }
     }
 }

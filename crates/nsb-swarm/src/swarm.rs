@@ -147,6 +147,13 @@ impl Swarm {
             check_shape(shape).map_err(|error| SwarmError::Obstacle { index, error })?;
         }
         let recipe = resolve(&options, dt, &radii, &max_speeds)?;
+        if let Some(keys) = options.jitter_keys.as_ref().filter(|k| k.len() != n) {
+            return Err(SwarmError::Length {
+                what: "jitter_keys",
+                expected: n,
+                got: keys.len(),
+            });
+        }
         let mut agents = Vec::with_capacity(n);
         for i in 0..n {
             let start = Vector2::from(starts[i]);
@@ -555,7 +562,8 @@ fn agent(
     } else {
         None
     };
-    let cruise = max_speed * (1.0 - o.jitter * unit_hash(i));
+    let key = o.jitter_keys.as_ref().map_or(i as u64, |k| k[i]);
+    let cruise = max_speed * (1.0 - o.jitter * unit_hash(key));
     let goal_task = Goal::new(goal, o.goal_gain.unwrap_or(1.0 / r.dt))
         .map_err(robot_err(i, "goals"))?
         .with_max_speed(cruise)
@@ -581,10 +589,10 @@ fn agent(
     Ok(a)
 }
 
-/// A number in `[0, 1)` drawn from `i` alone (SplitMix64's finaliser): the
-/// same for robot `i` on every run, machine and thread count.
-fn unit_hash(i: usize) -> f64 {
-    let mut z = (i as u64).wrapping_add(0x9e37_79b9_7f4a_7c15);
+/// A number in `[0, 1)` drawn from `key` alone (SplitMix64's finaliser): the
+/// same for a robot on every run, machine and thread count.
+fn unit_hash(key: u64) -> f64 {
+    let mut z = key.wrapping_add(0x9e37_79b9_7f4a_7c15);
     z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
     z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
     z ^= z >> 31;
