@@ -233,6 +233,10 @@ fn pool_for(threads: Option<i64>) -> PyResult<(Option<Arc<rayon::ThreadPool>>, O
 ///         window. None: its radius.
 ///     jitter: Deterministic spread of cruising speeds in [0, 1] (breaks the
 ///         circle swap's symmetry). None: 0.3.
+///     jitter_keys: The key each robot's jitter hashes, one non-negative
+///         int per robot. None: its index. Tiled copies of one layout give
+///         each robot its index within its copy, so all copies get the
+///         same spread of speeds.
 ///     obstacles: Static obstacles, a sequence of `nsb.Obstacle`: only their
 ///         shapes are used (the swarm's clearance and detection apply).
 ///     model: "holonomic" (default) or "unicycle" (differential drive,
@@ -272,7 +276,7 @@ impl PySwarm {
         clearance = None, detection = None, activation = "damper", band = None, gain = None,
         escape = None, obstacle_escape = None, reciprocal = None, inequalities = None, goal_gain = None,
         goal_tolerance = None, speed_limit = None, stall_window = None, stall_distance = None,
-        jitter = None, obstacles = None, model = "holonomic", look_ahead = None,
+        jitter = None, jitter_keys = None, obstacles = None, model = "holonomic", look_ahead = None,
         wheel_base = None, max_wheel_speed = None, threads = None
     ))]
     #[allow(clippy::too_many_arguments)]
@@ -300,6 +304,7 @@ impl PySwarm {
         stall_window: Option<i64>,
         #[pyo3(from_py_with = optional_real)] stall_distance: Option<f64>,
         #[pyo3(from_py_with = optional_real)] jitter: Option<f64>,
+        jitter_keys: Option<Vec<u64>>,
         obstacles: Option<&Bound<'_, PyAny>>,
         model: &str,
         #[pyo3(from_py_with = optional_real)] look_ahead: Option<f64>,
@@ -342,6 +347,7 @@ impl PySwarm {
             options.stall_window = Some(count(w, "stall_window", 1)?);
         }
         options.jitter = jitter.unwrap_or(defaults.jitter);
+        options.jitter_keys = jitter_keys;
         let (pool, threads) = pool_for(threads)?;
         let inner = py
             .detach(|| {

@@ -484,6 +484,7 @@ class Swarm:
         stall_window: int | None = None,
         stall_distance: float | None = None,
         jitter: float | None = None,
+        jitter_keys: Sequence[int] | NDArray[np.integer[Any]] | None = None,
         obstacles: Sequence[Obstacle] | None = None,
         model: Literal["holonomic", "unicycle"] = "holonomic",
         look_ahead: float | None = None,
