@@ -61,7 +61,10 @@ BUSY_STEPS = 500
 
 
 def tiled_circles(copies: int, n: int, radius: float, spacing: float):
-    """As nsb_swarm::layout::tiled_circles: copies of the circle swap on a square grid."""
+    """As nsb_swarm::layout::tiled_circles: copies of the circle swap on a
+    square grid; with each robot's index within its copy (nsb's jitter keys,
+    as nsb_swarm::layout::tiled_keys, so every copy gets the classic circle's
+    spread of speeds)."""
     side = math.ceil(math.sqrt(copies))
     starts, goals = [], []
     for c in range(copies):
@@ -71,7 +74,7 @@ def tiled_circles(copies: int, n: int, radius: float, spacing: float):
             starts.append([cx + radius * math.cos(a), cy + radius * math.sin(a)])
             b = a + math.tau / 2
             goals.append([cx + radius * math.cos(b), cy + radius * math.sin(b)])
-    return np.array(starts), np.array(goals)
+    return np.array(starts), np.array(goals), np.tile(np.arange(n), copies)
 
 
 def preferred(p: np.ndarray, goals: np.ndarray) -> np.ndarray:
@@ -118,7 +121,7 @@ class NsbSwarm:
     name = "nsb.Swarm"
     detection: dict = {}
 
-    def __init__(self, starts, goals, threads):
+    def __init__(self, starts, goals, threads, keys=None):
         self.s = nsb.Swarm(
             starts,
             goals,
@@ -127,6 +130,7 @@ class NsbSwarm:
             dt=DT,
             neighbours=MAX_NEIGHBOURS,
             threads=threads,
+            jitter_keys=keys,
             **self.detection,
         )
 
@@ -153,7 +157,7 @@ class NsbSwarmRvo2(NsbSwarm):
 class Orca:
     name = "ORCA (pyrvo)"
 
-    def __init__(self, starts, goals, threads):
+    def __init__(self, starts, goals, threads, keys=None):
         self.sim = pyrvo.RVOSimulator()
         self.sim.set_time_step(DT)
         self.sim.set_agent_defaults(
@@ -188,7 +192,7 @@ class PushAway:
     name = "NumPy push-away"
     REACH = 2 * RADIUS + 3.0
 
-    def __init__(self, starts, goals, threads):
+    def __init__(self, starts, goals, threads, keys=None):
         self.p = starts.copy()
         self.goals = goals
 
@@ -223,9 +227,9 @@ def crowd(n: int, per_circle: int, circle: float):
 
 
 def race(kind, layout, max_steps: int, threads):
-    starts, goals = layout
+    starts, goals, keys = layout
     n = len(starts)
-    c = kind(starts, goals, threads)
+    c = kind(starts, goals, threads, keys)
     tally = Tally(n)
     tally.record(c.positions())
     seconds, steps, makespan = [], 0, None

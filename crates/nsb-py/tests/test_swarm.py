@@ -123,6 +123,29 @@ def test_same_bits_for_one_and_two_threads_and_run_to_run():
     assert r1 == r2 == r3
 
 
+def test_jitter_keys_make_shifted_copies_alike():
+    # Two 20-robot circle swaps 64 apart, every coordinate in [2048, 4096)
+    # (evenly spaced doubles, so the shift is exact): keyed by the index
+    # within the copy they run alike bit for bit; keyed by index they do not.
+    n = 20
+    a = 2 * np.pi * np.arange(n) / n
+    ring = 4.0 * np.column_stack([np.cos(a), np.sin(a)])
+    starts = np.vstack([ring + [2560.0, 2560.0], ring + [2624.0, 2560.0]])
+    goals = np.vstack([-ring + [2560.0, 2560.0], -ring + [2624.0, 2560.0]])
+
+    def run(keys):
+        s = nsb.Swarm(starts, goals, radius=0.4, max_speed=1.0, dt=0.1, jitter_keys=keys)
+        for _ in range(200):
+            s.step()
+        p = s.positions
+        assert np.abs(p[:n] - starts[:n]).max() > 1.0  # they moved
+        return np.array_equal(p[n:] - [64.0, 0.0], p[:n])
+
+    assert run(np.tile(np.arange(n), 2))
+    assert not run(None)
+    assert not run(list(range(2 * n)))
+
+
 def test_set_goal_keeps_running():
     s = nsb.Swarm([[0, 0]], [[5, 0]], radius=0.5, max_speed=1.0, dt=0.1)
     s.set_goal(0, (0, 3))
@@ -182,6 +205,7 @@ def test_unicycle():
         ({"neighbours": -1}, r"Swarm: neighbours: must be ≥ 0"),
         ({"threads": 0}, r"Swarm: threads: must be ≥ 1"),
         ({"jitter": 2.0}, r"Swarm: jitter.*\[0, 1\]"),
+        ({"jitter_keys": [0, 1, 2]}, r"Swarm: jitter_keys: has 3 entries; expected 2"),
         ({"gain": 100.0}, r"Swarm: gain.*at most 1/dt"),
         ({"scheme": "fast"}, r"scheme: unknown scheme"),
         ({"activation": "sometimes"}, r"Swarm: activation"),
