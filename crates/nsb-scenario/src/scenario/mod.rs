@@ -35,6 +35,7 @@ mod point;
 mod raw;
 mod read;
 mod robot;
+mod shape;
 mod simulation;
 mod source;
 pub(crate) mod swarm;

@@ -4,12 +4,14 @@
 use nsb_core::activation::{ReferenceVelocity, Rule};
 use nsb_core::error::UnknownName;
 use nsb_core::nalgebra::Vector2;
-use nsb_core::task::{Escape, Obstacle, OutlineError, Polygon, Polyline, Shape, ShapeKind};
+use nsb_core::task::{Escape, Obstacle};
 use nsb_core::{Error, Param, defaults};
 use toml::Spanned;
 
 use super::super::error::ScenarioError;
 use super::super::raw::RawEscape;
+pub(crate) use super::super::shape::shape_keys;
+use super::super::shape::{self, At, RawGeometry};
 use super::entry::Entry;
 
 /// The keys every obstacle reads besides [`super::entry::EVERY_KIND`]; each
@@ -26,49 +28,29 @@ pub(crate) const KEYS: &[&str] = &[
     "gain",
 ];
 
-/// The shape of an obstacle that gives no `shape` (nsb-core has no default shape).
-const DEFAULT_SHAPE: ShapeKind = ShapeKind::Circle;
-
-/// The radius of a circle that gives no `radius`: the paper's point obstacle
-/// (`Obstacle::point`; not in `nsb_core::defaults`).
-const DEFAULT_RADIUS: f64 = 0.0;
-
-/// The keys of a shape's geometry.
-pub(crate) fn shape_keys(kind: ShapeKind) -> &'static [&'static str] {
-    match kind {
-        ShapeKind::Circle => &["centre", "radius"],
-        ShapeKind::Segment => &["a", "b", "radius"],
-        ShapeKind::Polygon | ShapeKind::Polyline => &["vertices", "radius"],
-    }
-}
-
 /// An obstacle task.
 pub(in crate::scenario) fn obstacle(e: &Entry<'_>) -> Result<crate::PlanarTask, ScenarioError> {
     let (src, t) = (e.src, e.raw);
-    let kind = shape_kind(e)?;
+    let at = At {
+        src,
+        base: &e.base,
+        span: e.span.clone(),
+    };
+    let g = RawGeometry {
+        shape: &t.shape,
+        centre: &t.centre,
+        radius: &t.radius,
+        a: &t.a,
+        b: &t.b,
+        vertices: &t.vertices,
+    };
+    let kind = shape::kind(&at, &g)?;
     let allowed: Vec<&str> = KEYS.iter().chain(shape_keys(kind)).copied().collect();
     e.only(
         &format!("an obstacle of shape \"{}\"", kind.name()),
         &allowed,
     )?;
-    let shape = match kind {
-        ShapeKind::Circle => circle(e)?,
-        ShapeKind::Segment => segment(e)?,
-        ShapeKind::Polygon | ShapeKind::Polyline => outline(e, kind)?,
-    };
-    // A circle's `radius` is its own; any other shape's inflates it (a
-    // segment becomes a two-point polyline), e.g. by the robot's radius.
-    let shape = match kind {
-        ShapeKind::Circle => shape,
-        _ => {
-            let radius = e
-                .src
-                .or(&e.field("radius"), &t.radius, Param::Radius, 0.0)?;
-            shape
-                .inflated(radius)
-                .map_err(|err| e.core("radius", err))?
-        }
-    };
+    let shape = shape::shape(&at, &g, kind)?;
     let Clearance { d, thr, gain, rule } = clearance(e, "the desired clearance `d`")?;
     let reference = reference(e)?;
     let velocity = match &t.velocity {
@@ -133,86 +115,6 @@ fn number(
 ) -> Result<f64, ScenarioError> {
     let raw = e.src.required(&e.field(key), v, e.span.clone(), what)?;
     e.src.number(&e.field(key), raw, param)
-}
-
-/// `shape`, a circle if not given.
-fn shape_kind(e: &Entry<'_>) -> Result<ShapeKind, ScenarioError> {
-    let Some(s) = &e.raw.shape else {
-        return Ok(DEFAULT_SHAPE);
-    };
-    s.get_ref().parse().map_err(|err: UnknownName| {
-        e.src.invalid(
-            Some(s.span()),
-            &e.field("shape"),
-            err.given(s.get_ref()).to_string(),
-        )
-    })
-}
-
-fn circle(e: &Entry<'_>) -> Result<crate::PlanarShape, ScenarioError> {
-    let (src, t) = (e.src, e.raw);
-    let centre = src.required(
-        &e.field("centre"),
-        &t.centre,
-        e.span.clone(),
-        "the obstacle centre [x, y]",
-    )?;
-    let centre = src.point(&e.field("centre"), centre, Param::Position)?;
-    let radius = src.or(&e.field("radius"), &t.radius, Param::Radius, DEFAULT_RADIUS)?;
-    let keys = [(Param::Position, "centre"), (Param::Radius, "radius")];
-    Shape::new_circle(Vector2::from(centre), radius).map_err(|err| e.core_of(&keys, "centre", err))
-}
-
-fn segment(e: &Entry<'_>) -> Result<crate::PlanarShape, ScenarioError> {
-    let (src, t) = (e.src, e.raw);
-    let a_raw = src.required(
-        &e.field("a"),
-        &t.a,
-        e.span.clone(),
-        "the segment's end `a` [x, y]",
-    )?;
-    let b_raw = src.required(
-        &e.field("b"),
-        &t.b,
-        e.span.clone(),
-        "the segment's end `b` [x, y]",
-    )?;
-    let a = src.point(&e.field("a"), a_raw, Param::Position)?;
-    let b = src.point(&e.field("b"), b_raw, Param::Position)?;
-    // Coincident ends are the core's check: its error is placed at `b`.
-    Shape::new_segment(Vector2::from(a), Vector2::from(b)).map_err(|err| e.core("b", err))
-}
-
-/// `vertices` of a polygon or polyline.
-fn outline(e: &Entry<'_>, kind: ShapeKind) -> Result<crate::PlanarShape, ScenarioError> {
-    let src = e.src;
-    let v_raw = src.required(
-        &e.field("vertices"),
-        &e.raw.vertices,
-        e.span.clone(),
-        &format!("the {}'s vertices [[x, y], ...] in order", kind.name()),
-    )?;
-    let mut vertices = Vec::with_capacity(v_raw.get_ref().len());
-    for (j, v) in v_raw.get_ref().iter().enumerate() {
-        vertices.push(Vector2::from(src.point(
-            &e.field(&format!("vertices[{j}]")),
-            v,
-            Param::Position,
-        )?));
-    }
-    let invalid = |err: OutlineError| {
-        src.invalid(
-            Some(v_raw.span()),
-            &e.field("vertices"),
-            format!("a {} {err}", kind.name()),
-        )
-    };
-    Ok(match kind {
-        ShapeKind::Polyline => {
-            Shape::Polyline(Polyline::from_vertices(&vertices).map_err(invalid)?)
-        }
-        _ => Shape::Polygon(Polygon::from_vertices(&vertices).map_err(invalid)?),
-    })
 }
 
 /// The activation rule, `geometric` (the core's default) if not given;
