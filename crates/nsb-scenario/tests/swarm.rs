@@ -180,7 +180,7 @@ fn refusals_name_the_key_and_place() {
         ),
         (
             &with("gain = 30.0"),
-            "4:8: swarm.gain: `gain` = 1.5 is out of range; it must be at most 1/dt",
+            "4:8: swarm.gain: `gain` = 30 is out of range; it must be at most 1/dt (gain·dt ≤ 1) for the damper rule",
         ),
         (
             &with("clearance = 1.0\ndetection = 0.5"),

@@ -157,3 +157,23 @@ impl Default for SwarmOptions {
         }
     }
 }
+
+impl SwarmOptions {
+    /// The gaps `(d, thr)` a swarm with time step `dt` and these
+    /// `max_speeds` keeps, defaults filled in: `clearance`, else `3 V Δt`;
+    /// `detection`, else `d + 6 V Δt` (`V` the largest max speed). Not
+    /// range-checked: [`Swarm::new`](crate::Swarm::new) refuses what is out of range.
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_swarm::SwarmOptions;
+    /// let (d, thr) = SwarmOptions::default().gaps(0.1, &[1.0, 2.0]);
+    /// assert!((d - 0.6).abs() < 1e-12 && (thr - 1.8).abs() < 1e-12);
+    /// ```
+    pub fn gaps(&self, dt: f64, max_speeds: &[f64]) -> (f64, f64) {
+        let fastest = max_speeds.iter().copied().fold(0.0, f64::max);
+        let clearance = self.clearance.unwrap_or(3.0 * fastest * dt);
+        let detection = self.detection.unwrap_or(clearance + 6.0 * fastest * dt);
+        (clearance, detection)
+    }
+}

@@ -435,7 +435,6 @@ fn resolve(
     radii: &[f64],
     max_speeds: &[f64],
 ) -> Result<Recipe, SwarmError> {
-    let fastest = max_speeds.iter().copied().fold(0.0, f64::max);
     let largest_radius = radii.iter().copied().fold(0.0, f64::max);
     let option = |what, value: f64, ok: bool, expected| {
         if ok && value.is_finite() {
@@ -455,16 +454,15 @@ fn resolve(
         o.neighbours < MAX_TASKS,
         "at most 11 (MAX_TASKS − 1)",
     )?;
-    let clearance = o.clearance.unwrap_or(3.0 * fastest * dt);
+    let (clearance, detection) = o.gaps(dt, max_speeds);
     let clearance = check(clearance, Param::Desired).map_err(core_err("clearance"))?;
-    let detection = o.detection.unwrap_or(clearance + 6.0 * fastest * dt);
     let gain = o.gain.unwrap_or(1.0 / dt);
     if o.rule == nsb_core::activation::Rule::Damper {
         option(
             "gain",
-            gain * dt,
+            gain,
             gain * dt <= 1.0 + 1e-12,
-            "at most 1/dt for the damper rule",
+            "at most 1/dt (gain·dt ≤ 1) for the damper rule",
         )?;
     }
     for (what, escape) in [("escape", o.escape), ("obstacle_escape", o.obstacle_escape)] {

@@ -223,7 +223,7 @@ fn bad_input_names_the_robot_and_the_argument() {
     };
     let err = Swarm::new(&starts, &starts, 0.5, 1.0, 0.1, fast).unwrap_err();
     assert!(
-        err.to_string().starts_with("`gain` = 2 is out of range"),
+        err.to_string().starts_with("`gain` = 20 is out of range"),
         "{err}"
     );
     let nan_disc = SwarmOptions {

@@ -149,26 +149,21 @@ impl SwarmScenario {
     }
 
     /// The clearance `d` kept from neighbours and obstacles, as a gap:
-    /// `[swarm].clearance`, else nsb-swarm's default `3 V Δt`
-    /// ([`SwarmOptions::clearance`], `V` the largest max speed).
+    /// `[swarm].clearance`, else nsb-swarm's default ([`SwarmOptions::gaps`]).
     pub fn clearance(&self) -> f64 {
-        let fastest = self.max_speeds.iter().copied().fold(0.0, f64::max);
-        self.options.clearance.unwrap_or(3.0 * fastest * self.dt)
+        self.options.gaps(self.dt, &self.max_speeds).0
     }
 
     /// The detection gap `thr`: `[swarm].detection`, else nsb-swarm's
-    /// default `d + 6 V Δt` ([`SwarmOptions::detection`]).
+    /// default ([`SwarmOptions::gaps`]).
     pub fn detection(&self) -> f64 {
-        let fastest = self.max_speeds.iter().copied().fold(0.0, f64::max);
-        self.options
-            .detection
-            .unwrap_or(self.clearance() + 6.0 * fastest * self.dt)
+        self.options.gaps(self.dt, &self.max_speeds).1
     }
 
     /// The static obstacles, for plots: named `obstacles[k]`, with the
     /// swarm's clearance and detection as their `d` and `thr`.
     pub fn obstacles(&self) -> Vec<ObstacleInfo> {
-        let (d, thr) = (self.clearance(), self.detection());
+        let (d, thr) = self.options.gaps(self.dt, &self.max_speeds);
         self.shapes
             .iter()
             .enumerate()
