@@ -9,7 +9,7 @@ use std::fmt::Write;
 use nsb_scenario::swarm::{SwarmScenario, SwarmSummary, SwarmTrace};
 
 use super::csv::cell;
-use super::table::{layout, optional, time_decimals};
+use super::table::{fixed, layout, optional, time_decimals};
 
 /// The per-robot CSV header.
 pub const HEADER: &str = "robot,start_x,start_y,goal_x,goal_y,radius,max_speed,outcome,\
@@ -58,14 +58,6 @@ pub fn render(scenario: &SwarmScenario, trace: &SwarmTrace) -> String {
         out.push('\n');
     }
     out
-}
-
-/// `x` with `dec` decimals, or `-` if missing or not finite.
-fn fixed(x: Option<f64>, dec: usize) -> String {
-    match x.filter(|x| x.is_finite()) {
-        Some(x) => format!("{x:.dec$}"),
-        None => "-".to_owned(),
-    }
 }
 
 /// The human-readable table: one row per metric, one column per scheme.

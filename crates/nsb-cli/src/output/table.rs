@@ -133,6 +133,15 @@ pub(crate) fn layout(schemes: &[&str], rows: &[(String, Vec<String>)]) -> String
     out
 }
 
+/// A table cell: `x` with `dec` decimals, or `-` if it is missing or not
+/// finite (the team's and the swarm's tables).
+pub(crate) fn fixed(x: Option<f64>, dec: usize) -> String {
+    match x.filter(|x| x.is_finite()) {
+        Some(x) => format!("{x:.dec$}"),
+        None => "-".to_owned(),
+    }
+}
+
 /// A results-CSV cell: empty for `None` (JSON's `null`) and for anything not
 /// finite; the team's table writes its cells so too.
 pub(crate) fn optional(x: Option<f64>) -> String {

@@ -9,7 +9,7 @@ use std::fmt::Write;
 use nsb_scenario::team::{TeamScenario, TeamSummary, TeamTask, TeamTrace};
 
 use super::csv::cell;
-use super::table::optional;
+use super::table::{fixed, optional};
 
 /// Whether a task gets a `_sigma` column: the barycenter's and the
 /// formation's values are the `barycenter_error` and `formation_error` columns.
@@ -77,14 +77,6 @@ pub fn render(scenario: &TeamScenario, trace: &TeamTrace) -> String {
         out.push('\n');
     }
     out
-}
-
-/// `x` with `dec` decimals, or `-` if it is missing or not finite.
-fn fixed(x: Option<f64>, dec: usize) -> String {
-    match x.filter(|x| x.is_finite()) {
-        Some(x) => format!("{x:.dec$}"),
-        None => "-".to_owned(),
-    }
 }
 
 /// The smallest of `values` and the index where it is, if any is finite.

@@ -31,7 +31,8 @@ pub(crate) enum Framing {
 }
 
 impl Framing {
-    fn or_nothing(window: Option<Window>, reason: impl FnOnce() -> String) -> Self {
+    /// `window`, else nothing for `reason`.
+    pub(crate) fn or_nothing(window: Option<Window>, reason: impl FnOnce() -> String) -> Self {
         match window {
             Some(w) => Framing::Window(w),
             None => Framing::Nothing(reason()),

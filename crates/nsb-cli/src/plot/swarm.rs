@@ -9,9 +9,9 @@ use nsb_scenario::swarm::{SwarmScenario, SwarmTrace};
 
 use super::Figure;
 use super::error::PlotError;
-use super::framing::{beyond_limit, view};
-use super::style::{FONT, TITLE, WIDTH, scheme_colour};
-use super::trajectory::{equal_axes, legend, nothing, obstacle};
+use super::framing::{Framing, beyond_limit, view};
+use super::style::scheme_colour;
+use super::trajectory::{canvas, equal_axes, legend, nothing, obstacle};
 use super::window::Window;
 
 /// The most path points the figure draws over all runs: beyond it, every
@@ -62,28 +62,21 @@ fn run_points(scenario: &SwarmScenario, traces: &[SwarmTrace]) -> Vec<(f64, f64)
 }
 
 fn trajectories(scenario: &SwarmScenario, traces: &[SwarmTrace]) -> Result<String, PlotError> {
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (WIDTH, 720)).into_drawing_area();
-        root.fill(&WHITE)?;
-        let title = format!(
-            "Paths of a swarm of {} robots under each scheme",
-            scenario.robots()
-        );
-        let root = root.titled(&title, (FONT, TITLE))?;
-        let goals = scenario.goals().iter().map(|g| (g[0], g[1]));
-        match view(
-            run_points(scenario, traces),
-            goals,
-            scenario.obstacles(),
-            |_, _| None,
-        ) {
-            Some(w) => draw(&root, scenario, traces, w)?,
-            None => nothing(&root, &beyond_limit())?,
-        }
-        root.present()?;
-    }
-    Ok(svg)
+    let title = format!(
+        "Paths of a swarm of {} robots under each scheme",
+        scenario.robots()
+    );
+    let goals = scenario.goals().iter().map(|g| (g[0], g[1]));
+    let window = view(
+        run_points(scenario, traces),
+        goals,
+        scenario.obstacles(),
+        |_, _| None,
+    );
+    let framing = Framing::or_nothing(window, beyond_limit);
+    canvas(720, &title, framing, |root, w| {
+        draw(root, scenario, traces, w)
+    })
 }
 
 fn draw<DB: DrawingBackend>(

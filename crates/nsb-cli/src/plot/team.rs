@@ -10,9 +10,9 @@ use nsb_scenario::scenario::ObstacleInfo;
 use nsb_scenario::team::{TeamScenario, TeamTrace};
 
 use super::error::PlotError;
-use super::framing::{beyond_limit, centre_path, view};
-use super::style::{FONT, TITLE, WIDTH, scheme_colour};
-use super::trajectory::{circle, equal_axes, legend, nothing, obstacle, run_path};
+use super::framing::{Framing, beyond_limit, centre_path, view};
+use super::style::scheme_colour;
+use super::trajectory::{canvas, circle, equal_axes, legend, nothing, obstacle, run_path};
 use super::window::Window;
 use super::{Figure, team_figures};
 
@@ -100,22 +100,14 @@ fn window(scenario: &TeamScenario, traces: &[TeamTrace]) -> Option<Window> {
 
 /// The trajectories of every robot under every scheme.
 fn trajectories(scenario: &TeamScenario, traces: &[TeamTrace]) -> Result<String, PlotError> {
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (WIDTH, 620)).into_drawing_area();
-        root.fill(&WHITE)?;
-        let title = format!(
-            "Trajectories of a team of {} robots under each scheme",
-            scenario.robots()
-        );
-        let root = root.titled(&title, (FONT, TITLE))?;
-        match window(scenario, traces) {
-            Some(w) => draw(&root, scenario, traces, w)?,
-            None => nothing(&root, &beyond_limit())?,
-        }
-        root.present()?;
-    }
-    Ok(svg)
+    let title = format!(
+        "Trajectories of a team of {} robots under each scheme",
+        scenario.robots()
+    );
+    let framing = Framing::or_nothing(window(scenario, traces), beyond_limit);
+    canvas(620, &title, framing, |root, w| {
+        draw(root, scenario, traces, w)
+    })
 }
 
 /// `points` closed into a polygon's outline.

@@ -105,13 +105,30 @@ pub(crate) fn render(
     framing: Framing,
     height: u32,
 ) -> Result<String, PlotError> {
+    canvas(height, title, framing, |root, w| {
+        draw(root, scenario, traces, w)
+    })
+}
+
+/// A figure `height` px tall titled `title`: `draw` in the window of
+/// `framing`, or why nothing can be drawn (the one-robot, team and swarm
+/// trajectory figures).
+pub(crate) fn canvas(
+    height: u32,
+    title: &str,
+    framing: Framing,
+    draw: impl FnOnce(
+        &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
+        Window,
+    ) -> Result<(), PlotError>,
+) -> Result<String, PlotError> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (WIDTH, height)).into_drawing_area();
         root.fill(&WHITE)?;
         let root = root.titled(title, (FONT, TITLE))?;
         match framing {
-            Framing::Window(w) => draw(&root, scenario, traces, w)?,
+            Framing::Window(w) => draw(&root, w)?,
             Framing::Nothing(reason) => nothing(&root, &reason)?,
         }
         root.present()?;
