@@ -18,6 +18,7 @@ use nsb_scenario::scenario::{AnyScenario, DEFAULT_MAX_RECORDS, Limits, Scenario}
 use nsb_scenario::summary::RunSummary;
 use nsb_scenario::trace::{Trace, simulate};
 
+mod several;
 mod swarm;
 mod team;
 
@@ -237,8 +238,8 @@ fn schemes(listed: &[Scheme], choice: SchemeChoice) -> Vec<Scheme> {
 fn run(args: &RunArgs) -> Result<(), Failure> {
     let scenario: Box<Scenario> = match read(&args.file, args.max_records)? {
         AnyScenario::Robot(s) => s,
-        AnyScenario::Team(t) => return team::run(args, &t),
-        AnyScenario::Swarm(w) => return swarm::run(args, &w),
+        AnyScenario::Team(t) => return several::run(args, &*t),
+        AnyScenario::Swarm(w) => return several::run(args, &*w),
     };
     let traces: Vec<Trace> = schemes(scenario.schemes(), args.scheme)
         .into_iter()

@@ -7,8 +7,12 @@ use std::path::Path;
 
 use nsb_scenario::swarm::{SwarmScenario, SwarmSummary, SwarmTrace, simulate};
 
-use super::{Failure, Format, RunArgs, finish, runtime, schemes, stdout};
+use nsb_core::Scheme;
+
+use super::several::Several;
+use super::{Failure, stdout};
 use crate::output::swarm;
+use crate::plot::{Figure, PlotError};
 
 /// `nsb check` on a valid swarm scenario.
 pub(super) fn check(file: &Path, s: &SwarmScenario) -> Result<(), Failure> {
@@ -26,44 +30,48 @@ pub(super) fn check(file: &Path, s: &SwarmScenario) -> Result<(), Failure> {
     ))
 }
 
-/// `nsb run` on a valid swarm scenario.
-pub(super) fn run(args: &RunArgs, s: &SwarmScenario) -> Result<(), Failure> {
-    let traces: Vec<SwarmTrace> = schemes(s.schemes(), args.scheme)
-        .into_iter()
-        .map(|k| simulate(s, k))
-        .collect();
-    let summaries: Vec<SwarmSummary> = traces.iter().map(|t| t.summary.clone()).collect();
-    let name = &s.name;
-    let mut files: Vec<(String, String)> = traces
-        .iter()
-        .map(|t| {
-            (
-                format!("{name}-{}.csv", t.scheme.name()),
-                swarm::render(s, t),
-            )
-        })
-        .collect();
-    files.push((
-        format!("{name}-summary.json"),
-        swarm::render_json(&summaries),
-    ));
-    if !args.no_plots {
-        let figures = crate::plot::render_swarm(s, &traces).map_err(|e| runtime(e.to_string()))?;
-        files.extend(
-            figures
-                .into_iter()
-                .map(|f| (format!("{name}-{}.svg", f.kind), f.svg)),
-        );
+impl Several for SwarmScenario {
+    type Trace = SwarmTrace;
+    type Summary = SwarmSummary;
+    const WHAT: &'static str = "swarm scenario";
+
+    fn name(&self) -> &str {
+        &self.name
     }
-    let text = match args.format {
-        Format::Table => format!(
-            "swarm scenario `{}` ({})\n\n{}",
-            s.name,
-            args.file.display(),
-            swarm::render_table(s, &traces)
-        ),
-        Format::Json => swarm::render_json(&summaries),
-        Format::Csv => swarm::render_csv(&summaries),
-    };
-    finish(args, &files, &text)
+
+    fn listed(&self) -> &[Scheme] {
+        self.schemes()
+    }
+
+    fn simulate(&self, scheme: Scheme) -> SwarmTrace {
+        simulate(self, scheme)
+    }
+
+    fn scheme(trace: &SwarmTrace) -> Scheme {
+        trace.scheme
+    }
+
+    fn summary(trace: &SwarmTrace) -> &SwarmSummary {
+        &trace.summary
+    }
+
+    fn csv(&self, trace: &SwarmTrace) -> String {
+        swarm::render(self, trace)
+    }
+
+    fn figures(&self, traces: &[SwarmTrace]) -> Result<Vec<Figure>, PlotError> {
+        crate::plot::render_swarm(self, traces)
+    }
+
+    fn table(&self, traces: &[SwarmTrace]) -> String {
+        swarm::render_table(self, traces)
+    }
+
+    fn json(summaries: &[SwarmSummary]) -> String {
+        swarm::render_json(summaries)
+    }
+
+    fn results_csv(&self, summaries: &[SwarmSummary]) -> String {
+        swarm::render_csv(summaries)
+    }
 }

@@ -6,8 +6,12 @@ use std::path::Path;
 
 use nsb_scenario::team::{TeamScenario, TeamSummary, TeamTrace, simulate};
 
-use super::{Failure, Format, RunArgs, finish, runtime, schemes, stdout};
+use nsb_core::Scheme;
+
+use super::several::Several;
+use super::{Failure, stdout};
 use crate::output::team;
+use crate::plot::{Figure, PlotError};
 
 /// `nsb check` on a valid team scenario.
 pub(super) fn check(file: &Path, s: &TeamScenario) -> Result<(), Failure> {
@@ -25,44 +29,48 @@ pub(super) fn check(file: &Path, s: &TeamScenario) -> Result<(), Failure> {
     ))
 }
 
-/// `nsb run` on a valid team scenario.
-pub(super) fn run(args: &RunArgs, s: &TeamScenario) -> Result<(), Failure> {
-    let traces: Vec<TeamTrace> = schemes(s.schemes(), args.scheme)
-        .into_iter()
-        .map(|k| simulate(s, k))
-        .collect();
-    let summaries: Vec<TeamSummary> = traces.iter().map(|t| t.summary.clone()).collect();
-    let name = &s.name;
-    let mut files: Vec<(String, String)> = traces
-        .iter()
-        .map(|t| {
-            (
-                format!("{name}-{}.csv", t.scheme.name()),
-                team::render(s, t),
-            )
-        })
-        .collect();
-    files.push((
-        format!("{name}-summary.json"),
-        team::render_json(&summaries),
-    ));
-    if !args.no_plots {
-        let figures = crate::plot::render_team(s, &traces).map_err(|e| runtime(e.to_string()))?;
-        files.extend(
-            figures
-                .into_iter()
-                .map(|f| (format!("{name}-{}.svg", f.kind), f.svg)),
-        );
+impl Several for TeamScenario {
+    type Trace = TeamTrace;
+    type Summary = TeamSummary;
+    const WHAT: &'static str = "team scenario";
+
+    fn name(&self) -> &str {
+        &self.name
     }
-    let text = match args.format {
-        Format::Table => format!(
-            "team scenario `{}` ({})\n\n{}",
-            s.name,
-            args.file.display(),
-            team::render_table(s, &traces)
-        ),
-        Format::Json => team::render_json(&summaries),
-        Format::Csv => team::render_csv(s, &summaries),
-    };
-    finish(args, &files, &text)
+
+    fn listed(&self) -> &[Scheme] {
+        self.schemes()
+    }
+
+    fn simulate(&self, scheme: Scheme) -> TeamTrace {
+        simulate(self, scheme)
+    }
+
+    fn scheme(trace: &TeamTrace) -> Scheme {
+        trace.scheme
+    }
+
+    fn summary(trace: &TeamTrace) -> &TeamSummary {
+        &trace.summary
+    }
+
+    fn csv(&self, trace: &TeamTrace) -> String {
+        team::render(self, trace)
+    }
+
+    fn figures(&self, traces: &[TeamTrace]) -> Result<Vec<Figure>, PlotError> {
+        crate::plot::render_team(self, traces)
+    }
+
+    fn table(&self, traces: &[TeamTrace]) -> String {
+        team::render_table(self, traces)
+    }
+
+    fn json(summaries: &[TeamSummary]) -> String {
+        team::render_json(summaries)
+    }
+
+    fn results_csv(&self, summaries: &[TeamSummary]) -> String {
+        team::render_csv(self, summaries)
+    }
 }

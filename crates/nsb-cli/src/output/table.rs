@@ -38,11 +38,7 @@ pub fn render(scenario: &Scenario, traces: &[Trace]) -> String {
         None => "-".to_owned(),
     };
     // A metric that overflowed (which a valid scenario should not produce) is
-    // shown as missing, not as `NaN`.
-    let fixed = |x: Option<f64>, dec: usize| match x.filter(|x| x.is_finite()) {
-        Some(x) => format!("{x:.dec$}"),
-        None => "-".to_owned(),
-    };
+    // shown as missing, not as `NaN` ([`fixed`]).
     let obstacles = scenario.obstacles();
     let mut rows: Vec<(String, Vec<String>)> = Vec::new();
     let mut row = |label: &str, f: &dyn Fn(&Trace) -> String| {
@@ -134,7 +130,7 @@ pub(crate) fn layout(schemes: &[&str], rows: &[(String, Vec<String>)]) -> String
 }
 
 /// A table cell: `x` with `dec` decimals, or `-` if it is missing or not
-/// finite (the team's and the swarm's tables).
+/// finite (every results table).
 pub(crate) fn fixed(x: Option<f64>, dec: usize) -> String {
     match x.filter(|x| x.is_finite()) {
         Some(x) => format!("{x:.dec$}"),
