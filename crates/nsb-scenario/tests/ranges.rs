@@ -4,8 +4,9 @@
 //! documented parameter and stating exactly the documented range; and every
 //! numeric field of the format is documented.
 
+mod common;
+
 use std::collections::BTreeMap;
-use std::path::Path;
 
 use nsb_scenario::scenario::Scenario;
 
@@ -260,25 +261,10 @@ const CASES: &[(&str, &str, &str, &str)] = &[
 
 /// The documented parameter and range of each field of the doc's ranges table.
 fn documented() -> BTreeMap<String, (String, String)> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/scenario-format.md");
-    let doc = std::fs::read_to_string(path).unwrap();
-    let section = doc
-        .split("\n## Ranges\n")
-        .nth(1)
-        .expect("a `## Ranges` section")
-        .split("\n## ")
-        .next()
-        .unwrap();
-    let code = |cell: &str| cell.trim().trim_matches('`').to_owned();
-    let mut table = BTreeMap::new();
-    for row in section.lines().filter(|l| l.starts_with("| `")) {
-        let cells: Vec<&str> = row.split('|').collect();
-        let (fields, param, range) = (cells[1], code(cells[2]), code(cells[3]));
-        for field in fields.split(',') {
-            table.insert(code(field), (param.clone(), range.clone()));
-        }
-    }
-    table
+    common::documented("## Ranges")
+        .into_iter()
+        .map(|(field, param, range)| (field, (param, range)))
+        .collect()
 }
 
 #[test]

@@ -2,8 +2,11 @@
 //! refusals (placed at the key they name), the documented ranges, and a
 //! run that is exactly nsb-swarm's `Swarm::run`.
 
+mod common;
+
 use std::path::Path;
 
+use common::{assert_ranges_applied, documented};
 use nsb_core::Scheme;
 use nsb_core::sim::Outcome;
 use nsb_scenario::scenario::{AnyScenario, ErrorKind, Limits};
@@ -254,28 +257,6 @@ fn unknown_keys_are_syntax_errors_at_their_line() {
     assert_eq!(err.position().map(|p| p.0), Some(4));
 }
 
-/// The documented swarm ranges: `(field, parameter, range)`, one per field.
-fn documented() -> Vec<(String, String, String)> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/scenario-format.md");
-    let doc = std::fs::read_to_string(path).unwrap();
-    let section = doc
-        .split("\n### Swarm ranges\n")
-        .nth(1)
-        .expect("a `### Swarm ranges` section")
-        .split("\n### ")
-        .next()
-        .unwrap();
-    let code = |cell: &str| cell.trim().trim_matches('`').to_owned();
-    let mut out = Vec::new();
-    for row in section.lines().filter(|l| l.starts_with("| `")) {
-        let cells: Vec<&str> = row.split('|').collect();
-        for field in cells[1].split(',') {
-            out.push((code(field), code(cells[2]), code(cells[3])));
-        }
-    }
-    out
-}
-
 #[test]
 fn every_documented_swarm_range_is_the_one_applied() {
     SwarmScenario::from_toml_str(FULL, "r.toml").unwrap();
@@ -393,22 +374,9 @@ fn every_documented_swarm_range_is_the_one_applied() {
             "swarm.max_wheel_speed",
         ),
     ];
-    let doc = documented();
-    assert_eq!(
-        doc.iter().map(|d| d.0.as_str()).collect::<Vec<_>>(),
-        cases.iter().map(|c| c.0).collect::<Vec<_>>(),
-        "the documented swarm fields are the ones checked here"
-    );
-    for ((field, param, range), (_, written, bad, at)) in doc.iter().zip(cases) {
-        assert_eq!(FULL.matches(written).count(), 1, "`{written}`");
-        let err = SwarmScenario::from_toml_str(&FULL.replace(written, bad), "r.toml").unwrap_err();
-        assert_eq!(err.field(), at, "{field}: {err}");
-        assert_eq!(
-            err.problem(),
-            format!("`{param}` = -2000000000 is out of range; allowed range: {range}"),
-            "{field}"
-        );
-    }
+    assert_ranges_applied(&documented("### Swarm ranges"), &cases, FULL, |text| {
+        SwarmScenario::from_toml_str(text, "r.toml").unwrap_err()
+    });
 }
 
 #[test]

@@ -5,8 +5,11 @@
 //! regains the shape; MSC cuts into the forbidden zones; LCS gets stuck),
 //! with its trace checked against its own positions.
 
+mod common;
+
 use std::path::Path;
 
+use common::{assert_ranges_applied, documented};
 use nsb_core::Scheme;
 use nsb_scenario::scenario::{AnyScenario, ErrorKind, Limits};
 use nsb_scenario::team::{MAX_ROBOTS, MIN_ROBOTS, TeamScenario, simulate};
@@ -364,28 +367,6 @@ kind = "barycenter"
 position = [60.0, 2.0]
 "#;
 
-/// The documented team ranges: `(field, parameter, range)`.
-fn documented() -> Vec<(String, String, String)> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/scenario-format.md");
-    let doc = std::fs::read_to_string(path).unwrap();
-    let section = doc
-        .split("\n### Team ranges\n")
-        .nth(1)
-        .expect("a `### Team ranges` section")
-        .split("\n### ")
-        .next()
-        .unwrap();
-    let code = |cell: &str| cell.trim().trim_matches('`').to_owned();
-    section
-        .lines()
-        .filter(|l| l.starts_with("| `"))
-        .map(|row| {
-            let cells: Vec<&str> = row.split('|').collect();
-            (code(cells[1]), code(cells[2]), code(cells[3]))
-        })
-        .collect()
-}
-
 #[test]
 fn every_documented_team_range_is_the_one_applied() {
     TeamScenario::from_toml_str(FULL, "r.toml").unwrap();
@@ -429,22 +410,9 @@ fn every_documented_team_range_is_the_one_applied() {
             "tasks[1].spread",
         ),
     ];
-    let doc = documented();
-    assert_eq!(
-        doc.iter().map(|d| d.0.as_str()).collect::<Vec<_>>(),
-        cases.iter().map(|c| c.0).collect::<Vec<_>>(),
-        "the documented team fields are the ones checked here"
-    );
-    for ((field, param, range), (_, written, bad, at)) in doc.iter().zip(cases) {
-        assert_eq!(FULL.matches(written).count(), 1, "`{written}`");
-        let err = TeamScenario::from_toml_str(&FULL.replace(written, bad), "r.toml").unwrap_err();
-        assert_eq!(err.field(), at, "{field}: {err}");
-        assert_eq!(
-            err.problem(),
-            format!("`{param}` = -2000000000 is out of range; allowed range: {range}"),
-            "{field}"
-        );
-    }
+    assert_ranges_applied(&documented("### Team ranges"), &cases, FULL, |text| {
+        TeamScenario::from_toml_str(text, "r.toml").unwrap_err()
+    });
 }
 
 /// A team of `n` robots on a circle of radius 4 keeping that shape while

@@ -27,6 +27,23 @@ pub(super) struct SimulationPart {
     pub length_span: Option<Range<usize>>,
 }
 
+/// `simulation.dt` and `simulation.duration`, nsb-core's defaults if not
+/// given (a one-robot, team or swarm scenario).
+pub(super) fn dt_and_duration(
+    src: &Source<'_>,
+    dt: &Option<Spanned<f64>>,
+    duration: &Option<Spanned<f64>>,
+) -> Result<(f64, f64), ScenarioError> {
+    let dt = src.or("simulation.dt", dt, Param::TimeStep, defaults::DT)?;
+    let duration = src.or(
+        "simulation.duration",
+        duration,
+        Param::Duration,
+        defaults::DURATION,
+    )?;
+    Ok((dt, duration))
+}
+
 /// Reads `[simulation]`, if given.
 pub(super) fn simulation(
     src: &Source<'_>,
@@ -45,13 +62,7 @@ pub(super) fn simulation(
         });
     };
     let s = table.get_ref();
-    let dt = src.or("simulation.dt", &s.dt, Param::TimeStep, defaults::DT)?;
-    let duration = src.or(
-        "simulation.duration",
-        &s.duration,
-        Param::Duration,
-        defaults::DURATION,
-    )?;
+    let (dt, duration) = dt_and_duration(src, &s.dt, &s.duration)?;
     let goal_tolerance = src.or(
         "simulation.goal_tolerance",
         &s.goal_tolerance,

@@ -7,7 +7,6 @@
 
 use std::ops::Range;
 
-use nsb_core::Param;
 use nsb_core::error::Number;
 use nsb_core::nalgebra::Vector2;
 use nsb_core::task::Shape;
@@ -18,6 +17,7 @@ use toml::Spanned;
 use super::super::error::ScenarioError;
 use super::super::limits::Limits;
 use super::super::meta;
+use super::super::simulation::dt_and_duration;
 use super::super::source::Source;
 use super::raw::{RawSwarm, RawSwarmFile, RawSwarmSimulation};
 use super::robots::{self, Robots};
@@ -117,13 +117,7 @@ fn simulation(
         return Ok((defaults::DT, defaults::DURATION, None));
     };
     let s = table.get_ref();
-    let dt = src.or("simulation.dt", &s.dt, Param::TimeStep, defaults::DT)?;
-    let duration = src.or(
-        "simulation.duration",
-        &s.duration,
-        Param::Duration,
-        defaults::DURATION,
-    )?;
+    let (dt, duration) = dt_and_duration(src, &s.dt, &s.duration)?;
     let span = s
         .duration
         .as_ref()
