@@ -239,6 +239,54 @@ fn refusals_name_the_key_and_place() {
 }
 
 #[test]
+fn an_obstacle_shape_is_refused_as_an_obstacle_task_refuses_it() {
+    let one_robot = "[robot]\nstart = [0.0, 0.0]\n\n[[tasks]]\nkind = \"goal\"\n\
+                     position = [10.0, 0.0]\n\n[[tasks]]\nkind = \"obstacle\"\nd = 1.0\nthr = 2.0\n";
+    let cases = [
+        (
+            "shape = \"polygon\"\nvertices = [[0.0, 5.0], [1.0, 5.0]]\n",
+            "vertices",
+            "a polygon needs at least 3 vertices, got 2",
+        ),
+        (
+            "shape = \"segment\"\na = [1.0, 5.0]\nb = [1.0, 5.0]\n",
+            "b",
+            "coincide",
+        ),
+        (
+            "shape = \"polyline\"\n",
+            "vertices",
+            "missing: the polyline's vertices",
+        ),
+        (
+            "radius = 1.0\n",
+            "centre",
+            "missing: the obstacle centre [x, y]",
+        ),
+        ("shape = \"star\"\n", "shape", "star"),
+        (
+            "shape = \"segment\"\na = [0.0, 5.0]\nb = [1.0, 5.0]\nradius = -1.0\n",
+            "radius",
+            "out of range",
+        ),
+    ];
+    for (shape, key, says) in cases {
+        let task = nsb_scenario::scenario::Scenario::from_toml_str(
+            &format!("{one_robot}{shape}"),
+            "t.toml",
+        )
+        .unwrap_err();
+        let swarm =
+            SwarmScenario::from_toml_str(&format!("{BASE}[[obstacles]]\n{shape}"), "s.toml")
+                .unwrap_err();
+        assert_eq!(task.field(), format!("tasks[1].{key}"), "{task}");
+        assert_eq!(swarm.field(), format!("obstacles[0].{key}"), "{swarm}");
+        assert!(task.problem().contains(says), "{task}");
+        assert_eq!(swarm.problem(), task.problem());
+    }
+}
+
+#[test]
 fn a_shape_other_than_a_circle_is_inflated_by_its_radius() {
     let wall = "[[obstacles]]\nshape = \"segment\"\na = [-20.0, 20.0]\nb = [20.0, 20.0]\n";
     let thin = SwarmScenario::from_toml_str(&format!("{BASE}{wall}"), "s.toml").unwrap();
