@@ -1,11 +1,11 @@
 //! `nsb.Scenario`: a scenario file read and validated by the same library as
 //! the `nsb` command line, so both accept and refuse exactly the same files.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use nsb_core::nalgebra::Vector2;
 use nsb_scenario::Scenario;
-use nsb_scenario::scenario::{AnyScenario, Limits, Model, read_text};
+use nsb_scenario::scenario::{AnyScenario, Limits, Model, ScenarioError, read_text};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -42,6 +42,20 @@ fn one_robot(any: AnyScenario, origin: &str) -> PyResult<Scenario> {
     )))
 }
 
+/// Reads the file at `path` and hands its text to `parse` with the path as
+/// the origin, the GIL released while parsing: every class's `from_toml`.
+/// The file is read apart from parsing so that a missing one is Python's
+/// usual FileNotFoundError, naming the path.
+pub(crate) fn read_file<T: Send>(
+    py: Python<'_>,
+    path: &Path,
+    parse: impl FnOnce(&str, &str) -> Result<T, ScenarioError> + Send,
+) -> PyResult<T> {
+    let origin = path.display().to_string();
+    let text = read_text(path).map_err(|e| scenario_file_error(&e))?;
+    py.detach(|| parse(&text, &origin)).map_err(scenario_error)
+}
+
 /// Reads and validates the scenario file at `path`, of any kind: one robot
 /// (`[robot]`), a team (`[team]`) or a swarm (`[swarm]`), told apart by
 /// their tables as `nsb run` does.
@@ -57,11 +71,10 @@ fn one_robot(any: AnyScenario, origin: &str) -> PyResult<Scenario> {
 ///     OSError: The file cannot be read.
 #[pyfunction]
 pub fn load(py: Python<'_>, path: PathBuf) -> PyResult<Py<PyAny>> {
+    let any = read_file(py, &path, |text, origin| {
+        AnyScenario::from_toml_str_with(text, origin, &Limits::default())
+    })?;
     let origin = path.display().to_string();
-    let text = read_text(&path).map_err(|e| scenario_file_error(&e))?;
-    let any = py
-        .detach(|| AnyScenario::from_toml_str_with(&text, &origin, &Limits::default()))
-        .map_err(scenario_error)?;
     Ok(match any {
         AnyScenario::Team(t) => Py::new(py, PyTeamScenario { inner: *t })?.into_any(),
         AnyScenario::Swarm(s) => Py::new(py, PySwarmScenario { inner: *s })?.into_any(),
@@ -97,14 +110,8 @@ impl PyScenario {
     ///         a file too large or not UTF-8 is a ScenarioError.
     #[staticmethod]
     fn from_toml(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
-        let origin = path.display().to_string();
-        // Read apart from parsing so that a missing file is Python's usual
-        // FileNotFoundError, naming the path.
-        let text = read_text(&path).map_err(|e| scenario_file_error(&e))?;
-        let any = py
-            .detach(|| AnyScenario::from_toml_str(&text, &origin))
-            .map_err(scenario_error)?;
-        Self::warned(py, one_robot(any, &origin)?)
+        let any = read_file(py, &path, AnyScenario::from_toml_str)?;
+        Self::warned(py, one_robot(any, &path.display().to_string())?)
     }
 
     /// Parses and validates a scenario from TOML text.

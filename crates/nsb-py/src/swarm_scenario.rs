@@ -4,12 +4,12 @@
 
 use std::path::PathBuf;
 
-use nsb_scenario::scenario::read_text;
 use nsb_scenario::swarm::SwarmScenario;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 
-use crate::error::{scenario as scenario_error, scenario_file as scenario_file_error};
+use crate::error::scenario as scenario_error;
+use crate::scenario::read_file;
 use crate::team::pairs;
 
 /// A parsed and validated swarm scenario: many robots, each with its own
@@ -28,11 +28,7 @@ pub struct PySwarmScenario {
 impl PySwarmScenario {
     /// Reads the file at `path` (the GIL released while parsing).
     pub(crate) fn read(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
-        let origin = path.display().to_string();
-        let text = read_text(&path).map_err(|e| scenario_file_error(&e))?;
-        let inner = py
-            .detach(|| SwarmScenario::from_toml_str(&text, &origin))
-            .map_err(scenario_error)?;
+        let inner = read_file(py, &path, SwarmScenario::from_toml_str)?;
         Ok(Self { inner })
     }
 }

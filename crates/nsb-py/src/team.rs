@@ -4,13 +4,13 @@
 
 use std::path::PathBuf;
 
-use nsb_scenario::scenario::read_text;
 use nsb_scenario::team::{TeamScenario, simulate};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::error::{scenario as scenario_error, scenario_file as scenario_file_error};
+use crate::error::scenario as scenario_error;
+use crate::scenario::read_file;
 use crate::scheme::scheme_from;
 use crate::summary::summary_dict;
 
@@ -62,11 +62,7 @@ impl PyTeamScenario {
     ///     OSError: The file cannot be read.
     #[staticmethod]
     fn from_toml(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
-        let origin = path.display().to_string();
-        let text = read_text(&path).map_err(|e| scenario_file_error(&e))?;
-        let inner = py
-            .detach(|| TeamScenario::from_toml_str(&text, &origin))
-            .map_err(scenario_error)?;
+        let inner = read_file(py, &path, TeamScenario::from_toml_str)?;
         Ok(Self { inner })
     }
 
