@@ -1,11 +1,14 @@
 //! A scenario file of any format: one robot (`[robot]`), a team
 //! (`[team]`) or a swarm (`[swarm]`), told apart by its tables.
 
+use std::collections::BTreeMap;
 use std::path::Path;
 
+use serde::de::IgnoredAny;
+
 use super::read::parse_file;
-use super::swarm::{SwarmScenario, is_swarm};
-use super::team::{TeamScenario, is_team};
+use super::swarm::SwarmScenario;
+use super::team::TeamScenario;
 use super::{Limits, Scenario, ScenarioError};
 
 /// A validated scenario of any format.
@@ -52,10 +55,13 @@ impl AnyScenario {
         origin: &str,
         limits: &Limits,
     ) -> Result<AnyScenario, ScenarioError> {
-        if is_team(text) {
+        // Only which top-level keys there are (their values unread); text
+        // that is not TOML has none, and the one-robot reader reports it.
+        let top: BTreeMap<String, IgnoredAny> = toml::from_str(text).unwrap_or_default();
+        if top.contains_key("team") {
             TeamScenario::from_toml_str_with(text, origin, limits)
                 .map(|t| AnyScenario::Team(Box::new(t)))
-        } else if is_swarm(text) {
+        } else if top.contains_key("swarm") {
             SwarmScenario::from_toml_str_with(text, origin, limits)
                 .map(|s| AnyScenario::Swarm(Box::new(s)))
         } else {

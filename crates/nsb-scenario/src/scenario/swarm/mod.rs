@@ -46,8 +46,6 @@ use super::read::parse_file;
 use super::{Limits, ObstacleInfo, ScenarioError};
 use crate::PlanarShape;
 
-pub(crate) use raw::is_swarm;
-
 /// The most robots a swarm scenario may have (the engine itself holds far
 /// more: a scenario's runs are recorded for the outputs).
 pub const MAX_SWARM_ROBOTS: usize = 10_000;

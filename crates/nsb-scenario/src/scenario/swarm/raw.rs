@@ -160,15 +160,3 @@ pub(crate) struct RawSwarmSimulation {
     #[serde(default)]
     pub duration: Option<Spanned<f64>>,
 }
-
-/// Only whether the text has a `[swarm]` table.
-#[derive(Debug, Deserialize)]
-struct Probe {
-    #[serde(default)]
-    swarm: Option<serde::de::IgnoredAny>,
-}
-
-/// Whether `text` is TOML with a `[swarm]` table (a swarm scenario).
-pub(crate) fn is_swarm(text: &str) -> bool {
-    toml::from_str::<Probe>(text).is_ok_and(|p| p.swarm.is_some())
-}

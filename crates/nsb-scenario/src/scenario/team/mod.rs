@@ -58,7 +58,6 @@ use super::read::parse_file;
 use super::{Limits, ObstacleInfo, ScenarioError, StallSpec};
 
 pub use kind::TeamTaskKind;
-pub(crate) use raw::is_team;
 
 /// The fewest robots a team scenario may have.
 pub const MIN_ROBOTS: usize = 2;

@@ -37,17 +37,3 @@ pub(crate) struct RawTeam {
     #[serde(default)]
     pub formation_tolerance: Option<Spanned<f64>>,
 }
-
-/// Only whether the text has a `[team]` table: every other key is ignored,
-/// so that any file that is valid TOML answers.
-#[derive(Debug, Deserialize)]
-struct Probe {
-    #[serde(default)]
-    team: Option<serde::de::IgnoredAny>,
-}
-
-/// Whether `text` is TOML with a `[team]` table (a team scenario); `false`
-/// for text that is not TOML, whose error the one-robot reader reports.
-pub(crate) fn is_team(text: &str) -> bool {
-    toml::from_str::<Probe>(text).is_ok_and(|p| p.team.is_some())
-}
