@@ -6,7 +6,7 @@
 //! polygon's corners), so the offset outline is that hull of sampled circles:
 //! straight edges shifted out by `r`, joined by round corners. A concave
 //! polygon or a polyline of more than two points is traced on a grid
-//! instead ([`contour`]). Offsets are from the inflated surface (σ = offset).
+//! instead (marching squares). Offsets are from the inflated surface (σ = offset).
 
 mod contour;
 
