@@ -2,8 +2,11 @@
 //! refusals (placed at the key they name), the documented ranges, and a
 //! run that is exactly nsb-swarm's `Swarm::run`.
 
+mod common;
+
 use std::path::Path;
 
+use common::{assert_ranges_applied, documented};
 use nsb_core::Scheme;
 use nsb_core::sim::Outcome;
 use nsb_scenario::scenario::{AnyScenario, ErrorKind, Limits};
@@ -180,7 +183,7 @@ fn refusals_name_the_key_and_place() {
         ),
         (
             &with("gain = 30.0"),
-            "4:8: swarm.gain: `gain` = 1.5 is out of range; it must be at most 1/dt",
+            "4:8: swarm.gain: `gain` = 30 is out of range; it must be at most 1/dt (gain·dt ≤ 1) for the damper rule",
         ),
         (
             &with("clearance = 1.0\ndetection = 0.5"),
@@ -236,6 +239,54 @@ fn refusals_name_the_key_and_place() {
 }
 
 #[test]
+fn an_obstacle_shape_is_refused_as_an_obstacle_task_refuses_it() {
+    let one_robot = "[robot]\nstart = [0.0, 0.0]\n\n[[tasks]]\nkind = \"goal\"\n\
+                     position = [10.0, 0.0]\n\n[[tasks]]\nkind = \"obstacle\"\nd = 1.0\nthr = 2.0\n";
+    let cases = [
+        (
+            "shape = \"polygon\"\nvertices = [[0.0, 5.0], [1.0, 5.0]]\n",
+            "vertices",
+            "a polygon needs at least 3 vertices, got 2",
+        ),
+        (
+            "shape = \"segment\"\na = [1.0, 5.0]\nb = [1.0, 5.0]\n",
+            "b",
+            "coincide",
+        ),
+        (
+            "shape = \"polyline\"\n",
+            "vertices",
+            "missing: the polyline's vertices",
+        ),
+        (
+            "radius = 1.0\n",
+            "centre",
+            "missing: the obstacle centre [x, y]",
+        ),
+        ("shape = \"star\"\n", "shape", "star"),
+        (
+            "shape = \"segment\"\na = [0.0, 5.0]\nb = [1.0, 5.0]\nradius = -1.0\n",
+            "radius",
+            "out of range",
+        ),
+    ];
+    for (shape, key, says) in cases {
+        let task = nsb_scenario::scenario::Scenario::from_toml_str(
+            &format!("{one_robot}{shape}"),
+            "t.toml",
+        )
+        .unwrap_err();
+        let swarm =
+            SwarmScenario::from_toml_str(&format!("{BASE}[[obstacles]]\n{shape}"), "s.toml")
+                .unwrap_err();
+        assert_eq!(task.field(), format!("tasks[1].{key}"), "{task}");
+        assert_eq!(swarm.field(), format!("obstacles[0].{key}"), "{swarm}");
+        assert!(task.problem().contains(says), "{task}");
+        assert_eq!(swarm.problem(), task.problem());
+    }
+}
+
+#[test]
 fn a_shape_other_than_a_circle_is_inflated_by_its_radius() {
     let wall = "[[obstacles]]\nshape = \"segment\"\na = [-20.0, 20.0]\nb = [20.0, 20.0]\n";
     let thin = SwarmScenario::from_toml_str(&format!("{BASE}{wall}"), "s.toml").unwrap();
@@ -252,28 +303,6 @@ fn unknown_keys_are_syntax_errors_at_their_line() {
     let err = SwarmScenario::from_toml_str(&with("radus = 1.0"), "s.toml").unwrap_err();
     assert_eq!(err.kind(), ErrorKind::Syntax);
     assert_eq!(err.position().map(|p| p.0), Some(4));
-}
-
-/// The documented swarm ranges: `(field, parameter, range)`, one per field.
-fn documented() -> Vec<(String, String, String)> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/scenario-format.md");
-    let doc = std::fs::read_to_string(path).unwrap();
-    let section = doc
-        .split("\n### Swarm ranges\n")
-        .nth(1)
-        .expect("a `### Swarm ranges` section")
-        .split("\n### ")
-        .next()
-        .unwrap();
-    let code = |cell: &str| cell.trim().trim_matches('`').to_owned();
-    let mut out = Vec::new();
-    for row in section.lines().filter(|l| l.starts_with("| `")) {
-        let cells: Vec<&str> = row.split('|').collect();
-        for field in cells[1].split(',') {
-            out.push((code(field), code(cells[2]), code(cells[3])));
-        }
-    }
-    out
 }
 
 #[test]
@@ -393,22 +422,9 @@ fn every_documented_swarm_range_is_the_one_applied() {
             "swarm.max_wheel_speed",
         ),
     ];
-    let doc = documented();
-    assert_eq!(
-        doc.iter().map(|d| d.0.as_str()).collect::<Vec<_>>(),
-        cases.iter().map(|c| c.0).collect::<Vec<_>>(),
-        "the documented swarm fields are the ones checked here"
-    );
-    for ((field, param, range), (_, written, bad, at)) in doc.iter().zip(cases) {
-        assert_eq!(FULL.matches(written).count(), 1, "`{written}`");
-        let err = SwarmScenario::from_toml_str(&FULL.replace(written, bad), "r.toml").unwrap_err();
-        assert_eq!(err.field(), at, "{field}: {err}");
-        assert_eq!(
-            err.problem(),
-            format!("`{param}` = -2000000000 is out of range; allowed range: {range}"),
-            "{field}"
-        );
-    }
+    assert_ranges_applied(&documented("### Swarm ranges"), &cases, FULL, |text| {
+        SwarmScenario::from_toml_str(text, "r.toml").unwrap_err()
+    });
 }
 
 #[test]
