@@ -237,7 +237,7 @@ def test_wrong_types():
 
 
 def _rust_circle_report() -> str:
-    """nsb-swarm's `circle` example (RVO2's Circle, 250 robots): $NSB_SWARM_CIRCLE if set, else cargo."""
+    """nsb-swarm's `circle` example (RVO2's Circle, 250 robots, detection gap 12 m): $NSB_SWARM_CIRCLE if set, else cargo."""
     exe = os.environ.get("NSB_SWARM_CIRCLE")
     if exe:
         cmd = [exe]
@@ -245,7 +245,7 @@ def _rust_circle_report() -> str:
         cargo = shutil.which("cargo")
         assert cargo, "this test needs cargo on PATH (or NSB_SWARM_CIRCLE=path/to/circle)"
         cmd = [cargo, "run", "-q", "--release", "-p", "nsb-swarm", "--example", "circle", "--"]
-    out = subprocess.run(cmd + ["1", "20000"], cwd=ROOT, capture_output=True, text=True, check=True)
+    out = subprocess.run(cmd + ["1", "20000", "12"], cwd=ROOT, capture_output=True, text=True, check=True)
     return out.stdout
 
 
