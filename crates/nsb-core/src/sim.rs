@@ -340,6 +340,45 @@ where
         }
     }
 
+    /// Re-arms this simulation in place for a new run of a copy of
+    /// `controller` on `robot` with `settings`: the same run as
+    /// `Simulation::new(controller.clone(), robot, settings)`, bit for bit.
+    ///
+    /// A simulation is `CAP` task slots wide whatever its controller holds
+    /// (29 kB for 64 planar tasks), and `new` takes the controller by value,
+    /// so every run built with it copies that storage. Resetting one scratch
+    /// simulation per thread copies only the tasks in use
+    /// ([`Controller::clone_from`]) and allocates nothing; a Monte-Carlo
+    /// sweep (nsb-sweep) spends its time in steps instead.
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::prelude::*;
+    /// use nsb_core::paper;
+    /// use nsb_core::nalgebra::Vector2;
+    /// let template = paper::controller::<f64>(Scheme::Nsb);
+    /// let settings = Settings::new(0.05, 0.8, 60.0).unwrap();
+    /// let robot = |x| Holonomic::new(Vector2::new(x, 0.0)).unwrap();
+    /// let mut sim = Simulation::new(template.clone(), robot(0.0), settings);
+    /// for x in [0.0, 2.0] {
+    ///     sim.reset(&template, robot(x), settings);
+    ///     while sim.step().is_some() {}
+    ///     let fresh = Simulation::new(template.clone(), robot(x), settings).run();
+    ///     assert_eq!(*sim.summary(), fresh);
+    /// }
+    /// ```
+    pub fn reset(&mut self, controller: &Controller<T, K, N, CAP>, robot: R, settings: Settings<T>)
+    where
+        K: Clone,
+    {
+        self.controller.clone_from(controller);
+        self.checkpoint = robot.position();
+        self.robot = robot;
+        self.summary = Summary::new(settings.dt);
+        self.max_steps = settings.max_steps();
+        self.settings = settings;
+    }
+
     /// Takes one step, or returns `None` once the goal is reached or time is up.
     pub fn step(&mut self) -> Option<Sample<T, N>> {
         if self.summary.outcome != Outcome::Running {
@@ -421,5 +460,87 @@ where
     /// Whether the run has ended.
     pub fn is_done(&self) -> bool {
         self.summary.outcome != Outcome::Running
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::Vector2;
+
+    use super::*;
+    use crate::coordination::Scheme;
+    use crate::robot::Holonomic;
+    use crate::task::{Builtin, Goal, Obstacle};
+
+    type Sim = Simulation<f64, Builtin<f64, 2>, Holonomic<f64, 2>, 2, 4>;
+
+    /// A moving obstacle (its centre advances every step) and a goal, with
+    /// `extra` more still obstacles below the goal.
+    fn controller(scheme: Scheme, extra: usize) -> Controller<f64, Builtin<f64, 2>, 2, 4> {
+        let mut c = Controller::new(scheme).with_speed_limit(5.0).unwrap();
+        let moving = Obstacle::point(Vector2::new(20.0, -5.0), 8.0, 10.0)
+            .unwrap()
+            .with_gain(10.0)
+            .unwrap()
+            .with_velocity(Vector2::new(-0.5, 0.2))
+            .unwrap();
+        c.push(moving.into()).unwrap();
+        c.push(Goal::new(Vector2::new(40.0, -3.0), 1.0).unwrap().into())
+            .unwrap();
+        for i in 0..extra {
+            let o = Obstacle::point(Vector2::new(10.0 + 5.0 * i as f64, 8.0), 1.0, 2.0).unwrap();
+            c.push(o.into()).unwrap();
+        }
+        c
+    }
+
+    fn robot(x: f64) -> Holonomic<f64, 2> {
+        Holonomic::new(Vector2::new(x, 0.0)).unwrap()
+    }
+
+    /// Every sample and the summary.
+    fn samples(sim: &mut Sim) -> (std::vec::Vec<Sample<f64, 2>>, Summary<f64, 4>) {
+        let mut out = std::vec::Vec::new();
+        while let Some(s) = sim.step() {
+            out.push(s);
+        }
+        (out, *sim.summary())
+    }
+
+    /// A reset simulation runs the same samples as a new one, whatever the
+    /// scratch held before: a finished run, a run stopped halfway (moved
+    /// obstacle, outputs), more tasks, other settings and scheme.
+    #[test]
+    fn reset_is_a_new_run() {
+        let stall = Stall::new(20, 0.01).unwrap();
+        let long = Settings::new(0.05, 0.8, 60.0).unwrap().with_stall(stall);
+        let short = Settings::new(0.1, 0.5, 3.0).unwrap();
+        let mut scratch: Sim = Simulation::new(controller(Scheme::Lcs, 2), robot(5.0), short);
+        for _ in 0..17 {
+            scratch.step();
+        }
+        for (scheme, extra, x, settings) in [
+            (Scheme::Nsb, 0, 0.0, long),
+            (Scheme::Msc, 1, 1.0, long),
+            (Scheme::Lcs, 2, -1.0, short),
+            (Scheme::Nsb, 0, 0.0, long),
+        ] {
+            let template = controller(scheme, extra);
+            scratch.reset(&template, robot(x), settings);
+            assert!(!scratch.is_done());
+            let mut fresh = Simulation::new(template.clone(), robot(x), settings);
+            let want = samples(&mut fresh);
+            assert!(
+                want.0.len() > 10,
+                "{scheme:?}: a run of a few steps tests little"
+            );
+            assert_eq!(
+                samples(&mut scratch),
+                want,
+                "{scheme:?}, {extra} extra tasks"
+            );
+            assert_eq!(scratch.controller().slots().len(), 2 + extra);
+            assert_eq!(scratch.settings(), &settings);
+        }
     }
 }

@@ -49,7 +49,7 @@ fn main() {
         std::mem::size_of::<
             Simulation<
                 f64,
-                nsb_core::task::Builtin<f64, 2>,
+                nsb_scenario::scenario::PlanarTask,
                 PlanarRobot,
                 2,
                 { nsb_scenario::MAX_TASKS },
@@ -113,7 +113,7 @@ fn main() {
     );
     println!(
         "time in simulation steps: {:.1} % of the jobs-1 sweep's CPU time \
-         (controllers and simulations built outside the steps: {:.1} %)",
+         (re-arming the simulation for each run: {:.1} %)",
         100.0 * s(stepping) / s(c1),
         100.0 * s(setup) / s(c1)
     );
@@ -131,31 +131,47 @@ fn built(spec: &SweepSpec) -> Vec<Scenario> {
     out
 }
 
-/// The same runs' steps alone: the CPU time of building every controller
-/// and simulation, that of running their steps, and the number of steps.
-/// Built and run in batches, so that they stay in the cache as a sweep's do.
+/// The same runs' steps alone: the CPU time of re-arming a simulation for
+/// each run, that of its steps, and the number of steps.
+///
+/// A sweep re-arms one scratch simulation per thread for every run
+/// (`Simulation::reset`), so the steps run here the same way: each batch's
+/// controllers are built beforehand (untimed), then the batch is run twice,
+/// once re-arming and stepping, once re-arming only; the steps' time is the
+/// difference. (Timing each run alone would cost a read of `/proc` per run,
+/// a sizeable part of a 35 µs run.)
 fn steps_only(scenarios: &[Scenario]) -> (Duration, Duration, u64) {
     let (mut setup, mut stepping, mut steps) = (Duration::ZERO, Duration::ZERO, 0);
+    let Some(first) = scenarios.first() else {
+        return (setup, stepping, steps);
+    };
+    let mut sim = Box::new(Simulation::new(
+        first.controller(first.schemes()[0]),
+        PlanarRobot::for_scenario(first),
+        first.settings(),
+    ));
     for batch in scenarios.chunks(32) {
+        let runs: Vec<_> = batch
+            .iter()
+            .flat_map(|s| {
+                s.schemes()
+                    .iter()
+                    .map(|&k| (s.controller(k), PlanarRobot::for_scenario(s), s.settings()))
+            })
+            .collect();
         let begin = thread_cpu();
-        let mut sims = Vec::with_capacity(batch.len() * 3);
-        for s in batch {
-            for &scheme in s.schemes() {
-                sims.push(Simulation::new(
-                    s.controller(scheme),
-                    PlanarRobot::for_scenario(s),
-                    s.settings(),
-                ));
-            }
-        }
-        let built = thread_cpu();
-        for sim in &mut sims {
+        for (controller, robot, settings) in &runs {
+            sim.reset(controller, *robot, *settings);
             while sim.step().is_some() {}
             steps += sim.summary().steps() as u64;
         }
-        let end = thread_cpu();
-        setup += built - begin;
-        stepping += end - built;
+        let stepped = thread_cpu();
+        for (controller, robot, settings) in &runs {
+            sim.reset(controller, *robot, *settings);
+        }
+        let rearmed = thread_cpu();
+        setup += rearmed - stepped;
+        stepping += (stepped - begin).saturating_sub(rearmed - stepped);
     }
     (setup, stepping, steps)
 }

@@ -12,13 +12,22 @@
 //! reader), or a world the reader would refuse (a goal within some
 //! obstacle's `d`, a start inside one, a start within the goal tolerance),
 //! so that its error is the reader's.
+//!
+//! A simulation is as wide as its controller's capacity (64 tasks of up to
+//! 64 vertices: 29 kB) whatever it holds, so building one per run would
+//! copy that storage; each thread instead keeps one scratch simulation and
+//! re-arms it for every run ([`Simulation::reset`], which copies only the
+//! tasks in use).
+
+use std::cell::RefCell;
 
 use nsb_core::nalgebra::Vector2;
 use nsb_core::robot::Holonomic;
+use nsb_core::sim::{Settings, Simulation};
 use nsb_core::task::Builtin;
-use nsb_scenario::PlanarShape;
 use nsb_scenario::robot::PlanarRobot;
-use nsb_scenario::scenario::{Model, PlanarController, Scenario};
+use nsb_scenario::scenario::{Model, PlanarController, PlanarTask, Scenario};
+use nsb_scenario::{MAX_TASKS, PlanarShape};
 
 use crate::spec::SweepSpec;
 use crate::world::World;
@@ -35,6 +44,41 @@ pub(crate) struct Prototype {
 /// The prototypes of a sweep: `[count * points + point]`.
 pub(crate) struct Prototypes {
     scenarios: Vec<Option<Prototype>>,
+}
+
+/// A run of a scenario's controller on its robot.
+pub(crate) type PlanarSimulation = Simulation<f64, PlanarTask, PlanarRobot, 2, MAX_TASKS>;
+
+thread_local! {
+    /// This thread's scratch simulation (boxed: 29 kB), `None` until its
+    /// first run.
+    static SCRATCH: RefCell<Option<Box<PlanarSimulation>>> = const { RefCell::new(None) };
+}
+
+/// Calls `f` with this thread's scratch simulation re-armed for a run of
+/// `controller` on `robot` with `settings`: the same run as
+/// `Simulation::new(controller.clone(), robot, settings)`.
+pub(crate) fn rearmed<O>(
+    controller: &PlanarController,
+    robot: PlanarRobot,
+    settings: Settings<f64>,
+    f: impl FnOnce(&mut PlanarSimulation) -> O,
+) -> O {
+    SCRATCH.with(|cell| {
+        let mut scratch = cell.borrow_mut();
+        let sim = match scratch.as_mut() {
+            Some(sim) => {
+                sim.reset(controller, robot, settings);
+                sim
+            }
+            None => scratch.insert(Box::new(Simulation::new(
+                controller.clone(),
+                robot,
+                settings,
+            ))),
+        };
+        f(sim)
+    })
 }
 
 /// A world's positions, checked, ready to be written into the prototype's

@@ -6,13 +6,12 @@ use std::ops::Range;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 use nsb_core::Scheme;
-use nsb_core::sim::Simulation;
 use nsb_scenario::robot::PlanarRobot;
-use nsb_scenario::scenario::{PlanarController, Scenario, ScenarioError};
+use nsb_scenario::scenario::{Scenario, ScenarioError};
 use nsb_scenario::summary::RunSummary;
 use rayon::prelude::*;
 
-use crate::reuse::{self, Prototypes};
+use crate::reuse::{self, PlanarSimulation, Prototypes};
 use crate::spec::SweepSpec;
 use crate::world::World;
 
@@ -102,19 +101,16 @@ pub struct Results {
 /// ```
 pub fn run_one(scenario: &Scenario, scheme: Scheme) -> (RunSummary, usize) {
     let robot = PlanarRobot::for_scenario(scenario);
-    run_with(scenario, scheme, scenario.controller(scheme), robot)
+    let controller = scenario.controller(scheme);
+    reuse::rearmed(&controller, robot, scenario.settings(), |sim| {
+        run_on(scenario, scheme, sim)
+    })
 }
 
-/// [`run_one`] with the controller and robot given: those of `scenario`, or
-/// of another world of the same shape (see `reuse`).
+/// Runs `sim` (armed for `scenario` under `scheme`, or for another world
+/// of the same shape: see `reuse`) to its end.
 #[inline(always)]
-fn run_with(
-    scenario: &Scenario,
-    scheme: Scheme,
-    controller: PlanarController,
-    robot: PlanarRobot,
-) -> (RunSummary, usize) {
-    let mut sim = Simulation::new(controller, robot, scenario.settings());
+fn run_on(scenario: &Scenario, scheme: Scheme, sim: &mut PlanarSimulation) -> (RunSummary, usize) {
     let slots: Vec<usize> = scenario.obstacles().iter().map(|o| o.task).collect();
     let mut on = vec![false; slots.len()];
     let mut switches = 0;
@@ -203,11 +199,14 @@ impl SweepSpec {
                     .zip(&prototype.controllers)
                     .enumerate()
                 {
-                    let mut controller = built.clone();
-                    if !placed.apply(&mut controller) {
+                    let run = reuse::rearmed(built, placed.robot, proto.settings(), |sim| {
+                        placed
+                            .apply(sim.controller_mut())
+                            .then(|| run_on(proto, scheme, sim))
+                    });
+                    let Some((summary, switches)) = run else {
                         break;
-                    }
-                    let (summary, switches) = run_with(proto, scheme, controller, placed.robot);
+                    };
                     point.push(self.row(&world, p, s, scheme, summary, switches));
                 }
                 if point.len() == proto.schemes().len() {
