@@ -345,11 +345,12 @@ where
     /// `Simulation::new(controller.clone(), robot, settings)`, bit for bit.
     ///
     /// A simulation is `CAP` task slots wide whatever its controller holds
-    /// (29 kB for 64 planar tasks), and `new` takes the controller by value,
-    /// so every run built with it copies that storage. Resetting one scratch
-    /// simulation per thread copies only the tasks in use
-    /// ([`Controller::clone_from`]) and allocates nothing; a Monte-Carlo
-    /// sweep (nsb-sweep) spends its time in steps instead.
+    /// (86 kB for nsb-scenario's 64 planar tasks of up to 64 vertices), and
+    /// `new` takes the controller by value, so every run built with it
+    /// copies that storage. Resetting one scratch simulation per thread
+    /// copies only the tasks in use ([`Controller::clone_from`]) and
+    /// allocates nothing, so a Monte-Carlo sweep (nsb-sweep) spends its time
+    /// in steps instead.
     ///
     /// # Example
     /// ```

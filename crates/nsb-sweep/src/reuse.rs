@@ -14,7 +14,7 @@
 //! so that its error is the reader's.
 //!
 //! A simulation is as wide as its controller's capacity (64 tasks of up to
-//! 64 vertices: 29 kB) whatever it holds, so building one per run would
+//! 64 vertices: 86 kB) whatever it holds, so building one per run would
 //! copy that storage; each thread instead keeps one scratch simulation and
 //! re-arms it for every run ([`Simulation::reset`], which copies only the
 //! tasks in use).
@@ -33,7 +33,7 @@ use crate::spec::SweepSpec;
 use crate::world::World;
 
 /// A prototype: a world's scenario and its controller for each of its
-/// schemes, built once (building one copies its 29 kB several times).
+/// schemes, built once (building one copies its 86 kB several times).
 pub(crate) struct Prototype {
     /// The scenario as the reader built it.
     pub scenario: Scenario,
@@ -50,7 +50,7 @@ pub(crate) struct Prototypes {
 pub(crate) type PlanarSimulation = Simulation<f64, PlanarTask, PlanarRobot, 2, MAX_TASKS>;
 
 thread_local! {
-    /// This thread's scratch simulation (boxed: 29 kB), `None` until its
+    /// This thread's scratch simulation (boxed: 86 kB), `None` until its
     /// first run.
     static SCRATCH: RefCell<Option<Box<PlanarSimulation>>> = const { RefCell::new(None) };
 }
