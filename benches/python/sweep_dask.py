@@ -23,7 +23,7 @@ ROOT = Path(__file__).resolve().parents[2]
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--worlds", type=int, default=10000)
-    ap.add_argument("--chunk", type=int, default=500)
+    ap.add_argument("--chunk", type=int, default=2500)
     args = ap.parse_args()
     text = (ROOT / "scenarios" / "sweep-paper.toml").read_text()
     text = text.replace("worlds = 10000", f"worlds = {args.worlds}")

@@ -84,6 +84,14 @@ def test_runs_are_the_command_lines(tmp_path):
             assert np.array_equal(expected, r.runs[key][i], equal_nan=True), key
 
 
+def test_the_headline_sweep_runs_whole():
+    """All 10 000 worlds in one call: the split over worlds is deep (it once
+    overflowed a worker thread's stack from 80 worlds on, a segfault)."""
+    r = nsb.sweep(PAPER, jobs=2)
+    assert len(r.runs["run"]) == 30000
+    assert {row["runs"] for row in r.summary} == {10000}
+
+
 def test_to_pandas():
     pd = pytest.importorskip("pandas")
     df = nsb.sweep(small(3)).to_pandas()

@@ -15,6 +15,9 @@ use crate::reuse::{self, PlanarSimulation, Prototypes};
 use crate::spec::SweepSpec;
 use crate::world::World;
 
+/// Each sweep thread's stack: 16 MiB, eight times rayon's default.
+const STACK_BYTES: usize = 16 << 20;
+
 /// One run's row: where it sits in the sweep and the single-run summary
 /// (`nsb run --format json`'s fields), plus the activation switches.
 #[derive(Clone, Debug, PartialEq)]
@@ -150,6 +153,9 @@ impl SweepSpec {
     ) -> Result<Results, ScenarioError> {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(jobs.unwrap_or(0))
+            // Room for a run's simulation (~86 kB) on top of the split's frames
+            // whatever the optimiser inlines (reserved, not committed, memory).
+            .stack_size(STACK_BYTES)
             .build()
             .map_err(|e| self.sweep_error(format!("cannot start {jobs:?} threads: {e}")))?;
         let per_world: Vec<Option<Result<Vec<RunRow>, ScenarioError>>> = pool.install(|| {
@@ -179,6 +185,11 @@ impl SweepSpec {
     }
 
     /// Every run of world `k`.
+    // Never inlined: its locals (controllers of ~1 KiB tasks, ~86 kB in all)
+    // would otherwise be part of every frame of rayon's recursive split, one
+    // per level, and overflow a worker's 2 MiB stack (seen from the Python
+    // wheel's LTO build at 80 worlds); here they are on the stack once.
+    #[inline(never)]
     fn run_world(
         &self,
         k: usize,
