@@ -76,6 +76,61 @@ fn robots_come_from_the_list_then_each_circle_then_each_tiling() {
     assert_eq!(s.name, "f");
 }
 
+/// Tiled copies far apart run as their first copy does: robot k of every
+/// copy gets robot k's share of the speed jitter, so after the same steps
+/// each has moved as its twin in copy 0 (to rounding: the copies' offsets
+/// are not exact in binary).
+#[test]
+fn every_tiled_copy_runs_as_the_first_one() {
+    let text = r#"[swarm]
+radius = 0.5
+max_speed = 1.0
+jitter = 0.5
+
+[[swarm.robots]]
+start = [-40.0, 0.0]
+goal = [-30.0, 0.0]
+
+[[swarm.tiled]]
+copies = 3
+n = 8
+radius = 6.0
+spacing = 50.0
+
+[simulation]
+dt = 0.1
+duration = 3.0
+"#;
+    let s = SwarmScenario::from_toml_str(text, "tiled.toml").unwrap();
+    let mut swarm = s.swarm(Scheme::Nsb);
+    swarm.run(s.max_steps());
+    let moved: Vec<[f64; 2]> = (0..s.robots())
+        .map(|i| {
+            let (p, q) = (swarm.positions()[i], s.starts()[i]);
+            [p[0] - q[0], p[1] - q[1]]
+        })
+        .collect();
+    let (first, n) = (1, 8);
+    for copy in 1..3 {
+        for k in 0..n {
+            let (a, b) = (moved[first + k], moved[first + copy * n + k]);
+            assert!(
+                (a[0] - b[0]).abs() < 1e-9 && (a[1] - b[1]).abs() < 1e-9,
+                "copy {copy}, robot {k}: moved {b:?}, copy 0 moved {a:?}"
+            );
+        }
+    }
+    // The robots within a copy still differ in speed (the jitter acts).
+    let length = |v: [f64; 2]| v[0].hypot(v[1]);
+    let (slowest, fastest) = moved[first..first + n]
+        .iter()
+        .map(|&v| length(v))
+        .fold((f64::INFINITY, 0.0f64), |(lo, hi), l| {
+            (lo.min(l), hi.max(l))
+        });
+    assert!(fastest - slowest > 0.05, "{slowest} .. {fastest}");
+}
+
 #[test]
 fn the_shipped_circle_swap_is_a_swarm_every_robot_of_which_arrives_under_nsb() {
     let s = circle_swap();

@@ -54,6 +54,11 @@ pub(super) fn build(
     )?;
     let robots = robots::robots(&src, table)?;
     let mut options = options::options(&src, table)?;
+    // Tiled copies repeat their first copy's jitter keys; otherwise each
+    // robot's key is its index, the engine's default.
+    if robots.keys.iter().enumerate().any(|(i, &k)| k != i as u64) {
+        options.jitter_keys = Some(robots.keys.clone());
+    }
     let shapes = shapes::shapes(&src, raw.obstacles.as_ref())?;
     // Each engine obstacle's `[[obstacles]]` entry (a long outline is several).
     let mut piece_of = Vec::new();

@@ -29,6 +29,10 @@ pub(super) struct Robots {
     pub goals: Vec<[f64; 2]>,
     pub radii: Vec<f64>,
     pub max_speeds: Vec<f64>,
+    /// Each robot's key of the speed jitter (`SwarmOptions::jitter_keys`):
+    /// its index, except in `[[swarm.tiled]]`, where every copy repeats the
+    /// keys of the first so that each runs as that copy does.
+    pub keys: Vec<u64>,
     pub origins: Vec<Origin>,
     /// `origin[i]` is `origins[of[i]]`.
     pub of: Vec<usize>,
@@ -69,6 +73,7 @@ pub(super) fn robots(src: &Source<'_>, raw: &Spanned<RawSwarm>) -> Result<Robots
         goals: Vec::new(),
         radii: Vec::new(),
         max_speeds: Vec::new(),
+        keys: Vec::new(),
         origins: Vec::new(),
         of: Vec::new(),
     };
@@ -199,7 +204,14 @@ pub(super) fn robots(src: &Source<'_>, raw: &Spanned<RawSwarm>) -> Result<Robots
         )?;
         let spacing = src.number(&format!("{field}.spacing"), spacing, Param::Radius)?;
         let layout = layout::tiled_circles(copies, n, rc, spacing);
+        let first = r.starts.len() as u64;
         generated(src, &mut r, &field, &e.span(), layout, (radius, max_speed))?;
+        // Robot k of each copy is keyed as robot k of the first copy.
+        let keys = layout::tiled_keys(copies, n);
+        let at = r.keys.len() - keys.len();
+        for (to, k) in r.keys[at..].iter_mut().zip(keys) {
+            *to = first + k;
+        }
     }
     let n = r.starts.len();
     if n == 0 {
@@ -223,6 +235,7 @@ fn push(r: &mut Robots, start: [f64; 2], goal: [f64; 2], radius: f64, speed: f64
     r.goals.push(goal);
     r.radii.push(radius);
     r.max_speeds.push(speed);
+    r.keys.push(r.keys.len() as u64);
     r.of.push(r.origins.len() - 1);
 }
 
