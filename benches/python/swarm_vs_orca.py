@@ -28,7 +28,13 @@ Two nsb settings: its default detection gap (``thr = d + 6 V Δt``, 4.5 m) and
 RVO2's neighbour distance (a 12 m gap). The ratio rows divide each nsb rate by
 ORCA's measured in the same process, and give nsb's makespan over ORCA's.
 
-Usage: python benches/python/swarm_vs_orca.py [--quick] [--copies 1 4 16] [--crowd 1000] [--max-steps N]
+The largest tilings (``--capped-copies``, by default 64 and 256 copies:
+16 000 and 64 000 agents) run only their first ``--capped-steps`` steps
+(500), when every agent runs: their rows give the rates and the contacts
+of those steps, not a makespan (``—``).
+
+Usage: python benches/python/swarm_vs_orca.py [--quick] [--copies 1 4 16] [--capped-copies 64 256]
+       [--capped-steps 500] [--crowd 1000] [--max-steps N]
 """
 
 from __future__ import annotations
@@ -267,6 +273,14 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="small circles, few steps: checks the script runs")
     ap.add_argument("--copies", type=int, nargs="+", default=[1, 4, 16], help="tiled copies of the circle")
+    ap.add_argument(
+        "--capped-copies",
+        type=int,
+        nargs="*",
+        default=[64, 256],
+        help="tiled copies run only for the first --capped-steps steps (16 000 and 64 000 agents: the rate, not the makespan)",
+    )
+    ap.add_argument("--capped-steps", type=int, default=BUSY_STEPS)
     ap.add_argument("--crowd", type=int, nargs="*", default=[1000], help="agents on one big circle (as far apart as in the classic)")
     ap.add_argument("--max-steps", type=int, default=10000)
     ap.add_argument("--numpy-max-robots", type=int, default=250, help="skip the all-pairs NumPy controller beyond")
@@ -277,6 +291,7 @@ def main() -> int:
     if args.quick:
         # 40 agents on a 40 m circle (gaps of 3.3 m at the start) cross within the cap.
         per_circle, circle, copies, max_steps, crowds = 40, 40.0, [1, 2], 600, [60]
+        args.capped_copies, args.capped_steps = [3], 50
     kinds = [NsbSwarm, NsbSwarmRvo2, Orca, PushAway]
     if pyrvo is None:
         print("pyrvo is not installed (pip install pyrvo): ORCA skipped", file=sys.stderr)
@@ -295,19 +310,23 @@ def main() -> int:
     )
     print(header)
     print("|" + " --- |" * 11)
-    layouts = [(f"{k * per_circle}", tiled_circles(k, per_circle, circle, SPACING)) for k in copies]
-    layouts += [(f"{n} crowd", crowd(n, per_circle, circle)) for n in crowds]
-    for label, layout in layouts:
+    layouts = [(f"{k * per_circle}", tiled_circles(k, per_circle, circle, SPACING), max_steps) for k in copies]
+    layouts += [
+        (f"{k * per_circle} (first {args.capped_steps} steps)", tiled_circles(k, per_circle, circle, SPACING), args.capped_steps)
+        for k in args.capped_copies
+    ]
+    layouts += [(f"{n} crowd", crowd(n, per_circle, circle), max_steps) for n in crowds]
+    for label, layout, cap in layouts:
         rows = []
         for kind in kinds:
             if kind is PushAway and len(layout[0]) > args.numpy_max_robots:
                 continue
-            r = race(kind, layout, max_steps, args.threads)
+            r = race(kind, layout, cap, args.threads)
             rows.append(r)
             print(
                 f"| {label} | {r['contestant']} | {r['busy_median_rate'] / 1e6:.3f} M "
                 f"| {r['busy_rate'] / 1e6:.3f} M | {r['rate'] / 1e6:.3f} M | "
-                f"{r['median_step_us']:.0f} µs | {r['makespan'] or '—'} | {r['never']} | "
+                f"{r['median_step_us']:.0f} µs | {r['makespan'] or '—'} | {r['never'] if cap == max_steps else '—'} | "
                 f"{r['pair_steps']} | {r['touched']} | {r['closest']:.4f} m |",
                 flush=True,
             )
