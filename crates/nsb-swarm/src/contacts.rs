@@ -35,27 +35,26 @@ pub struct Contacts {
     pub closest: Option<Closest>,
 }
 
-/// What one robot sees of the pairs it is the smaller index of.
-#[derive(Clone, Copy, Default)]
+/// What one chunk of the index sees of its pairs.
+#[derive(Clone, Default)]
 struct Tally {
     pairs: usize,
     closest: Option<(f64, f64, usize, usize)>,
+    /// Robots in contact (rare: allocates only then).
+    touching: Vec<u32>,
 }
 
 /// The geometry the count reads.
 pub(crate) struct Bodies<'a> {
-    /// Where the grid indexed each robot (the controlled points).
-    pub positions: &'a [[f64; 2]],
     /// The centres of the robots' discs.
     pub centres: &'a [[f64; 2]],
     pub radii: &'a [f64],
-    pub present: &'a [bool],
+    /// The index of the robots present, over the controlled points, with
+    /// cells at least `2 (largest_radius + offset) + reach` wide (see
+    /// [`Grid::for_each_pair`]).
     pub grid: &'a Grid,
-    /// How far a disc centre may lie from the indexed point, at most.
-    pub offset: f64,
     /// The search radius beyond the two radii.
     pub reach: f64,
-    pub largest_radius: f64,
 }
 
 impl Contacts {
@@ -68,14 +67,14 @@ impl Contacts {
         touched: &mut [bool],
         parallel: bool,
     ) {
-        let count = |(c, chunk): (usize, &mut [bool])| {
+        let count = |c: usize| {
             let mut tally = Tally::default();
-            for (o, flag) in chunk.iter_mut().enumerate() {
-                let i = c * CHUNK + o;
-                if bodies.present[i] {
-                    *flag |= bodies.tally(i, &mut tally);
-                }
-            }
+            let n = bodies.grid.len();
+            bodies
+                .grid
+                .for_each_pair(c * CHUNK..((c + 1) * CHUNK).min(n), |i, j| {
+                    bodies.tally(i, j, &mut tally);
+                });
             tally
         };
         // Fixed order, exact operations (integer sums, a total order for the
@@ -83,26 +82,24 @@ impl Contacts {
         let add = |mut total: Tally, t: Tally| {
             total.pairs += t.pairs;
             total.closest = nearer(total.closest, t.closest);
+            total.touching.extend(t.touching);
             total
         };
+        let chunks = bodies.grid.len().div_ceil(CHUNK);
         let total = if parallel {
-            let tallies: Vec<Tally> = touched
-                .par_chunks_mut(CHUNK)
-                .enumerate()
-                .map(count)
-                .collect();
+            let tallies: Vec<Tally> = (0..chunks).into_par_iter().map(count).collect();
             tallies.into_iter().fold(Tally::default(), add)
         } else {
-            touched
-                .chunks_mut(CHUNK)
-                .enumerate()
-                .map(count)
-                .fold(Tally::default(), add)
+            (0..chunks).map(count).fold(Tally::default(), add)
         };
         self.pairs_now = total.pairs;
         self.pair_steps += total.pairs;
         self.most_pairs = self.most_pairs.max(total.pairs);
-        self.robots_touched = touched.iter().filter(|t| **t).count();
+        for i in total.touching {
+            let flag = &mut touched[i as usize];
+            self.robots_touched += usize::from(!*flag);
+            *flag = true;
+        }
         if let Some((gap, distance, i, j)) = total.closest
             && self.closest.is_none_or(|c| gap < c.gap)
         {
@@ -132,33 +129,29 @@ fn nearer(
 }
 
 impl Bodies<'_> {
-    /// Adds robot i's pairs with larger indices to `tally`; whether i touches anyone.
-    fn tally(&self, i: usize, tally: &mut Tally) -> bool {
-        let mut touches = false;
-        let a = self.centres[i];
-        let r = self.radii[i] + self.largest_radius + 2.0 * self.offset + self.reach;
-        self.grid.for_each_near(&self.positions[i], r, |j, _| {
-            if j == i || !self.present[j] {
-                return;
-            }
-            let b = self.centres[j];
-            let d2 = (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2);
-            let within = self.radii[i] + self.radii[j] + self.reach;
-            if d2 >= within * within {
-                return;
-            }
-            let distance = d2.sqrt();
-            let gap = distance - self.radii[i] - self.radii[j];
-            if gap < 0.0 {
-                touches = true;
-                if j > i {
-                    tally.pairs += 1;
-                }
-            }
-            if j > i && gap < self.reach {
-                tally.closest = nearer(tally.closest, Some((gap, distance, i, j)));
-            }
-        });
-        touches
+    /// Adds the pair `{a, b}` to `tally` if their discs are within `reach`.
+    #[inline]
+    fn tally(&self, a: usize, b: usize, tally: &mut Tally) {
+        let (i, j) = (a.min(b), a.max(b));
+        let (p, q) = (self.centres[i], self.centres[j]);
+        let d2 = (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
+        let within = self.radii[i] + self.radii[j] + self.reach;
+        if d2 >= within * within {
+            return;
+        }
+        let distance = d2.sqrt();
+        // Each robot's own test, in its own order of the two radii (the
+        // last bit of a gap of 0 can depend on it).
+        let gap = distance - self.radii[i] - self.radii[j];
+        if gap < 0.0 {
+            tally.pairs += 1;
+            tally.touching.push(i as u32);
+        }
+        if distance - self.radii[j] - self.radii[i] < 0.0 {
+            tally.touching.push(j as u32);
+        }
+        if gap < self.reach {
+            tally.closest = nearer(tally.closest, Some((gap, distance, i, j)));
+        }
     }
 }

@@ -1,156 +1,293 @@
-//! The neighbour index: a uniform grid over the robots' bounding box.
+//! The neighbour index: a spatial hash of uniform cells, O(robots) in memory.
+//!
+//! Cells are squares of a fixed side anchored at the origin, so where the
+//! robots are does not matter, only how many there are: tiled copies of a
+//! swarm 450 m apart cost per robot what one copy costs. Occupied cells are
+//! hashed into a table of about `2n` buckets (Teschner et al.'s spatial
+//! hashing; Fibonacci hashing of the packed cell coordinates), and the
+//! robots sorted by bucket with a counting sort, O(n) each step, into
+//! buffers kept from step to step. Two cells sharing a bucket are told
+//! apart by the cell stored with each entry, so a query visits each robot
+//! of the cells it asks for exactly once.
 //!
 //! A query visits the cells that the square `[p − r, p + r]²` touches, a
-//! superset of the robots within `r` of `p`, for any cell size. Cells a third
-//! of the search radius wide make that square's cells cover
-//! `(2r + r/3)²` on average instead of the `(3r)²` of cells as wide as the
-//! radius: 40 % fewer candidates to test. The grid is rebuilt each step by a
-//! counting sort (O(n), robots in index order within a cell, so every query
-//! visits candidates in an order fixed by the state alone). Its size is
-//! capped at about `16n` cells (64 bytes a robot): a sparse swarm gets larger
-//! cells, which is still correct, just slower, and never a memory blow-up.
+//! superset of the robots within `r` of `p`, for any cell size. The engine
+//! makes cells as wide as the longest query: 3 × 3 bucket look-ups a query
+//! (a finer grid tests fewer far candidates but looks up more buckets, and
+//! in a sparse swarm most of those are empty).
+
+/// One indexed robot.
+#[derive(Clone, Copy, Debug, Default)]
+struct Entry {
+    /// Where it was indexed: a query reads candidates' positions in bucket
+    /// order, without a jump per candidate.
+    point: [f64; 2],
+    /// Its cell, packed (see [`pack`]).
+    cell: u64,
+    index: u32,
+}
 
 /// Robots binned by cell; only the robots passed as `present` are indexed.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct Grid {
-    origin: [f64; 2],
     inv_cell: f64,
-    nx: usize,
-    ny: usize,
-    /// `start[c]..start[c + 1]` are cell c's entries in `items`.
+    /// `64 − log2(buckets)`: a bucket is the top bits of the hashed cell.
+    shift: u32,
+    /// `start[b]..start[b + 1]` are bucket b's entries.
     start: Vec<u32>,
-    items: Vec<u32>,
-    /// `points[e]` is where robot `items[e]` was indexed: a query reads the
-    /// candidates' positions in cell order, without a jump per candidate.
-    points: Vec<[f64; 2]>,
+    entries: Vec<Entry>,
+    /// Each present robot's cell and bucket, in index order (build scratch).
+    scratch: Vec<(u64, u32, u32)>,
+}
+
+impl Default for Grid {
+    fn default() -> Self {
+        Self {
+            inv_cell: 1.0,
+            shift: 63,
+            start: vec![0; 3],
+            entries: Vec::new(),
+            scratch: Vec::new(),
+        }
+    }
+}
+
+/// Fibonacci hashing's multiplier (2⁶⁴ over the golden ratio).
+const GOLDEN: u64 = 0x9e37_79b9_7f4a_7c15;
+
+/// Cell coordinates are offset by 2³¹ so that truncation (cheaper than
+/// `floor`, which baseline x86-64 lacks) is the floor for every position
+/// within 2³¹ cells of the origin; beyond, `as` saturates. Both are
+/// monotone, all a query's cell range needs to cover its square.
+const OFFSET: f64 = 2_147_483_648.0;
+
+/// A cell's coordinates in one word (row in the high half): the next cell
+/// of a row is the next word.
+#[inline]
+fn pack(x: u32, y: u32) -> u64 {
+    (u64::from(y) << 32) | u64::from(x)
 }
 
 impl Grid {
-    /// Bins `positions[i]` for every `i` with `present(i)`, in cells of side at
-    /// least `min_cell > 0`. Positions must be finite for present robots.
-    pub fn build(positions: &[[f64; 2]], min_cell: f64, present: impl Fn(usize) -> bool) -> Self {
-        let mut lo = [f64::INFINITY; 2];
-        let mut hi = [f64::NEG_INFINITY; 2];
-        let mut count = 0usize;
-        for (i, p) in positions.iter().enumerate() {
-            if present(i) {
-                count += 1;
-                for a in 0..2 {
-                    lo[a] = lo[a].min(p[a]);
-                    hi[a] = hi[a].max(p[a]);
-                }
-            }
-        }
-        if count == 0 {
-            return Self {
-                start: vec![0, 0],
-                nx: 1,
-                ny: 1,
-                inv_cell: 1.0 / min_cell,
-                ..Self::default()
-            };
-        }
-        let span = [(hi[0] - lo[0]).max(0.0), (hi[1] - lo[1]).max(0.0)];
-        // At most ≈ 16n cells: enlarge the cell until the grid fits.
-        let budget = (16 * count).max(16) as f64;
-        let mut cell = min_cell;
-        let cells = |c: f64| ((span[0] / c).floor() + 1.0) * ((span[1] / c).floor() + 1.0);
-        if cells(cell) > budget {
-            cell = ((span[0] + cell) * (span[1] + cell) / budget)
-                .sqrt()
-                .max(min_cell);
-            while cells(cell) > budget {
-                cell *= 1.25;
-            }
-        }
-        let nx = (span[0] / cell) as usize + 1;
-        let ny = (span[1] / cell) as usize + 1;
-        let mut grid = Self {
-            origin: lo,
-            inv_cell: 1.0 / cell,
-            nx,
-            ny,
-            start: vec![0; nx * ny + 1],
-            items: vec![0; count],
-            points: vec![[0.0; 2]; count],
-        };
-        for (i, p) in positions.iter().enumerate() {
-            if present(i) {
-                let c = grid.cell_of(p);
-                grid.start[c + 1] += 1;
-            }
-        }
-        for c in 0..nx * ny {
-            grid.start[c + 1] += grid.start[c];
-        }
-        let mut fill = grid.start.clone();
-        for (i, p) in positions.iter().enumerate() {
-            if present(i) {
-                let c = grid.cell_of(p);
-                grid.items[fill[c] as usize] = i as u32;
-                grid.points[fill[c] as usize] = *p;
-                fill[c] += 1;
-            }
-        }
+    /// Bins `positions[i]` for every `i` with `present(i)` in cells of side
+    /// `cell > 0`.
+    #[cfg(test)]
+    pub fn build(positions: &[[f64; 2]], cell: f64, present: impl Fn(usize) -> bool) -> Self {
+        let mut grid = Self::default();
+        grid.rebuild(positions, cell, present);
         grid
     }
 
+    /// Re-bins `positions[i]` for every `i` with `present(i)` in cells of
+    /// side `cell > 0`, reusing the buffers of the previous build.
+    pub fn rebuild(&mut self, positions: &[[f64; 2]], cell: f64, present: impl Fn(usize) -> bool) {
+        self.inv_cell = 1.0 / cell;
+        self.scratch.clear();
+        for (i, p) in positions.iter().enumerate() {
+            if present(i) {
+                self.scratch.push((self.cell_of(p), 0, i as u32));
+            }
+        }
+        let count = self.scratch.len();
+        let buckets = (2 * count).next_power_of_two().max(2);
+        self.shift = 64 - buckets.trailing_zeros();
+        self.start.clear();
+        self.start.resize(buckets + 1, 0);
+        let shift = self.shift;
+        for s in &mut self.scratch {
+            let b = (s.0.wrapping_mul(GOLDEN) >> shift) as u32;
+            s.1 = b;
+            self.start[b as usize] += 1;
+        }
+        // Inclusive prefix sums (each bucket's end), then a scatter from the
+        // last robot down that leaves every `start[b]` at its bucket's
+        // beginning, with the robots of a bucket in index order.
+        let mut sum = 0;
+        for s in &mut self.start[..buckets] {
+            sum += *s;
+            *s = sum;
+        }
+        self.start[buckets] = sum;
+        self.entries.clear();
+        self.entries.resize(count, Entry::default());
+        for &(cell, b, index) in self.scratch.iter().rev() {
+            let at = &mut self.start[b as usize];
+            *at -= 1;
+            self.entries[*at as usize] = Entry {
+                point: positions[index as usize],
+                cell,
+                index,
+            };
+        }
+    }
+
     #[inline]
-    fn coordinate(&self, x: f64, axis: usize, n: usize) -> usize {
-        // Truncation is the floor for the positive values that are kept (and
-        // `as` maps NaN to 0): no call to `floor`, which baseline x86-64 lacks.
-        let c = ((x - self.origin[axis]) * self.inv_cell) as isize;
-        if c <= 0 { 0 } else { (c as usize).min(n - 1) }
+    fn coordinate(&self, x: f64) -> u32 {
+        (x * self.inv_cell + OFFSET) as u32
     }
 
-    fn cell_of(&self, p: &[f64; 2]) -> usize {
-        self.coordinate(p[1], 1, self.ny) * self.nx + self.coordinate(p[0], 0, self.nx)
+    #[inline]
+    fn cell_of(&self, p: &[f64; 2]) -> u64 {
+        pack(self.coordinate(p[0]), self.coordinate(p[1]))
     }
 
-    /// Calls `visit(j, p_j)` for every indexed robot j (indexed at `p_j`) in
-    /// the cells that the square `[p − r, p + r]²` touches (a superset of
-    /// those within `r` of `p`), cell by cell in row-major order and by index
-    /// within a cell.
+    #[inline]
+    fn bucket(&self, cell: u64) -> usize {
+        (cell.wrapping_mul(GOLDEN) >> self.shift) as usize
+    }
+
+    /// Calls `visit(j, p_j)` once for every indexed robot j (indexed at
+    /// `p_j`) in the cells that the square `[p − r, p + r]²` touches (a
+    /// superset of those within `r` of `p`), cell by cell in row-major order
+    /// and by index within a cell.
     #[inline]
     pub fn for_each_near(&self, p: &[f64; 2], r: f64, mut visit: impl FnMut(usize, &[f64; 2])) {
-        let x0 = self.coordinate(p[0] - r, 0, self.nx);
-        let x1 = self.coordinate(p[0] + r, 0, self.nx);
-        let y0 = self.coordinate(p[1] - r, 1, self.ny);
-        let y1 = self.coordinate(p[1] + r, 1, self.ny);
-        for y in y0..=y1 {
-            let row = y * self.nx;
-            let (a, b) = (
-                self.start[row + x0] as usize,
-                self.start[row + x1 + 1] as usize,
-            );
-            for (&j, q) in self.items[a..b].iter().zip(&self.points[a..b]) {
-                visit(j as usize, q);
+        let x0 = self.coordinate(p[0] - r);
+        let x1 = self.coordinate(p[0] + r);
+        let y0 = self.coordinate(p[1] - r);
+        let y1 = self.coordinate(p[1] + r);
+        let (nx, ny) = (u64::from(x1 - x0) + 1, u64::from(y1 - y0) + 1);
+        if nx * ny > self.entries.len() as u64 {
+            // More cells to look up than robots (a radius far beyond the
+            // cell): one pass over all of them costs less.
+            self.for_each_in_range(x0, x1, y0, y1, visit);
+            return;
+        }
+        for y in u64::from(y0)..u64::from(y1) + 1 {
+            for x in u64::from(x0)..u64::from(x1) + 1 {
+                let cell = (y << 32) | x;
+                let b = self.bucket(cell);
+                let (a, z) = (self.start[b] as usize, self.start[b + 1] as usize);
+                for e in &self.entries[a..z] {
+                    if e.cell == cell {
+                        visit(e.index as usize, &e.point);
+                    }
+                }
             }
         }
     }
 
-    /// The number of cells.
-    #[cfg(test)]
-    pub fn cells(&self) -> usize {
-        self.nx * self.ny
+    /// The number of indexed robots.
+    pub fn len(&self) -> usize {
+        self.entries.len()
+    }
+
+    /// Calls `visit(i, j)` once for every unordered pair of indexed robots
+    /// closer than `0.999` cell (and some farther) of which the first lies
+    /// among the entries `range` (in the index's own order): the pairs of
+    /// each robot's own cell after it, and of the four cells ahead of its
+    /// cell (right, and the three of the next row). Over all entries, every
+    /// such pair once: half the look-ups and tests of a query per robot.
+    #[inline]
+    pub fn for_each_pair(
+        &self,
+        range: std::ops::Range<usize>,
+        mut visit: impl FnMut(usize, usize),
+    ) {
+        for k in range {
+            let e = &self.entries[k];
+            let i = e.index as usize;
+            let end = self.start[self.bucket(e.cell) + 1] as usize;
+            for f in &self.entries[k + 1..end] {
+                if f.cell == e.cell {
+                    visit(i, f.index as usize);
+                }
+            }
+            // Wrapping at the ends of the u32 range only adds far pairs,
+            // which the caller's distance test drops.
+            let next_row = e.cell.wrapping_add(1 << 32);
+            for cell in [
+                e.cell.wrapping_add(1),
+                next_row.wrapping_sub(1),
+                next_row,
+                next_row.wrapping_add(1),
+            ] {
+                let b = self.bucket(cell);
+                let (a, z) = (self.start[b] as usize, self.start[b + 1] as usize);
+                for f in &self.entries[a..z] {
+                    if f.cell == cell {
+                        visit(i, f.index as usize);
+                    }
+                }
+            }
+        }
+    }
+
+    /// The robots whose cells lie in `[x0, x1] × [y0, y1]`, in that order.
+    #[cold]
+    fn for_each_in_range(
+        &self,
+        x0: u32,
+        x1: u32,
+        y0: u32,
+        y1: u32,
+        mut visit: impl FnMut(usize, &[f64; 2]),
+    ) {
+        let mut found: Vec<&Entry> = self
+            .entries
+            .iter()
+            .filter(|e| {
+                let (x, y) = (e.cell as u32, (e.cell >> 32) as u32);
+                (x0..=x1).contains(&x) && (y0..=y1).contains(&y)
+            })
+            .collect();
+        found.sort_unstable_by_key(|e| (e.cell, e.index));
+        for e in found {
+            visit(e.index as usize, &e.point);
+        }
     }
 
     /// Bytes held by the index.
     pub fn bytes(&self) -> usize {
-        (self.start.capacity() + self.items.capacity()) * std::mem::size_of::<u32>()
-            + self.points.capacity() * std::mem::size_of::<[f64; 2]>()
+        use std::mem::size_of;
+        self.start.capacity() * size_of::<u32>()
+            + self.entries.capacity() * size_of::<Entry>()
+            + self.scratch.capacity() * size_of::<(u64, u32, u32)>()
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    /// The robots `for_each_near` visits within `r` of each present robot,
+    /// against a brute-force scan; each visited at most once, at its position.
+    fn check(p: &[[f64; 2]], cell: f64, r: f64, present: impl Fn(usize) -> bool + Copy) {
+        let grid = Grid::build(p, cell, present);
+        let mut seen = vec![usize::MAX; p.len()];
+        for (i, a) in p.iter().enumerate() {
+            let mut found = Vec::new();
+            grid.for_each_near(a, r, |j, q| {
+                assert!(present(j), "robot {j} is not indexed");
+                assert_eq!(*q, p[j]);
+                assert_ne!(seen[j], i, "robot {j} visited twice from {i}");
+                seen[j] = i;
+                let d = ((p[j][0] - a[0]).powi(2) + (p[j][1] - a[1]).powi(2)).sqrt();
+                if d < r {
+                    found.push(j);
+                }
+            });
+            found.sort_unstable();
+            let expected: Vec<usize> = (0..p.len())
+                .filter(|&j| present(j))
+                .filter(|&j| ((p[j][0] - a[0]).powi(2) + (p[j][1] - a[1]).powi(2)).sqrt() < r)
+                .collect();
+            assert_eq!(found, expected, "robot {i}");
+        }
+    }
 
     /// Every pair within `r` is found, compared with a brute-force scan, for
-    /// a spread-out swarm that hits the cell cap and a dense one that does not.
+    /// a dense swarm and a spread-out one, with cells finer and coarser
+    /// than the radius.
     #[test]
     fn finds_every_robot_within_the_radius() {
-        for (spread, r) in [(30.0, 2.0), (5000.0, 3.0)] {
+        for (spread, r, cell) in [
+            (30.0, 2.0, 2.0),
+            (5000.0, 3.0, 3.0),
+            (30.0, 2.0, 0.7),
+            (30.0, 2.0, 9.0),
+        ] {
             let mut seed = 12345u64;
             let mut next = || {
                 seed = seed
@@ -159,26 +296,101 @@ mod tests {
                 (seed >> 11) as f64 / (1u64 << 53) as f64
             };
             let p: Vec<[f64; 2]> = (0..400)
-                .map(|_| [next() * spread, next() * spread])
+                .map(|_| [next() * spread - spread / 2.0, next() * spread])
                 .collect();
-            let grid = Grid::build(&p, r, |i| i % 7 != 3);
-            assert!(grid.cells() <= 16 * 400);
-            for (i, a) in p.iter().enumerate() {
-                let mut found = Vec::new();
-                grid.for_each_near(a, r, |j, q| {
-                    assert_eq!(*q, p[j]);
-                    let d = ((p[j][0] - a[0]).powi(2) + (p[j][1] - a[1]).powi(2)).sqrt();
-                    if d < r {
-                        found.push(j);
-                    }
-                });
-                found.sort_unstable();
-                let expected: Vec<usize> = (0..p.len())
-                    .filter(|&j| j % 7 != 3)
-                    .filter(|&j| ((p[j][0] - a[0]).powi(2) + (p[j][1] - a[1]).powi(2)).sqrt() < r)
-                    .collect();
-                assert_eq!(found, expected, "robot {i}");
-            }
+            check(&p, cell, r, |i| i % 7 != 3);
+        }
+    }
+
+    /// Memory grows with the robots, not with the area they cover.
+    #[test]
+    fn memory_does_not_grow_with_the_extent() {
+        let near: Vec<[f64; 2]> = (0..256)
+            .map(|i| [(i % 16) as f64, (i / 16) as f64])
+            .collect();
+        let far: Vec<[f64; 2]> = near.iter().map(|p| [p[0] * 1e5, p[1] * 1e5]).collect();
+        let (a, b) = (
+            Grid::build(&near, 1.0, |_| true),
+            Grid::build(&far, 1.0, |_| true),
+        );
+        assert_eq!(a.bytes(), b.bytes());
+        assert!(a.bytes() <= 256 * 80, "{} bytes", a.bytes());
+    }
+
+    /// A radius far beyond the cells (more cells than robots) takes the
+    /// scan of every entry, with the same result.
+    #[test]
+    fn a_huge_radius_still_finds_everyone() {
+        let p: Vec<[f64; 2]> = (0..50).map(|i| [i as f64 * 3.0, -(i as f64)]).collect();
+        check(&p, 0.5, 400.0, |i| i != 7);
+    }
+
+    /// Every pair closer than 0.999 cell, once, against brute force.
+    fn check_pairs(p: &[[f64; 2]], cell: f64, present: impl Fn(usize) -> bool + Copy) {
+        let grid = Grid::build(p, cell, present);
+        let r = 0.999 * cell;
+        let mut found = Vec::new();
+        let n = grid.len();
+        for from in (0..n).step_by(7) {
+            grid.for_each_pair(from..(from + 7).min(n), |i, j| {
+                assert_ne!(i, j);
+                found.push((i.min(j), i.max(j)));
+            });
+        }
+        let all = found.len();
+        found.sort_unstable();
+        found.dedup();
+        assert_eq!(found.len(), all, "a pair visited twice");
+        let close = |&(i, j): &(usize, usize)| {
+            ((p[j][0] - p[i][0]).powi(2) + (p[j][1] - p[i][1]).powi(2)).sqrt() < r
+        };
+        let found: Vec<(usize, usize)> = found.into_iter().filter(close).collect();
+        let expected: Vec<(usize, usize)> = (0..p.len())
+            .flat_map(|i| (i + 1..p.len()).map(move |j| (i, j)))
+            .filter(|&(i, j)| present(i) && present(j))
+            .filter(close)
+            .collect();
+        assert_eq!(found, expected);
+    }
+
+    #[test]
+    fn finds_every_pair_within_a_cell() {
+        let mut seed = 99u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let p: Vec<[f64; 2]> = (0..300)
+            .map(|_| [next() * 40.0 - 20.0, next() * 40.0 - 20.0])
+            .collect();
+        for cell in [0.5, 2.0, 7.0] {
+            check_pairs(&p, cell, |i| i % 5 != 1);
+        }
+    }
+
+    proptest! {
+        /// Clusters far apart (up to ±1e9, the engine's range), robots not
+        /// present, any cell size: the grid finds what brute force finds.
+        #[test]
+        fn matches_brute_force(
+            centres in prop::collection::vec((-1e9f64..1e9, -1e9f64..1e9), 1..5),
+            offsets in prop::collection::vec((0usize..5, -20.0f64..20.0, -20.0f64..20.0, any::<bool>()), 1..120),
+            cell in 0.3f64..30.0,
+            r in 0.1f64..25.0,
+        ) {
+            let robots: Vec<([f64; 2], bool)> = offsets
+                .iter()
+                .map(|&(c, dx, dy, here)| {
+                    let (x, y) = centres[c % centres.len()];
+                    ([x + dx, y + dy], here)
+                })
+                .collect();
+            let p: Vec<[f64; 2]> = robots.iter().map(|r| r.0).collect();
+            let present: Vec<bool> = robots.iter().map(|r| r.1).collect();
+            check(&p, cell, r, |i| present[i]);
+            check_pairs(&p, cell, |i| present[i]);
         }
     }
 }

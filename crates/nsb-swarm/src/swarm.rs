@@ -269,18 +269,19 @@ impl Swarm {
             self.running[i] = a.outcome == Outcome::Running;
         }
         let r = &self.recipe;
-        let reach = r.detection + 2.0 * (r.largest_radius + r.look_ahead);
+        // Cells as wide as the longest gather query (see `Agent::gather`),
+        // and wider than the farthest pair of points whose discs the
+        // contact count tests (see `Grid::for_each_pair`).
+        let gather = r.detection + 2.0 * (r.largest_radius + r.look_ahead);
+        let contact = 2.0 * (r.largest_radius + r.look_ahead) + r.clearance;
+        let cell = gather.max(contact / 0.99);
         let present = &self.present;
-        self.grid = Grid::build(&self.positions, reach / 3.0, |i| present[i]);
+        self.grid.rebuild(&self.positions, cell, |i| present[i]);
         let bodies = Bodies {
-            positions: &self.positions,
             centres: &self.centres,
             radii: &self.radii,
-            present: &self.present,
             grid: &self.grid,
-            offset: r.look_ahead,
             reach: r.clearance,
-            largest_radius: r.largest_radius,
         };
         let parallel = !self.serial && crate::parallel();
         self.contacts
