@@ -55,6 +55,9 @@ pub(crate) struct Bodies<'a> {
     pub grid: &'a Grid,
     /// The search radius beyond the two radii.
     pub reach: f64,
+    /// How far apart two indexed points may be for their discs to come
+    /// within `reach`, at most (below `0.999` cell).
+    pub points_within: f64,
 }
 
 impl Contacts {
@@ -70,11 +73,13 @@ impl Contacts {
         let count = |c: usize| {
             let mut tally = Tally::default();
             let n = bodies.grid.len();
-            bodies
-                .grid
-                .for_each_pair(c * CHUNK..((c + 1) * CHUNK).min(n), |i, j| {
+            bodies.grid.for_each_pair(
+                c * CHUNK..((c + 1) * CHUNK).min(n),
+                bodies.points_within,
+                |i, j| {
                     bodies.tally(i, j, &mut tally);
-                });
+                },
+            );
             tally
         };
         // Fixed order, exact operations (integer sums, a total order for the

@@ -173,7 +173,7 @@ impl Grid {
     }
 
     /// Calls `visit(i, j)` once for every unordered pair of indexed robots
-    /// closer than `0.999` cell (and some farther) of which the first lies
+    /// closer than `r ≤ 0.999` cell (their indexed points) of which the first lies
     /// among the entries `range` (in the index's own order): the pairs of
     /// each robot's own cell after it, and of the four cells ahead of its
     /// cell (right, and the three of the next row). Over all entries, every
@@ -182,14 +182,19 @@ impl Grid {
     pub fn for_each_pair(
         &self,
         range: std::ops::Range<usize>,
+        r: f64,
         mut visit: impl FnMut(usize, usize),
     ) {
+        let r2 = r * r;
+        let near = |e: &Entry, f: &Entry| {
+            (e.point[0] - f.point[0]).powi(2) + (e.point[1] - f.point[1]).powi(2) < r2
+        };
         for k in range {
             let e = &self.entries[k];
             let i = e.index as usize;
             let end = self.start[self.bucket(e.cell) + 1] as usize;
             for f in &self.entries[k + 1..end] {
-                if f.cell == e.cell {
+                if f.cell == e.cell && near(e, f) {
                     visit(i, f.index as usize);
                 }
             }
@@ -205,7 +210,7 @@ impl Grid {
                 let b = self.bucket(cell);
                 let (a, z) = (self.start[b] as usize, self.start[b + 1] as usize);
                 for f in &self.entries[a..z] {
-                    if f.cell == cell {
+                    if f.cell == cell && near(e, f) {
                         visit(i, f.index as usize);
                     }
                 }
@@ -325,14 +330,13 @@ mod tests {
         check(&p, 0.5, 400.0, |i| i != 7);
     }
 
-    /// Every pair closer than 0.999 cell, once, against brute force.
-    fn check_pairs(p: &[[f64; 2]], cell: f64, present: impl Fn(usize) -> bool + Copy) {
+    /// Every pair closer than `r` ≤ 0.999 cell, once, against brute force.
+    fn check_pairs(p: &[[f64; 2]], cell: f64, r: f64, present: impl Fn(usize) -> bool + Copy) {
         let grid = Grid::build(p, cell, present);
-        let r = 0.999 * cell;
         let mut found = Vec::new();
         let n = grid.len();
         for from in (0..n).step_by(7) {
-            grid.for_each_pair(from..(from + 7).min(n), |i, j| {
+            grid.for_each_pair(from..(from + 7).min(n), r, |i, j| {
                 assert_ne!(i, j);
                 found.push((i.min(j), i.max(j)));
             });
@@ -366,7 +370,8 @@ mod tests {
             .map(|_| [next() * 40.0 - 20.0, next() * 40.0 - 20.0])
             .collect();
         for cell in [0.5, 2.0, 7.0] {
-            check_pairs(&p, cell, |i| i % 5 != 1);
+            check_pairs(&p, cell, 0.999 * cell, |i| i % 5 != 1);
+            check_pairs(&p, cell, 0.4 * cell, |i| i % 5 != 1);
         }
     }
 
@@ -390,7 +395,8 @@ mod tests {
             let p: Vec<[f64; 2]> = robots.iter().map(|r| r.0).collect();
             let present: Vec<bool> = robots.iter().map(|r| r.1).collect();
             check(&p, cell, r, |i| present[i]);
-            check_pairs(&p, cell, |i| present[i]);
+            check_pairs(&p, cell, 0.999 * cell, |i| present[i]);
+            check_pairs(&p, cell, r.min(0.999 * cell), |i| present[i]);
         }
     }
 }

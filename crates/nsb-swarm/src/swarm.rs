@@ -282,6 +282,9 @@ impl Swarm {
             radii: &self.radii,
             grid: &self.grid,
             reach: r.clearance,
+            // With a margin for rounding: a pair whose discs come within
+            // `clearance` has points closer than `contact`.
+            points_within: contact * 1.001,
         };
         let parallel = !self.serial && crate::parallel();
         self.contacts
