@@ -108,7 +108,7 @@ impl Grid {
             *s = sum;
         }
         self.start[buckets] = sum;
-        self.entries.clear();
+        // Every entry is overwritten below: no need to clear them first.
         self.entries.resize(count, Entry::default());
         for &(cell, b, index) in self.scratch.iter().rev() {
             let at = &mut self.start[b as usize];
@@ -136,6 +136,19 @@ impl Grid {
         (cell.wrapping_mul(GOLDEN) >> self.shift) as usize
     }
 
+    /// The entries of `cell` and of the cells sharing its bucket, through
+    /// `start` (`self.start`, whose length `mask + 2` the caller checked
+    /// once, so that the two reads need no bounds check of their own).
+    #[inline(always)]
+    fn candidates<'a>(&'a self, start: &[u32], mask: usize, cell: u64) -> &'a [Entry] {
+        let b = self.bucket(cell) & mask;
+        let (a, z) = (start[b] as usize, start[b + 1] as usize);
+        if a == z {
+            return &[];
+        }
+        self.entries.get(a..z).unwrap_or_default()
+    }
+
     /// Calls `visit(j, p_j)` once for every indexed robot j (indexed at
     /// `p_j`) in the cells that the square `[p − r, p + r]²` touches (a
     /// superset of those within `r` of `p`), cell by cell in row-major order
@@ -153,18 +166,24 @@ impl Grid {
             self.for_each_in_range(x0, x1, y0, y1, visit);
             return;
         }
+        let (start, mask) = self.table();
         for y in u64::from(y0)..u64::from(y1) + 1 {
             for x in u64::from(x0)..u64::from(x1) + 1 {
                 let cell = (y << 32) | x;
-                let b = self.bucket(cell);
-                let (a, z) = (self.start[b] as usize, self.start[b + 1] as usize);
-                for e in &self.entries[a..z] {
+                for e in self.candidates(start, mask, cell) {
                     if e.cell == cell {
                         visit(e.index as usize, &e.point);
                     }
                 }
             }
         }
+    }
+
+    /// The bucket starts and the mask of a bucket number (`buckets − 1`).
+    #[inline(always)]
+    fn table(&self) -> (&[u32], usize) {
+        let mask = self.start.len().saturating_sub(2);
+        (&self.start[..mask + 2], mask)
     }
 
     /// The number of indexed robots.
@@ -189,11 +208,13 @@ impl Grid {
         let near = |e: &Entry, f: &Entry| {
             (e.point[0] - f.point[0]).powi(2) + (e.point[1] - f.point[1]).powi(2) < r2
         };
+        let (start, mask) = self.table();
         for k in range {
             let e = &self.entries[k];
             let i = e.index as usize;
-            let end = self.start[self.bucket(e.cell) + 1] as usize;
-            for f in &self.entries[k + 1..end] {
+            // The rest of its own bucket: this robot's entry is in it.
+            let end = start[(self.bucket(e.cell) & mask) + 1] as usize;
+            for f in self.entries.get(k + 1..end).unwrap_or_default() {
                 if f.cell == e.cell && near(e, f) {
                     visit(i, f.index as usize);
                 }
@@ -207,9 +228,7 @@ impl Grid {
                 next_row,
                 next_row.wrapping_add(1),
             ] {
-                let b = self.bucket(cell);
-                let (a, z) = (self.start[b] as usize, self.start[b + 1] as usize);
-                for f in &self.entries[a..z] {
+                for f in self.candidates(start, mask, cell) {
                     if f.cell == cell && near(e, f) {
                         visit(i, f.index as usize);
                     }
