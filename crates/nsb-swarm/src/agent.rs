@@ -13,8 +13,8 @@ use nsb_core::nalgebra::Vector2;
 use nsb_core::prelude::*;
 use nsb_core::task::{Distance, Escape, Memory};
 
-use crate::grid::Grid;
 use crate::halfplane::{self, HalfPlane};
+use crate::neighbours::Neighbours;
 use crate::options::MAX_TASKS;
 
 /// What a keep-apart level keeps apart from.
@@ -136,7 +136,8 @@ pub(crate) struct World<'a> {
     pub radii: &'a [f64],
     /// Whether each robot is running (reacts to its neighbours).
     pub running: &'a [bool],
-    pub grid: &'a Grid,
+    /// Each robot's neighbours within reach (see [`crate::neighbours`]).
+    pub neighbours: &'a Neighbours,
     pub obstacles: &'a [Shape<f64, 2>],
     pub recipe: &'a Recipe,
     /// The step being taken, `k`.
@@ -376,10 +377,12 @@ impl Agent {
     ) {
         let r = world.recipe;
         let own = world.radii[i] + r.look_ahead;
-        let reach = r.detection + own + r.largest_radius + r.look_ahead;
         let room = LEVELS.min(r.neighbours);
         let mut found = Nearest::new(room);
-        world.grid.for_each_near(&[p.x, p.y], reach, |j, q| {
+        // Every robot whose point is within the largest reach of any pair,
+        // `thr + 2 (largest radius + look-ahead)`, found by the grid's sweep.
+        for &j in world.neighbours.of(i) {
+            let (j, q) = (j as usize, &world.positions[j as usize]);
             let (dx, dy) = (q[0] - p.x, q[1] - p.y);
             let contact = own + world.radii[j] + r.look_ahead;
             let within = r.detection + contact;
@@ -390,7 +393,7 @@ impl Agent {
                     key: Key::Robot(j as u32),
                 });
             }
-        });
+        }
         // With no obstacle yet, the K nearest are the list the obstacles join.
         for c in found.as_slice() {
             let _ = near.push(*c);

@@ -5,6 +5,7 @@ use rayon::prelude::*;
 
 use crate::CHUNK;
 use crate::grid::Grid;
+use crate::neighbours::Neighbours;
 
 /// The closest two robots seen in a run (among pairs closer than the clearance `d`).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -42,6 +43,8 @@ struct Tally {
     closest: Option<(f64, f64, usize, usize)>,
     /// Robots in contact (rare: allocates only then).
     touching: Vec<u32>,
+    /// The pairs of points within `Bodies::link_within`.
+    links: Vec<(u32, u32)>,
 }
 
 /// The geometry the count reads.
@@ -56,28 +59,37 @@ pub(crate) struct Bodies<'a> {
     /// The search radius beyond the two radii.
     pub reach: f64,
     /// How far apart two indexed points may be for their discs to come
-    /// within `reach`, at most (below `0.999` cell).
+    /// within `reach`, at most.
     pub points_within: f64,
+    /// The pairs of points closer than this (below `0.999` cell, at least
+    /// `points_within`) become each other's neighbours.
+    pub link_within: f64,
 }
 
 impl Contacts {
     /// Adds the state `step` of `bodies`; `touched[i]` records robot i's contacts.
     /// With `parallel`, robots are counted in chunks on rayon's threads.
+    /// The same sweep of the grid gives `links` every robot's neighbours.
     pub(crate) fn record(
         &mut self,
         step: usize,
         bodies: &Bodies<'_>,
         touched: &mut [bool],
+        links: &mut Neighbours,
         parallel: bool,
     ) {
+        let near2 = bodies.points_within * bodies.points_within;
         let count = |c: usize| {
             let mut tally = Tally::default();
             let n = bodies.grid.len();
             bodies.grid.for_each_pair(
                 c * CHUNK..((c + 1) * CHUNK).min(n),
-                bodies.points_within,
-                |i, j| {
-                    bodies.tally(i, j, &mut tally);
+                bodies.link_within,
+                |i, j, d2| {
+                    tally.links.push((i as u32, j as u32));
+                    if d2 < near2 {
+                        bodies.tally(i, j, &mut tally);
+                    }
                 },
             );
             tally
@@ -88,6 +100,11 @@ impl Contacts {
             total.pairs += t.pairs;
             total.closest = nearer(total.closest, t.closest);
             total.touching.extend(t.touching);
+            if total.links.is_empty() {
+                total.links = t.links;
+            } else {
+                total.links.extend(t.links);
+            }
             total
         };
         let chunks = bodies.grid.len().div_ceil(CHUNK);
@@ -97,6 +114,7 @@ impl Contacts {
         } else {
             (0..chunks).map(count).fold(Tally::default(), add)
         };
+        links.rebuild(touched.len(), &total.links);
         self.pairs_now = total.pairs;
         self.pair_steps += total.pairs;
         self.most_pairs = self.most_pairs.max(total.pairs);

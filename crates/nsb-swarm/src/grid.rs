@@ -152,8 +152,9 @@ impl Grid {
     /// Calls `visit(j, p_j)` once for every indexed robot j (indexed at
     /// `p_j`) in the cells that the square `[p − r, p + r]²` touches (a
     /// superset of those within `r` of `p`), cell by cell in row-major order
-    /// and by index within a cell.
-    #[inline]
+    /// and by index within a cell. (The engine's robots read the lists of
+    /// the pair sweep instead; this is the index's query and its test's.)
+    #[cfg(test)]
     pub fn for_each_near(&self, p: &[f64; 2], r: f64, mut visit: impl FnMut(usize, &[f64; 2])) {
         let x0 = self.coordinate(p[0] - r);
         let x1 = self.coordinate(p[0] + r);
@@ -191,8 +192,9 @@ impl Grid {
         self.entries.len()
     }
 
-    /// Calls `visit(i, j)` once for every unordered pair of indexed robots
-    /// closer than `r ≤ 0.999` cell (their indexed points) of which the first lies
+    /// Calls `visit(i, j, d²)` once for every unordered pair of indexed
+    /// robots whose indexed points are closer than `r ≤ 0.999` cell (`d` apart),
+    /// of which the first lies
     /// among the entries `range` (in the index's own order): the pairs of
     /// each robot's own cell after it, and of the four cells ahead of its
     /// cell (right, and the three of the next row). Over all entries, every
@@ -202,11 +204,13 @@ impl Grid {
         &self,
         range: std::ops::Range<usize>,
         r: f64,
-        mut visit: impl FnMut(usize, usize),
+        mut visit: impl FnMut(usize, usize, f64),
     ) {
         let r2 = r * r;
-        let near = |e: &Entry, f: &Entry| {
-            (e.point[0] - f.point[0]).powi(2) + (e.point[1] - f.point[1]).powi(2) < r2
+        // The squared distance as a robot's gather computes it, bit for bit.
+        let d2 = |e: &Entry, f: &Entry| {
+            let (dx, dy) = (f.point[0] - e.point[0], f.point[1] - e.point[1]);
+            dx * dx + dy * dy
         };
         let (start, mask) = self.table();
         for k in range {
@@ -215,8 +219,11 @@ impl Grid {
             // The rest of its own bucket: this robot's entry is in it.
             let end = start[(self.bucket(e.cell) & mask) + 1] as usize;
             for f in self.entries.get(k + 1..end).unwrap_or_default() {
-                if f.cell == e.cell && near(e, f) {
-                    visit(i, f.index as usize);
+                if f.cell == e.cell {
+                    let d2 = d2(e, f);
+                    if d2 < r2 {
+                        visit(i, f.index as usize, d2);
+                    }
                 }
             }
             // Wrapping at the ends of the u32 range only adds far pairs,
@@ -229,8 +236,11 @@ impl Grid {
                 next_row.wrapping_add(1),
             ] {
                 for f in self.candidates(start, mask, cell) {
-                    if f.cell == cell && near(e, f) {
-                        visit(i, f.index as usize);
+                    if f.cell == cell {
+                        let d2 = d2(e, f);
+                        if d2 < r2 {
+                            visit(i, f.index as usize, d2);
+                        }
                     }
                 }
             }
@@ -238,6 +248,7 @@ impl Grid {
     }
 
     /// The robots whose cells lie in `[x0, x1] × [y0, y1]`, in that order.
+    #[cfg(test)]
     #[cold]
     fn for_each_in_range(
         &self,
@@ -355,7 +366,7 @@ mod tests {
         let mut found = Vec::new();
         let n = grid.len();
         for from in (0..n).step_by(7) {
-            grid.for_each_pair(from..(from + 7).min(n), r, |i, j| {
+            grid.for_each_pair(from..(from + 7).min(n), r, |i, j, _| {
                 assert_ne!(i, j);
                 found.push((i.min(j), i.max(j)));
             });

@@ -7,6 +7,7 @@ pub mod error;
 mod grid;
 pub mod halfplane;
 pub mod layout;
+mod neighbours;
 pub mod options;
 pub mod report;
 mod swarm;

@@ -22,6 +22,7 @@ use crate::agent::{Agent, Body, KeepApart, Recipe, World};
 use crate::contacts::{Bodies, Contacts};
 use crate::error::SwarmError;
 use crate::grid::Grid;
+use crate::neighbours::Neighbours;
 use crate::options::{MAX_TASKS, Model, SwarmOptions};
 use crate::report::Report;
 
@@ -100,6 +101,7 @@ pub struct Swarm {
     obstacles: Vec<Shape<f64, 2>>,
     recipe: Recipe,
     grid: Grid,
+    neighbours: Neighbours,
     steps: usize,
     last_arrival: Option<usize>,
     contacts: Contacts,
@@ -182,6 +184,7 @@ impl Swarm {
             obstacles: options.obstacles,
             recipe,
             grid: Grid::default(),
+            neighbours: Neighbours::default(),
             steps: 0,
             last_arrival: None,
             contacts: Contacts::default(),
@@ -204,7 +207,7 @@ impl Swarm {
             velocities: &self.velocities,
             radii: &self.radii,
             running: &self.running,
-            grid: &self.grid,
+            neighbours: &self.neighbours,
             obstacles: &self.obstacles,
             recipe: &self.recipe,
             step: self.steps,
@@ -269,26 +272,33 @@ impl Swarm {
             self.running[i] = a.outcome == Outcome::Running;
         }
         let r = &self.recipe;
-        // Cells as wide as the longest gather query (see `Agent::gather`),
-        // and wider than the farthest pair of points whose discs the
-        // contact count tests (see `Grid::for_each_pair`).
-        let gather = r.detection + 2.0 * (r.largest_radius + r.look_ahead);
-        let contact = 2.0 * (r.largest_radius + r.look_ahead) + r.clearance;
-        let cell = gather.max(contact / 0.99);
+        // Neighbours are the pairs of points within the longest gather
+        // reach, `thr + 2 (largest radius + look-ahead)`; contacts need
+        // pairs within `2 (largest radius + look-ahead) + d`. Both with a
+        // margin for rounding (each robot's gather tests its own, exact
+        // reach), in cells wider than both (see `Grid::for_each_pair`).
+        let body = 2.0 * (r.largest_radius + r.look_ahead);
+        let points_within = (body + r.clearance) * 1.001;
+        let link_within = (r.detection + body).max(points_within) * (1.0 + 1e-9);
         let present = &self.present;
-        self.grid.rebuild(&self.positions, cell, |i| present[i]);
+        self.grid
+            .rebuild(&self.positions, link_within / 0.99, |i| present[i]);
         let bodies = Bodies {
             centres: &self.centres,
             radii: &self.radii,
             grid: &self.grid,
             reach: r.clearance,
-            // With a margin for rounding: a pair whose discs come within
-            // `clearance` has points closer than `contact`.
-            points_within: contact * 1.001,
+            points_within,
+            link_within,
         };
         let parallel = !self.serial && crate::parallel();
-        self.contacts
-            .record(self.steps, &bodies, &mut self.touched, parallel);
+        self.contacts.record(
+            self.steps,
+            &bodies,
+            &mut self.touched,
+            &mut self.neighbours,
+            parallel,
+        );
     }
 
     /// With `serial`, every step runs on the calling thread alone, whatever
@@ -426,6 +436,7 @@ impl Swarm {
             + self.outcomes.capacity() * size_of::<Outcome>()
             + (self.present.capacity() + self.running.capacity() + self.touched.capacity())
             + self.grid.bytes()
+            + self.neighbours.bytes()
     }
 }
 

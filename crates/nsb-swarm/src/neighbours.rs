@@ -1,0 +1,79 @@
+//! Each robot's neighbours for the next step: the pairs of indexed points
+//! closer than the gather reach, found by the same sweep of the grid that
+//! counts contacts (each pair once, see [`Grid::for_each_pair`]), stored as
+//! one list per robot (compressed rows), buffers kept between steps.
+//!
+//! A robot's gather then reads its list instead of querying 3 × 3 cells:
+//! in a sparse swarm most of those look-ups find nothing, and the sweep
+//! shares each pair's test between its two robots.
+//!
+//! [`Grid::for_each_pair`]: crate::grid::Grid::for_each_pair
+
+/// Robot i's neighbours are `list[start[i]..start[i + 1]]`.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Neighbours {
+    start: Vec<u32>,
+    list: Vec<u32>,
+}
+
+impl Neighbours {
+    /// The lists of `robots` robots from `pairs` (each unordered pair once),
+    /// in the order of `pairs` within each list.
+    pub(crate) fn rebuild(&mut self, robots: usize, pairs: &[(u32, u32)]) {
+        self.start.clear();
+        self.start.resize(robots + 1, 0);
+        for &(i, j) in pairs {
+            self.start[i as usize] += 1;
+            self.start[j as usize] += 1;
+        }
+        // Each list's end, then a scatter from the last pair down that
+        // leaves every start at its list's beginning (the pairs' order).
+        let mut sum = 0;
+        for s in &mut self.start[..robots] {
+            sum += *s;
+            *s = sum;
+        }
+        self.start[robots] = sum;
+        self.list.resize(sum as usize, 0);
+        for &(i, j) in pairs.iter().rev() {
+            for (a, b) in [(j, i), (i, j)] {
+                let at = &mut self.start[a as usize];
+                *at -= 1;
+                self.list[*at as usize] = b;
+            }
+        }
+    }
+
+    /// Robot i's neighbours.
+    #[inline]
+    pub(crate) fn of(&self, i: usize) -> &[u32] {
+        match (self.start.get(i), self.start.get(i + 1)) {
+            (Some(&a), Some(&z)) => self.list.get(a as usize..z as usize).unwrap_or_default(),
+            _ => &[],
+        }
+    }
+
+    /// Bytes held.
+    pub(crate) fn bytes(&self) -> usize {
+        (self.start.capacity() + self.list.capacity()) * std::mem::size_of::<u32>()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lists_hold_both_ends_of_each_pair() {
+        let mut n = Neighbours::default();
+        n.rebuild(5, &[(0, 3), (3, 1), (4, 0)]);
+        assert_eq!(n.of(0), &[3, 4]);
+        assert_eq!(n.of(1), &[3]);
+        assert_eq!(n.of(2), &[] as &[u32]);
+        assert_eq!(n.of(3), &[0, 1]);
+        assert_eq!(n.of(4), &[0]);
+        assert_eq!(n.of(9), &[] as &[u32]);
+        n.rebuild(2, &[]);
+        assert_eq!(n.of(0), &[] as &[u32]);
+    }
+}
