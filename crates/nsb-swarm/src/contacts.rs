@@ -43,8 +43,6 @@ struct Tally {
     closest: Option<(f64, f64, usize, usize)>,
     /// Robots in contact (rare: allocates only then).
     touching: Vec<u32>,
-    /// The pairs of points within `Bodies::link_within`.
-    links: Vec<(u32, u32)>,
 }
 
 /// The geometry the count reads.
@@ -79,14 +77,16 @@ impl Contacts {
         parallel: bool,
     ) {
         let near2 = bodies.points_within * bodies.points_within;
-        let count = |c: usize| {
+        let n = bodies.grid.len();
+        // Chunk c's pairs into `links` (the pairs within
+        // `Bodies::link_within`), its contacts into the tally.
+        let count = |c: usize, links: &mut Vec<(u32, u32)>| {
             let mut tally = Tally::default();
-            let n = bodies.grid.len();
             bodies.grid.for_each_pair(
                 c * CHUNK..((c + 1) * CHUNK).min(n),
                 bodies.link_within,
                 |i, j, d2| {
-                    tally.links.push((i as u32, j as u32));
+                    links.push((i as u32, j as u32));
                     if d2 < near2 {
                         bodies.tally(i, j, &mut tally);
                     }
@@ -100,21 +100,32 @@ impl Contacts {
             total.pairs += t.pairs;
             total.closest = nearer(total.closest, t.closest);
             total.touching.extend(t.touching);
-            if total.links.is_empty() {
-                total.links = t.links;
-            } else {
-                total.links.extend(t.links);
-            }
             total
         };
-        let chunks = bodies.grid.len().div_ceil(CHUNK);
-        let total = if parallel {
-            let tallies: Vec<Tally> = (0..chunks).into_par_iter().map(count).collect();
-            tallies.into_iter().fold(Tally::default(), add)
+        let chunks = n.div_ceil(CHUNK);
+        let mut total = Tally::default();
+        if parallel {
+            let tallies: Vec<(Tally, Vec<(u32, u32)>)> = (0..chunks)
+                .into_par_iter()
+                .map(|c| {
+                    let mut pairs = Vec::new();
+                    (count(c, &mut pairs), pairs)
+                })
+                .collect();
+            let pairs = links.pairs();
+            pairs.clear();
+            for (t, p) in tallies {
+                pairs.extend(p);
+                total = add(total, t);
+            }
         } else {
-            (0..chunks).map(count).fold(Tally::default(), add)
-        };
-        links.rebuild(touched.len(), &total.links);
+            let pairs = links.pairs();
+            pairs.clear();
+            for c in 0..chunks {
+                total = add(total, count(c, pairs));
+            }
+        }
+        links.rebuild(touched.len());
         self.pairs_now = total.pairs;
         self.pair_steps += total.pairs;
         self.most_pairs = self.most_pairs.max(total.pairs);

@@ -14,12 +14,21 @@
 pub(crate) struct Neighbours {
     start: Vec<u32>,
     list: Vec<u32>,
+    /// The pairs of the latest sweep, each once (see [`Neighbours::pairs`]).
+    pairs: Vec<(u32, u32)>,
 }
 
 impl Neighbours {
-    /// The lists of `robots` robots from `pairs` (each unordered pair once),
-    /// in the order of `pairs` within each list.
-    pub(crate) fn rebuild(&mut self, robots: usize, pairs: &[(u32, u32)]) {
+    /// The buffer a sweep fills with its pairs (each unordered pair once)
+    /// before [`Neighbours::rebuild`]: kept from step to step.
+    pub(crate) fn pairs(&mut self) -> &mut Vec<(u32, u32)> {
+        &mut self.pairs
+    }
+
+    /// The lists of `robots` robots from the pairs in [`Neighbours::pairs`],
+    /// in the order of the pairs within each list.
+    pub(crate) fn rebuild(&mut self, robots: usize) {
+        let pairs = &self.pairs;
         self.start.clear();
         self.start.resize(robots + 1, 0);
         for &(i, j) in pairs {
@@ -55,7 +64,8 @@ impl Neighbours {
 
     /// Bytes held.
     pub(crate) fn bytes(&self) -> usize {
-        (self.start.capacity() + self.list.capacity()) * std::mem::size_of::<u32>()
+        (self.start.capacity() + self.list.capacity() + 2 * self.pairs.capacity())
+            * std::mem::size_of::<u32>()
     }
 }
 
@@ -66,14 +76,16 @@ mod tests {
     #[test]
     fn lists_hold_both_ends_of_each_pair() {
         let mut n = Neighbours::default();
-        n.rebuild(5, &[(0, 3), (3, 1), (4, 0)]);
+        n.pairs().extend([(0, 3), (3, 1), (4, 0)]);
+        n.rebuild(5);
         assert_eq!(n.of(0), &[3, 4]);
         assert_eq!(n.of(1), &[3]);
         assert_eq!(n.of(2), &[] as &[u32]);
         assert_eq!(n.of(3), &[0, 1]);
         assert_eq!(n.of(4), &[0]);
         assert_eq!(n.of(9), &[] as &[u32]);
-        n.rebuild(2, &[]);
+        n.pairs().clear();
+        n.rebuild(2);
         assert_eq!(n.of(0), &[] as &[u32]);
     }
 }
