@@ -10,11 +10,20 @@
 //! apart by the cell stored with each entry, so a query visits each robot
 //! of the cells it asks for exactly once.
 //!
-//! A query visits the cells that the square `[p − r, p + r]²` touches, a
-//! superset of the robots within `r` of `p`, for any cell size. The engine
-//! makes cells as wide as the longest query: 3 × 3 bucket look-ups a query
-//! (a finer grid tests fewer far candidates but looks up more buckets, and
-//! in a sparse swarm most of those are empty).
+//! What the engine asks of it is [`Grid::for_each_pair`]: every pair of
+//! robots closer than (about) a cell, each pair once, from a sweep over
+//! each robot's own cell and the four cells ahead of it (half of the 3 × 3
+//! block a query per robot would look up, and each pair tested once). The
+//! engine makes cells as wide as the longest reach between two robots
+//! (`thr + 2 (largest radius + look-ahead)`); that one sweep both counts
+//! contacts and gives every robot its list of neighbours for the next
+//! step ([`crate::neighbours`]). In a sparse swarm most bucket look-ups find
+//! nothing, so fewer, wider cells cost less than the finer cells a
+//! bounding-box grid can afford.
+//!
+//! A query (`Grid::for_each_near`, kept for the tests) visits the cells
+//! that the square `[p − r, p + r]²` touches: a superset of the robots
+//! within `r` of `p`, for any cell size.
 
 /// One indexed robot.
 #[derive(Clone, Copy, Debug, Default)]

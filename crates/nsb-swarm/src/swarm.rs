@@ -4,13 +4,14 @@
 //! read by every robot and written by none until the step ends:
 //!
 //! 1. each running robot i (in parallel, fixed chunks) gathers its `K`
-//!    nearest neighbours by gap `σ_ij = ‖p_i − p_j‖ − (r_i + r_j)` from the
-//!    grid, updates its keep-apart slots, steps its NSB controller
+//!    nearest neighbours by gap `σ_ij = ‖p_i − p_j‖ − (r_i + r_j)` from its
+//!    list of neighbours within reach, updates its keep-apart slots, steps its NSB controller
 //!    (`v = v_1 + N_1 (v_2 + N_2 (… + v_goal))`, eq. 8), enforces the damper
 //!    half-planes `n_j·v ≥ λ (d − σ'_j) + n_j·u'_j` ([`crate::halfplane`]) and
 //!    moves: `p_{k+1} = p_k + v Δt` (or the unicycle's Euler step);
-//! 2. the new states are published, the grid rebuilt and contacts
-//!    (`‖c_i − c_j‖ < r_i + r_j` between disc centres) counted.
+//! 2. the new states are published, the grid rebuilt, and one sweep of it
+//!    over the pairs of nearby robots counts contacts (`‖c_i − c_j‖ < r_i + r_j`
+//!    between disc centres) and makes every robot's list of neighbours.
 
 use nsb_core::limits::check;
 use nsb_core::nalgebra::Vector2;
