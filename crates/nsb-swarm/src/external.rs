@@ -156,6 +156,7 @@ impl Swarm {
             };
             // What the neighbours see it do next step, unless the host says.
             self.agents[i].velocity = Vector2::from(c.velocity);
+            self.moved[i].velocity = c.velocity;
         }
         Ok(commands)
     }

@@ -73,6 +73,27 @@ impl PerRobot<'_> {
     }
 }
 
+/// What a robot's step leaves for the swarm to publish, written by the step
+/// itself while the robot's state is still in cache.
+#[derive(Clone, Copy, Debug)]
+struct Moved {
+    position: [f64; 2],
+    centre: [f64; 2],
+    velocity: [f64; 2],
+    outcome: Outcome,
+}
+
+impl Moved {
+    fn of(a: &Agent) -> Self {
+        Self {
+            position: a.body.position().into(),
+            centre: a.body.centre().into(),
+            velocity: a.velocity.into(),
+            outcome: a.outcome,
+        }
+    }
+}
+
 /// A swarm of robots, each with its own NSB stack (see the crate docs).
 ///
 /// # Example
@@ -89,6 +110,8 @@ impl PerRobot<'_> {
 #[derive(Clone, Debug)]
 pub struct Swarm {
     agents: Vec<Agent>,
+    /// Each robot's state as its latest step (or [`Swarm::publish`]) left it.
+    moved: Vec<Moved>,
     positions: Vec<[f64; 2]>,
     velocities: Vec<[f64; 2]>,
     centres: Vec<[f64; 2]>,
@@ -190,6 +213,7 @@ impl Swarm {
             last_arrival: None,
             contacts: Contacts::default(),
             serial: false,
+            moved: agents.iter().map(Moved::of).collect(),
             agents,
         };
         swarm.publish();
@@ -213,24 +237,29 @@ impl Swarm {
             recipe: &self.recipe,
             step: self.steps,
         };
-        let step_chunk = |(c, chunk): (usize, &mut [Agent])| {
-            for (o, a) in chunk.iter_mut().enumerate() {
-                a.step(c * CHUNK + o, &world);
+        let step_chunk = |(c, (chunk, moved)): (usize, (&mut [Agent], &mut [Moved]))| {
+            for (o, (a, m)) in chunk.iter_mut().zip(moved).enumerate() {
+                if a.outcome == Outcome::Running {
+                    a.step(c * CHUNK + o, &world);
+                    *m = Moved::of(a);
+                }
             }
         };
         if !self.serial && crate::parallel() {
             self.agents
                 .par_chunks_mut(CHUNK)
+                .zip(self.moved.par_chunks_mut(CHUNK))
                 .enumerate()
                 .for_each(step_chunk);
         } else {
             self.agents
                 .chunks_mut(CHUNK)
+                .zip(self.moved.chunks_mut(CHUNK))
                 .enumerate()
                 .for_each(step_chunk);
         }
         self.steps += 1;
-        self.publish();
+        self.publish_moved();
         true
     }
 
@@ -243,34 +272,50 @@ impl Swarm {
                 break;
             }
         }
-        for (a, o) in self.agents.iter_mut().zip(&mut self.outcomes) {
+        for ((a, o), m) in self
+            .agents
+            .iter_mut()
+            .zip(&mut self.outcomes)
+            .zip(&mut self.moved)
+        {
             if a.outcome == Outcome::Running {
                 a.outcome = Outcome::TimedOut;
                 a.velocity = Vector2::zeros();
                 *o = Outcome::TimedOut;
+                *m = Moved::of(a);
             }
         }
         self.report()
     }
 
     /// Copies every robot's state into the flat arrays the next step reads,
-    /// re-indexes them and counts contacts at the new state.
+    /// re-indexes them and counts contacts at the new state (after the
+    /// robots' states were changed from outside a step).
     fn publish(&mut self) {
-        for (i, a) in self.agents.iter().enumerate() {
-            if a.outcome == Outcome::Diverged {
+        for (m, a) in self.moved.iter_mut().zip(&self.agents) {
+            *m = Moved::of(a);
+        }
+        self.publish_moved();
+    }
+
+    /// [`Swarm::publish`] from what the robots' steps left in `moved`
+    /// (a robot that did not run left what it had).
+    fn publish_moved(&mut self) {
+        for (i, m) in self.moved.iter().enumerate() {
+            if m.outcome == Outcome::Diverged {
                 // Its last finite state stays published; it is no obstacle any more.
                 self.present[i] = false;
                 self.velocities[i] = [0.0; 2];
             } else {
-                self.positions[i] = a.body.position().into();
-                self.centres[i] = a.body.centre().into();
-                self.velocities[i] = a.velocity.into();
+                self.positions[i] = m.position;
+                self.centres[i] = m.centre;
+                self.velocities[i] = m.velocity;
             }
-            if a.outcome == Outcome::Reached && self.outcomes[i] != Outcome::Reached {
+            if m.outcome == Outcome::Reached && self.outcomes[i] != Outcome::Reached {
                 self.last_arrival = Some(self.steps);
             }
-            self.outcomes[i] = a.outcome;
-            self.running[i] = a.outcome == Outcome::Running;
+            self.outcomes[i] = m.outcome;
+            self.running[i] = m.outcome == Outcome::Running;
         }
         let r = &self.recipe;
         // Neighbours are the pairs of points within the longest gather
@@ -431,7 +476,7 @@ impl Swarm {
     pub fn bytes(&self) -> usize {
         use std::mem::size_of;
         let n = self.agents.capacity();
-        n * size_of::<Agent>()
+        n * (size_of::<Agent>() + size_of::<Moved>())
             + (self.positions.capacity() * 3 + self.goals.capacity()) * size_of::<[f64; 2]>()
             + (self.radii.capacity() + self.max_speeds.capacity()) * size_of::<f64>()
             + self.outcomes.capacity() * size_of::<Outcome>()
