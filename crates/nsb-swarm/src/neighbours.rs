@@ -62,6 +62,20 @@ impl Neighbours {
         }
     }
 
+    /// Every robot the neighbour of every other: a superset of any reach,
+    /// for tests that step robots without a swarm.
+    #[cfg(test)]
+    pub(crate) fn every_pair(robots: usize) -> Self {
+        let mut n = Self {
+            pairs: (0..robots as u32)
+                .flat_map(|i| (i + 1..robots as u32).map(move |j| (i, j)))
+                .collect(),
+            ..Self::default()
+        };
+        n.rebuild(robots);
+        n
+    }
+
     /// Bytes held.
     pub(crate) fn bytes(&self) -> usize {
         (self.start.capacity() + self.list.capacity() + 2 * self.pairs.capacity())
@@ -87,5 +101,8 @@ mod tests {
         n.pairs().clear();
         n.rebuild(2);
         assert_eq!(n.of(0), &[] as &[u32]);
+        let all = Neighbours::every_pair(4);
+        assert_eq!(all.of(0), &[1, 2, 3]);
+        assert_eq!(all.of(2), &[0, 1, 3]);
     }
 }
