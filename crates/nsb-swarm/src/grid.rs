@@ -1,25 +1,23 @@
-//! The neighbour index: a spatial hash of uniform cells, O(robots) in memory.
+//! The neighbour index: the robots sorted by cell, O(robots) in memory.
 //!
 //! Cells are squares of a fixed side anchored at the origin, so where the
 //! robots are does not matter, only how many there are: tiled copies of a
-//! swarm 450 m apart cost per robot what one copy costs. Occupied cells are
-//! hashed into a table of about `2n` buckets (Teschner et al.'s spatial
-//! hashing; Fibonacci hashing of the packed cell coordinates), and the
-//! robots sorted by bucket with a counting sort, O(n) each step, into
-//! buffers kept from step to step. Two cells sharing a bucket are told
-//! apart by the cell stored with each entry, so a query visits each robot
-//! of the cells it asks for exactly once.
+//! swarm 450 m apart cost per robot what one copy costs. The robots are
+//! kept sorted by cell in row-major order (then by index), in one buffer
+//! kept from step to step: a step moves a robot by a fraction of a cell,
+//! so the order of the step before is almost right and an insertion sort
+//! finishes it in O(n) (a full sort when it would not, or when robots came
+//! or went).
 //!
 //! What the engine asks of it is [`Grid::for_each_pair`]: every pair of
-//! robots closer than (about) a cell, each pair once, from a sweep over
-//! each robot's own cell and the four cells ahead of it (half of the 3 × 3
-//! block a query per robot would look up, and each pair tested once). The
-//! engine makes cells as wide as the longest reach between two robots
-//! (`thr + 2 (largest radius + look-ahead)`); that one sweep both counts
-//! contacts and gives every robot its list of neighbours for the next
-//! step ([`crate::neighbours`]). In a sparse swarm most bucket look-ups find
-//! nothing, so fewer, wider cells cost less than the finer cells a
-//! bounding-box grid can afford.
+//! robots closer than (about) a cell, each pair once. In row-major order a
+//! robot's own cell and the next one of its row follow its entry, and the
+//! three cells of the row above are one run further on, whose start only
+//! moves forward as the sweep does: no look-up at all, and half of the
+//! 3 × 3 block a query per robot would scan. The engine makes cells as wide
+//! as the longest reach between two robots (`thr + 2 (largest radius +
+//! look-ahead)`); that one sweep both counts contacts and gives every robot
+//! its list of neighbours for the next step ([`crate::neighbours`]).
 //!
 //! A query (`Grid::for_each_near`, kept for the tests) visits the cells
 //! that the square `[p − r, p + r]²` touches: a superset of the robots
@@ -28,41 +26,28 @@
 /// One indexed robot.
 #[derive(Clone, Copy, Debug, Default)]
 struct Entry {
-    /// Where it was indexed: a query reads candidates' positions in bucket
-    /// order, without a jump per candidate.
-    point: [f64; 2],
-    /// Its cell, packed (see [`pack`]).
+    /// Its cell, packed (see [`pack`]): the first sort key.
     cell: u64,
     index: u32,
+    /// Where it was indexed: the sweep reads candidates' positions in
+    /// cell order, without a jump per candidate.
+    point: [f64; 2],
 }
 
-/// Robots binned by cell; only the robots passed as `present` are indexed.
-#[derive(Clone, Debug)]
-pub struct Grid {
-    inv_cell: f64,
-    /// `64 − log2(buckets)`: a bucket is the top bits of the hashed cell.
-    shift: u32,
-    /// `start[b]..start[b + 1]` are bucket b's entries.
-    start: Vec<u32>,
-    entries: Vec<Entry>,
-    /// Each present robot's cell and bucket, in index order (build scratch).
-    scratch: Vec<(u64, u32, u32)>,
-}
-
-impl Default for Grid {
-    fn default() -> Self {
-        Self {
-            inv_cell: 1.0,
-            shift: 63,
-            start: vec![0; 3],
-            entries: Vec::new(),
-            scratch: Vec::new(),
-        }
+impl Entry {
+    #[inline]
+    fn key(&self) -> (u64, u32) {
+        (self.cell, self.index)
     }
 }
 
-/// Fibonacci hashing's multiplier (2⁶⁴ over the golden ratio).
-const GOLDEN: u64 = 0x9e37_79b9_7f4a_7c15;
+/// Robots sorted by cell; only the robots passed as `present` are indexed.
+#[derive(Clone, Debug, Default)]
+pub struct Grid {
+    inv_cell: f64,
+    /// Sorted by `(cell, index)`.
+    entries: Vec<Entry>,
+}
 
 /// Cell coordinates are offset by 2³¹ so that truncation (cheaper than
 /// `floor`, which baseline x86-64 lacks) is the floor for every position
@@ -71,7 +56,7 @@ const GOLDEN: u64 = 0x9e37_79b9_7f4a_7c15;
 const OFFSET: f64 = 2_147_483_648.0;
 
 /// A cell's coordinates in one word (row in the high half): the next cell
-/// of a row is the next word.
+/// of a row is the next word, and sorting words sorts cells row-major.
 #[inline]
 fn pack(x: u32, y: u32) -> u64 {
     (u64::from(y) << 32) | u64::from(x)
@@ -88,46 +73,69 @@ impl Grid {
     }
 
     /// Re-bins `positions[i]` for every `i` with `present(i)` in cells of
-    /// side `cell > 0`, reusing the buffers of the previous build.
+    /// side `cell > 0`, from the order of the previous build.
     pub fn rebuild(&mut self, positions: &[[f64; 2]], cell: f64, present: impl Fn(usize) -> bool) {
-        self.inv_cell = 1.0 / cell;
-        self.scratch.clear();
-        for (i, p) in positions.iter().enumerate() {
-            if present(i) {
-                self.scratch.push((self.cell_of(p), 0, i as u32));
+        let inv_cell = 1.0 / cell;
+        let mut same = inv_cell.to_bits() == self.inv_cell.to_bits();
+        self.inv_cell = inv_cell;
+        let mut count = 0;
+        if same {
+            for i in 0..positions.len() {
+                count += usize::from(present(i));
+            }
+            same = count == self.entries.len();
+        }
+        if same {
+            for e in &mut self.entries {
+                let i = e.index as usize;
+                if !present(i) {
+                    same = false;
+                    break;
+                }
+                let p = positions[i];
+                e.point = p;
+                e.cell = pack(
+                    (p[0] * inv_cell + OFFSET) as u32,
+                    (p[1] * inv_cell + OFFSET) as u32,
+                );
             }
         }
-        let count = self.scratch.len();
-        let buckets = (2 * count).next_power_of_two().max(2);
-        self.shift = 64 - buckets.trailing_zeros();
-        self.start.clear();
-        self.start.resize(buckets + 1, 0);
-        let shift = self.shift;
-        for s in &mut self.scratch {
-            let b = (s.0.wrapping_mul(GOLDEN) >> shift) as u32;
-            s.1 = b;
-            self.start[b as usize] += 1;
+        if !(same && self.settle()) {
+            self.entries.clear();
+            for (i, p) in positions.iter().enumerate() {
+                if present(i) {
+                    self.entries.push(Entry {
+                        cell: self.cell_of(p),
+                        index: i as u32,
+                        point: *p,
+                    });
+                }
+            }
+            self.entries.sort_unstable_by_key(Entry::key);
         }
-        // Inclusive prefix sums (each bucket's end), then a scatter from the
-        // last robot down that leaves every `start[b]` at its bucket's
-        // beginning, with the robots of a bucket in index order.
-        let mut sum = 0;
-        for s in &mut self.start[..buckets] {
-            sum += *s;
-            *s = sum;
+    }
+
+    /// Insertion sort of nearly sorted entries; gives up (false) after
+    /// about 8 moves a robot, where a full sort costs less.
+    fn settle(&mut self) -> bool {
+        let e = &mut self.entries;
+        let mut budget = 8 * e.len() + 64;
+        for k in 1..e.len() {
+            let x = e[k];
+            let mut j = k;
+            while j > 0 && x.key() < e[j - 1].key() {
+                e[j] = e[j - 1];
+                j -= 1;
+            }
+            if j != k {
+                e[j] = x;
+                budget = match budget.checked_sub(k - j) {
+                    Some(b) => b,
+                    None => return false,
+                };
+            }
         }
-        self.start[buckets] = sum;
-        // Every entry is overwritten below: no need to clear them first.
-        self.entries.resize(count, Entry::default());
-        for &(cell, b, index) in self.scratch.iter().rev() {
-            let at = &mut self.start[b as usize];
-            *at -= 1;
-            self.entries[*at as usize] = Entry {
-                point: positions[index as usize],
-                cell,
-                index,
-            };
-        }
+        true
     }
 
     #[inline]
@@ -140,60 +148,23 @@ impl Grid {
         pack(self.coordinate(p[0]), self.coordinate(p[1]))
     }
 
-    #[inline]
-    fn bucket(&self, cell: u64) -> usize {
-        (cell.wrapping_mul(GOLDEN) >> self.shift) as usize
-    }
-
-    /// The entries of `cell` and of the cells sharing its bucket, through
-    /// `start` (`self.start`, whose length `mask + 2` the caller checked
-    /// once, so that the two reads need no bounds check of their own).
-    #[inline(always)]
-    fn candidates<'a>(&'a self, start: &[u32], mask: usize, cell: u64) -> &'a [Entry] {
-        let b = self.bucket(cell) & mask;
-        let (a, z) = (start[b] as usize, start[b + 1] as usize);
-        if a == z {
-            return &[];
-        }
-        self.entries.get(a..z).unwrap_or_default()
-    }
-
     /// Calls `visit(j, p_j)` once for every indexed robot j (indexed at
     /// `p_j`) in the cells that the square `[p − r, p + r]²` touches (a
-    /// superset of those within `r` of `p`), cell by cell in row-major order
-    /// and by index within a cell. (The engine's robots read the lists of
-    /// the pair sweep instead; this is the index's query and its test's.)
+    /// superset of those within `r` of `p`), row by row and by index within
+    /// a cell.
     #[cfg(test)]
     pub fn for_each_near(&self, p: &[f64; 2], r: f64, mut visit: impl FnMut(usize, &[f64; 2])) {
         let x0 = self.coordinate(p[0] - r);
         let x1 = self.coordinate(p[0] + r);
         let y0 = self.coordinate(p[1] - r);
         let y1 = self.coordinate(p[1] + r);
-        let (nx, ny) = (u64::from(x1 - x0) + 1, u64::from(y1 - y0) + 1);
-        if nx * ny > self.entries.len() as u64 {
-            // More cells to look up than robots (a radius far beyond the
-            // cell): one pass over all of them costs less.
-            self.for_each_in_range(x0, x1, y0, y1, visit);
-            return;
-        }
-        let (start, mask) = self.table();
         for y in u64::from(y0)..u64::from(y1) + 1 {
-            for x in u64::from(x0)..u64::from(x1) + 1 {
-                let cell = (y << 32) | x;
-                for e in self.candidates(start, mask, cell) {
-                    if e.cell == cell {
-                        visit(e.index as usize, &e.point);
-                    }
-                }
+            let (lo, hi) = ((y << 32) | u64::from(x0), (y << 32) | u64::from(x1));
+            let from = self.entries.partition_point(|e| e.cell < lo);
+            for e in self.entries[from..].iter().take_while(|e| e.cell <= hi) {
+                visit(e.index as usize, &e.point);
             }
         }
-    }
-
-    /// The bucket starts and the mask of a bucket number (`buckets − 1`).
-    #[inline(always)]
-    fn table(&self) -> (&[u32], usize) {
-        let mask = self.start.len().saturating_sub(2);
-        (&self.start[..mask + 2], mask)
     }
 
     /// The number of indexed robots.
@@ -202,12 +173,12 @@ impl Grid {
     }
 
     /// Calls `visit(i, j, d²)` once for every unordered pair of indexed
-    /// robots whose indexed points are closer than `r ≤ 0.999` cell (`d` apart),
-    /// of which the first lies
-    /// among the entries `range` (in the index's own order): the pairs of
-    /// each robot's own cell after it, and of the four cells ahead of its
-    /// cell (right, and the three of the next row). Over all entries, every
-    /// such pair once: half the look-ups and tests of a query per robot.
+    /// robots whose indexed points are closer than `r ≤ 0.999` cell (`d`
+    /// apart), of which the first lies among the entries `range` (in the
+    /// index's own order): the pairs of each robot's own cell after it and
+    /// of the next cell of its row (the entries right after it), and of
+    /// the three cells of the next row. Over all entries, every such pair
+    /// once.
     #[inline]
     pub fn for_each_pair(
         &self,
@@ -221,72 +192,44 @@ impl Grid {
             let (dx, dy) = (f.point[0] - e.point[0], f.point[1] - e.point[1]);
             dx * dx + dy * dy
         };
-        let (start, mask) = self.table();
+        let entries = &self.entries;
+        let mut test = |e: &Entry, f: &Entry| {
+            let d2 = d2(e, f);
+            if d2 < r2 {
+                visit(e.index as usize, f.index as usize, d2);
+            }
+        };
+        // The first entry at or after the next row's run: only moves
+        // forward, as the runs do along the sorted entries.
+        let mut above = None;
         for k in range {
-            let e = &self.entries[k];
-            let i = e.index as usize;
-            // The rest of its own bucket: this robot's entry is in it.
-            let end = start[(self.bucket(e.cell) & mask) + 1] as usize;
-            for f in self.entries.get(k + 1..end).unwrap_or_default() {
-                if f.cell == e.cell {
-                    let d2 = d2(e, f);
-                    if d2 < r2 {
-                        visit(i, f.index as usize, d2);
-                    }
-                }
+            let e = &entries[k];
+            let (x, y) = (e.cell as u32, (e.cell >> 32) as u32);
+            // Saturated coordinates (beyond 2³¹ cells) have no cell past
+            // them: they all share the last one.
+            let row_end = pack(x.saturating_add(1), y);
+            for f in entries[k + 1..].iter().take_while(|f| f.cell <= row_end) {
+                test(e, f);
             }
-            // Wrapping at the ends of the u32 range only adds far pairs,
-            // which the caller's distance test drops.
-            let next_row = e.cell.wrapping_add(1 << 32);
-            for cell in [
-                e.cell.wrapping_add(1),
-                next_row.wrapping_sub(1),
-                next_row,
-                next_row.wrapping_add(1),
-            ] {
-                for f in self.candidates(start, mask, cell) {
-                    if f.cell == cell {
-                        let d2 = d2(e, f);
-                        if d2 < r2 {
-                            visit(i, f.index as usize, d2);
-                        }
-                    }
-                }
+            if y == u32::MAX {
+                continue;
             }
-        }
-    }
-
-    /// The robots whose cells lie in `[x0, x1] × [y0, y1]`, in that order.
-    #[cfg(test)]
-    #[cold]
-    fn for_each_in_range(
-        &self,
-        x0: u32,
-        x1: u32,
-        y0: u32,
-        y1: u32,
-        mut visit: impl FnMut(usize, &[f64; 2]),
-    ) {
-        let mut found: Vec<&Entry> = self
-            .entries
-            .iter()
-            .filter(|e| {
-                let (x, y) = (e.cell as u32, (e.cell >> 32) as u32);
-                (x0..=x1).contains(&x) && (y0..=y1).contains(&y)
-            })
-            .collect();
-        found.sort_unstable_by_key(|e| (e.cell, e.index));
-        for e in found {
-            visit(e.index as usize, &e.point);
+            let low = pack(x.saturating_sub(1), y + 1);
+            let high = pack(x.saturating_add(1), y + 1);
+            let mut at = above.unwrap_or_else(|| entries.partition_point(|f| f.cell < low));
+            while at < entries.len() && entries[at].cell < low {
+                at += 1;
+            }
+            above = Some(at);
+            for f in entries[at..].iter().take_while(|f| f.cell <= high) {
+                test(e, f);
+            }
         }
     }
 
     /// Bytes held by the index.
     pub fn bytes(&self) -> usize {
-        use std::mem::size_of;
-        self.start.capacity() * size_of::<u32>()
-            + self.entries.capacity() * size_of::<Entry>()
-            + self.scratch.capacity() * size_of::<(u64, u32, u32)>()
+        self.entries.capacity() * std::mem::size_of::<Entry>()
     }
 }
 
@@ -411,6 +354,38 @@ mod tests {
         for cell in [0.5, 2.0, 7.0] {
             check_pairs(&p, cell, 0.999 * cell, |i| i % 5 != 1);
             check_pairs(&p, cell, 0.4 * cell, |i| i % 5 != 1);
+        }
+    }
+
+    /// A rebuild from the previous step's order (the insertion sort) gives
+    /// the entries a fresh build gives, also when robots came or went or
+    /// moved far (the full sort).
+    #[test]
+    fn a_rebuild_from_an_old_order_is_a_fresh_build() {
+        let mut seed = 7u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut p: Vec<[f64; 2]> = (0..500).map(|_| [next() * 60.0, next() * 60.0]).collect();
+        let mut grid = Grid::build(&p, 2.0, |_| true);
+        for (round, jump) in [(0, 0.3), (1, 0.3), (2, 50.0), (3, 0.3)] {
+            for q in &mut p {
+                q[0] += (next() - 0.5) * jump;
+                q[1] += (next() - 0.5) * jump;
+            }
+            let present = |i: usize| round != 1 || i % 9 != 4;
+            grid.rebuild(&p, 2.0, present);
+            let fresh = Grid::build(&p, 2.0, present);
+            let keys = |g: &Grid| -> Vec<(u64, u32, [u64; 2])> {
+                g.entries
+                    .iter()
+                    .map(|e| (e.cell, e.index, e.point.map(f64::to_bits)))
+                    .collect()
+            };
+            assert_eq!(keys(&grid), keys(&fresh), "round {round}");
         }
     }
 
