@@ -1,156 +1,280 @@
-//! The neighbour index: a uniform grid over the robots' bounding box.
+//! The neighbour index: the robots sorted by cell, O(robots) in memory.
 //!
-//! A query visits the cells that the square `[p − r, p + r]²` touches, a
-//! superset of the robots within `r` of `p`, for any cell size. Cells a third
-//! of the search radius wide make that square's cells cover
-//! `(2r + r/3)²` on average instead of the `(3r)²` of cells as wide as the
-//! radius: 40 % fewer candidates to test. The grid is rebuilt each step by a
-//! counting sort (O(n), robots in index order within a cell, so every query
-//! visits candidates in an order fixed by the state alone). Its size is
-//! capped at about `16n` cells (64 bytes a robot): a sparse swarm gets larger
-//! cells, which is still correct, just slower, and never a memory blow-up.
+//! Cells are squares of a fixed side anchored at the origin, so where the
+//! robots are does not matter, only how many there are: tiled copies of a
+//! swarm 450 m apart cost per robot what one copy costs. The robots are
+//! kept sorted by cell in row-major order (then by index), in one buffer
+//! kept from step to step: a step moves a robot by a fraction of a cell,
+//! so the order of the step before is almost right and an insertion sort
+//! finishes it in O(n) (a full sort when it would not, or when robots came
+//! or went).
+//!
+//! What the engine asks of it is [`Grid::for_each_pair`]: every pair of
+//! robots closer than (about) a cell, each pair once. In row-major order a
+//! robot's own cell and the next one of its row follow its entry, and the
+//! three cells of the row above are one run further on, whose start only
+//! moves forward as the sweep does: no look-up at all, and half of the
+//! 3 × 3 block a query per robot would scan. The engine makes cells as wide
+//! as the longest reach between two robots (`thr + 2 (largest radius +
+//! look-ahead)`); that one sweep both counts contacts and gives every robot
+//! its list of neighbours for the next step ([`crate::neighbours`]).
+//!
+//! A query (`Grid::for_each_near`, kept for the tests) visits the cells
+//! that the square `[p − r, p + r]²` touches: a superset of the robots
+//! within `r` of `p`, for any cell size.
 
-/// Robots binned by cell; only the robots passed as `present` are indexed.
+/// One indexed robot.
+#[derive(Clone, Copy, Debug, Default)]
+struct Entry {
+    /// Its cell, packed (see [`pack`]): the first sort key.
+    cell: u64,
+    index: u32,
+    /// Where it was indexed: the sweep reads candidates' positions in
+    /// cell order, without a jump per candidate.
+    point: [f64; 2],
+}
+
+impl Entry {
+    #[inline]
+    fn key(&self) -> (u64, u32) {
+        (self.cell, self.index)
+    }
+}
+
+/// Robots sorted by cell; only the robots passed as `present` are indexed.
 #[derive(Clone, Debug, Default)]
 pub struct Grid {
-    origin: [f64; 2],
     inv_cell: f64,
-    nx: usize,
-    ny: usize,
-    /// `start[c]..start[c + 1]` are cell c's entries in `items`.
-    start: Vec<u32>,
-    items: Vec<u32>,
-    /// `points[e]` is where robot `items[e]` was indexed: a query reads the
-    /// candidates' positions in cell order, without a jump per candidate.
-    points: Vec<[f64; 2]>,
+    /// Sorted by `(cell, index)`.
+    entries: Vec<Entry>,
+}
+
+/// Cell coordinates are offset by 2³¹ so that truncation (cheaper than
+/// `floor`, which baseline x86-64 lacks) is the floor for every position
+/// within 2³¹ cells of the origin; beyond, `as` saturates. Both are
+/// monotone, all a query's cell range needs to cover its square.
+const OFFSET: f64 = 2_147_483_648.0;
+
+/// A cell's coordinates in one word (row in the high half): the next cell
+/// of a row is the next word, and sorting words sorts cells row-major.
+#[inline]
+fn pack(x: u32, y: u32) -> u64 {
+    (u64::from(y) << 32) | u64::from(x)
 }
 
 impl Grid {
-    /// Bins `positions[i]` for every `i` with `present(i)`, in cells of side at
-    /// least `min_cell > 0`. Positions must be finite for present robots.
-    pub fn build(positions: &[[f64; 2]], min_cell: f64, present: impl Fn(usize) -> bool) -> Self {
-        let mut lo = [f64::INFINITY; 2];
-        let mut hi = [f64::NEG_INFINITY; 2];
-        let mut count = 0usize;
-        for (i, p) in positions.iter().enumerate() {
-            if present(i) {
-                count += 1;
-                for a in 0..2 {
-                    lo[a] = lo[a].min(p[a]);
-                    hi[a] = hi[a].max(p[a]);
-                }
-            }
-        }
-        if count == 0 {
-            return Self {
-                start: vec![0, 0],
-                nx: 1,
-                ny: 1,
-                inv_cell: 1.0 / min_cell,
-                ..Self::default()
-            };
-        }
-        let span = [(hi[0] - lo[0]).max(0.0), (hi[1] - lo[1]).max(0.0)];
-        // At most ≈ 16n cells: enlarge the cell until the grid fits.
-        let budget = (16 * count).max(16) as f64;
-        let mut cell = min_cell;
-        let cells = |c: f64| ((span[0] / c).floor() + 1.0) * ((span[1] / c).floor() + 1.0);
-        if cells(cell) > budget {
-            cell = ((span[0] + cell) * (span[1] + cell) / budget)
-                .sqrt()
-                .max(min_cell);
-            while cells(cell) > budget {
-                cell *= 1.25;
-            }
-        }
-        let nx = (span[0] / cell) as usize + 1;
-        let ny = (span[1] / cell) as usize + 1;
-        let mut grid = Self {
-            origin: lo,
-            inv_cell: 1.0 / cell,
-            nx,
-            ny,
-            start: vec![0; nx * ny + 1],
-            items: vec![0; count],
-            points: vec![[0.0; 2]; count],
-        };
-        for (i, p) in positions.iter().enumerate() {
-            if present(i) {
-                let c = grid.cell_of(p);
-                grid.start[c + 1] += 1;
-            }
-        }
-        for c in 0..nx * ny {
-            grid.start[c + 1] += grid.start[c];
-        }
-        let mut fill = grid.start.clone();
-        for (i, p) in positions.iter().enumerate() {
-            if present(i) {
-                let c = grid.cell_of(p);
-                grid.items[fill[c] as usize] = i as u32;
-                grid.points[fill[c] as usize] = *p;
-                fill[c] += 1;
-            }
-        }
+    /// Bins `positions[i]` for every `i` with `present(i)` in cells of side
+    /// `cell > 0`.
+    #[cfg(test)]
+    pub fn build(positions: &[[f64; 2]], cell: f64, present: impl Fn(usize) -> bool) -> Self {
+        let mut grid = Self::default();
+        grid.rebuild(positions, cell, present);
         grid
     }
 
-    #[inline]
-    fn coordinate(&self, x: f64, axis: usize, n: usize) -> usize {
-        // Truncation is the floor for the positive values that are kept (and
-        // `as` maps NaN to 0): no call to `floor`, which baseline x86-64 lacks.
-        let c = ((x - self.origin[axis]) * self.inv_cell) as isize;
-        if c <= 0 { 0 } else { (c as usize).min(n - 1) }
+    /// Re-bins `positions[i]` for every `i` with `present(i)` in cells of
+    /// side `cell > 0`, from the order of the previous build.
+    pub fn rebuild(&mut self, positions: &[[f64; 2]], cell: f64, present: impl Fn(usize) -> bool) {
+        let inv_cell = 1.0 / cell;
+        let mut same = inv_cell.to_bits() == self.inv_cell.to_bits();
+        self.inv_cell = inv_cell;
+        let mut count = 0;
+        if same {
+            for i in 0..positions.len() {
+                count += usize::from(present(i));
+            }
+            same = count == self.entries.len();
+        }
+        if same {
+            for e in &mut self.entries {
+                let i = e.index as usize;
+                if !present(i) {
+                    same = false;
+                    break;
+                }
+                let p = positions[i];
+                e.point = p;
+                e.cell = pack(
+                    (p[0] * inv_cell + OFFSET) as u32,
+                    (p[1] * inv_cell + OFFSET) as u32,
+                );
+            }
+        }
+        if !(same && self.settle()) {
+            self.entries.clear();
+            for (i, p) in positions.iter().enumerate() {
+                if present(i) {
+                    self.entries.push(Entry {
+                        cell: self.cell_of(p),
+                        index: i as u32,
+                        point: *p,
+                    });
+                }
+            }
+            self.entries.sort_unstable_by_key(Entry::key);
+        }
     }
 
-    fn cell_of(&self, p: &[f64; 2]) -> usize {
-        self.coordinate(p[1], 1, self.ny) * self.nx + self.coordinate(p[0], 0, self.nx)
+    /// Insertion sort of nearly sorted entries; gives up (false) after
+    /// about 8 moves a robot, where a full sort costs less.
+    fn settle(&mut self) -> bool {
+        let e = &mut self.entries;
+        let mut budget = 8 * e.len() + 64;
+        for k in 1..e.len() {
+            let x = e[k];
+            let mut j = k;
+            while j > 0 && x.key() < e[j - 1].key() {
+                e[j] = e[j - 1];
+                j -= 1;
+            }
+            if j != k {
+                e[j] = x;
+                budget = match budget.checked_sub(k - j) {
+                    Some(b) => b,
+                    None => return false,
+                };
+            }
+        }
+        true
     }
 
-    /// Calls `visit(j, p_j)` for every indexed robot j (indexed at `p_j`) in
-    /// the cells that the square `[p − r, p + r]²` touches (a superset of
-    /// those within `r` of `p`), cell by cell in row-major order and by index
-    /// within a cell.
     #[inline]
+    fn coordinate(&self, x: f64) -> u32 {
+        (x * self.inv_cell + OFFSET) as u32
+    }
+
+    #[inline]
+    fn cell_of(&self, p: &[f64; 2]) -> u64 {
+        pack(self.coordinate(p[0]), self.coordinate(p[1]))
+    }
+
+    /// Calls `visit(j, p_j)` once for every indexed robot j (indexed at
+    /// `p_j`) in the cells that the square `[p − r, p + r]²` touches (a
+    /// superset of those within `r` of `p`), row by row and by index within
+    /// a cell.
+    #[cfg(test)]
     pub fn for_each_near(&self, p: &[f64; 2], r: f64, mut visit: impl FnMut(usize, &[f64; 2])) {
-        let x0 = self.coordinate(p[0] - r, 0, self.nx);
-        let x1 = self.coordinate(p[0] + r, 0, self.nx);
-        let y0 = self.coordinate(p[1] - r, 1, self.ny);
-        let y1 = self.coordinate(p[1] + r, 1, self.ny);
-        for y in y0..=y1 {
-            let row = y * self.nx;
-            let (a, b) = (
-                self.start[row + x0] as usize,
-                self.start[row + x1 + 1] as usize,
-            );
-            for (&j, q) in self.items[a..b].iter().zip(&self.points[a..b]) {
-                visit(j as usize, q);
+        let x0 = self.coordinate(p[0] - r);
+        let x1 = self.coordinate(p[0] + r);
+        let y0 = self.coordinate(p[1] - r);
+        let y1 = self.coordinate(p[1] + r);
+        for y in u64::from(y0)..u64::from(y1) + 1 {
+            let (lo, hi) = ((y << 32) | u64::from(x0), (y << 32) | u64::from(x1));
+            let from = self.entries.partition_point(|e| e.cell < lo);
+            for e in self.entries[from..].iter().take_while(|e| e.cell <= hi) {
+                visit(e.index as usize, &e.point);
             }
         }
     }
 
-    /// The number of cells.
-    #[cfg(test)]
-    pub fn cells(&self) -> usize {
-        self.nx * self.ny
+    /// The number of indexed robots.
+    pub fn len(&self) -> usize {
+        self.entries.len()
+    }
+
+    /// Calls `visit(i, j, d²)` once for every unordered pair of indexed
+    /// robots whose indexed points are closer than `r ≤ 0.999` cell (`d`
+    /// apart), of which the first lies among the entries `range` (in the
+    /// index's own order): the pairs of each robot's own cell after it and
+    /// of the next cell of its row (the entries right after it), and of
+    /// the three cells of the next row. Over all entries, every such pair
+    /// once.
+    #[inline]
+    pub fn for_each_pair(
+        &self,
+        range: std::ops::Range<usize>,
+        r: f64,
+        mut visit: impl FnMut(usize, usize, f64),
+    ) {
+        let r2 = r * r;
+        // The squared distance as a robot's gather computes it, bit for bit.
+        let d2 = |e: &Entry, f: &Entry| {
+            let (dx, dy) = (f.point[0] - e.point[0], f.point[1] - e.point[1]);
+            dx * dx + dy * dy
+        };
+        let entries = &self.entries;
+        let mut test = |e: &Entry, f: &Entry| {
+            let d2 = d2(e, f);
+            if d2 < r2 {
+                visit(e.index as usize, f.index as usize, d2);
+            }
+        };
+        // The first entry at or after the next row's run: only moves
+        // forward, as the runs do along the sorted entries.
+        let mut above = None;
+        for k in range {
+            let e = &entries[k];
+            let (x, y) = (e.cell as u32, (e.cell >> 32) as u32);
+            // Saturated coordinates (beyond 2³¹ cells) have no cell past
+            // them: they all share the last one.
+            let row_end = pack(x.saturating_add(1), y);
+            for f in entries[k + 1..].iter().take_while(|f| f.cell <= row_end) {
+                test(e, f);
+            }
+            if y == u32::MAX {
+                continue;
+            }
+            let low = pack(x.saturating_sub(1), y + 1);
+            let high = pack(x.saturating_add(1), y + 1);
+            let mut at = above.unwrap_or_else(|| entries.partition_point(|f| f.cell < low));
+            while at < entries.len() && entries[at].cell < low {
+                at += 1;
+            }
+            above = Some(at);
+            for f in entries[at..].iter().take_while(|f| f.cell <= high) {
+                test(e, f);
+            }
+        }
     }
 
     /// Bytes held by the index.
     pub fn bytes(&self) -> usize {
-        (self.start.capacity() + self.items.capacity()) * std::mem::size_of::<u32>()
-            + self.points.capacity() * std::mem::size_of::<[f64; 2]>()
+        self.entries.capacity() * std::mem::size_of::<Entry>()
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    /// The robots `for_each_near` visits within `r` of each present robot,
+    /// against a brute-force scan; each visited at most once, at its position.
+    fn check(p: &[[f64; 2]], cell: f64, r: f64, present: impl Fn(usize) -> bool + Copy) {
+        let grid = Grid::build(p, cell, present);
+        let mut seen = vec![usize::MAX; p.len()];
+        for (i, a) in p.iter().enumerate() {
+            let mut found = Vec::new();
+            grid.for_each_near(a, r, |j, q| {
+                assert!(present(j), "robot {j} is not indexed");
+                assert_eq!(*q, p[j]);
+                assert_ne!(seen[j], i, "robot {j} visited twice from {i}");
+                seen[j] = i;
+                let d = ((p[j][0] - a[0]).powi(2) + (p[j][1] - a[1]).powi(2)).sqrt();
+                if d < r {
+                    found.push(j);
+                }
+            });
+            found.sort_unstable();
+            let expected: Vec<usize> = (0..p.len())
+                .filter(|&j| present(j))
+                .filter(|&j| ((p[j][0] - a[0]).powi(2) + (p[j][1] - a[1]).powi(2)).sqrt() < r)
+                .collect();
+            assert_eq!(found, expected, "robot {i}");
+        }
+    }
 
     /// Every pair within `r` is found, compared with a brute-force scan, for
-    /// a spread-out swarm that hits the cell cap and a dense one that does not.
+    /// a dense swarm and a spread-out one, with cells finer and coarser
+    /// than the radius.
     #[test]
     fn finds_every_robot_within_the_radius() {
-        for (spread, r) in [(30.0, 2.0), (5000.0, 3.0)] {
+        for (spread, r, cell) in [
+            (30.0, 2.0, 2.0),
+            (5000.0, 3.0, 3.0),
+            (30.0, 2.0, 0.7),
+            (30.0, 2.0, 9.0),
+        ] {
             let mut seed = 12345u64;
             let mut next = || {
                 seed = seed
@@ -159,26 +283,134 @@ mod tests {
                 (seed >> 11) as f64 / (1u64 << 53) as f64
             };
             let p: Vec<[f64; 2]> = (0..400)
-                .map(|_| [next() * spread, next() * spread])
+                .map(|_| [next() * spread - spread / 2.0, next() * spread])
                 .collect();
-            let grid = Grid::build(&p, r, |i| i % 7 != 3);
-            assert!(grid.cells() <= 16 * 400);
-            for (i, a) in p.iter().enumerate() {
-                let mut found = Vec::new();
-                grid.for_each_near(a, r, |j, q| {
-                    assert_eq!(*q, p[j]);
-                    let d = ((p[j][0] - a[0]).powi(2) + (p[j][1] - a[1]).powi(2)).sqrt();
-                    if d < r {
-                        found.push(j);
-                    }
-                });
-                found.sort_unstable();
-                let expected: Vec<usize> = (0..p.len())
-                    .filter(|&j| j % 7 != 3)
-                    .filter(|&j| ((p[j][0] - a[0]).powi(2) + (p[j][1] - a[1]).powi(2)).sqrt() < r)
-                    .collect();
-                assert_eq!(found, expected, "robot {i}");
+            check(&p, cell, r, |i| i % 7 != 3);
+        }
+    }
+
+    /// Memory grows with the robots, not with the area they cover.
+    #[test]
+    fn memory_does_not_grow_with_the_extent() {
+        let near: Vec<[f64; 2]> = (0..256)
+            .map(|i| [(i % 16) as f64, (i / 16) as f64])
+            .collect();
+        let far: Vec<[f64; 2]> = near.iter().map(|p| [p[0] * 1e5, p[1] * 1e5]).collect();
+        let (a, b) = (
+            Grid::build(&near, 1.0, |_| true),
+            Grid::build(&far, 1.0, |_| true),
+        );
+        assert_eq!(a.bytes(), b.bytes());
+        assert!(a.bytes() <= 256 * 80, "{} bytes", a.bytes());
+    }
+
+    /// A radius far beyond the cells (more cells than robots) takes the
+    /// scan of every entry, with the same result.
+    #[test]
+    fn a_huge_radius_still_finds_everyone() {
+        let p: Vec<[f64; 2]> = (0..50).map(|i| [i as f64 * 3.0, -(i as f64)]).collect();
+        check(&p, 0.5, 400.0, |i| i != 7);
+    }
+
+    /// Every pair closer than `r` ≤ 0.999 cell, once, against brute force.
+    fn check_pairs(p: &[[f64; 2]], cell: f64, r: f64, present: impl Fn(usize) -> bool + Copy) {
+        let grid = Grid::build(p, cell, present);
+        let mut found = Vec::new();
+        let n = grid.len();
+        for from in (0..n).step_by(7) {
+            grid.for_each_pair(from..(from + 7).min(n), r, |i, j, _| {
+                assert_ne!(i, j);
+                found.push((i.min(j), i.max(j)));
+            });
+        }
+        let all = found.len();
+        found.sort_unstable();
+        found.dedup();
+        assert_eq!(found.len(), all, "a pair visited twice");
+        let close = |&(i, j): &(usize, usize)| {
+            ((p[j][0] - p[i][0]).powi(2) + (p[j][1] - p[i][1]).powi(2)).sqrt() < r
+        };
+        let found: Vec<(usize, usize)> = found.into_iter().filter(close).collect();
+        let expected: Vec<(usize, usize)> = (0..p.len())
+            .flat_map(|i| (i + 1..p.len()).map(move |j| (i, j)))
+            .filter(|&(i, j)| present(i) && present(j))
+            .filter(close)
+            .collect();
+        assert_eq!(found, expected);
+    }
+
+    #[test]
+    fn finds_every_pair_within_a_cell() {
+        let mut seed = 99u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let p: Vec<[f64; 2]> = (0..300)
+            .map(|_| [next() * 40.0 - 20.0, next() * 40.0 - 20.0])
+            .collect();
+        for cell in [0.5, 2.0, 7.0] {
+            check_pairs(&p, cell, 0.999 * cell, |i| i % 5 != 1);
+            check_pairs(&p, cell, 0.4 * cell, |i| i % 5 != 1);
+        }
+    }
+
+    /// A rebuild from the previous step's order (the insertion sort) gives
+    /// the entries a fresh build gives, also when robots came or went or
+    /// moved far (the full sort).
+    #[test]
+    fn a_rebuild_from_an_old_order_is_a_fresh_build() {
+        let mut seed = 7u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut p: Vec<[f64; 2]> = (0..500).map(|_| [next() * 60.0, next() * 60.0]).collect();
+        let mut grid = Grid::build(&p, 2.0, |_| true);
+        for (round, jump) in [(0, 0.3), (1, 0.3), (2, 50.0), (3, 0.3)] {
+            for q in &mut p {
+                q[0] += (next() - 0.5) * jump;
+                q[1] += (next() - 0.5) * jump;
             }
+            let present = |i: usize| round != 1 || i % 9 != 4;
+            grid.rebuild(&p, 2.0, present);
+            let fresh = Grid::build(&p, 2.0, present);
+            let keys = |g: &Grid| -> Vec<(u64, u32, [u64; 2])> {
+                g.entries
+                    .iter()
+                    .map(|e| (e.cell, e.index, e.point.map(f64::to_bits)))
+                    .collect()
+            };
+            assert_eq!(keys(&grid), keys(&fresh), "round {round}");
+        }
+    }
+
+    proptest! {
+        /// Clusters far apart (up to ±1e9, the engine's range), robots not
+        /// present, any cell size: the grid finds what brute force finds.
+        #[test]
+        fn matches_brute_force(
+            centres in prop::collection::vec((-1e9f64..1e9, -1e9f64..1e9), 1..5),
+            offsets in prop::collection::vec((0usize..5, -20.0f64..20.0, -20.0f64..20.0, any::<bool>()), 1..120),
+            cell in 0.3f64..30.0,
+            r in 0.1f64..25.0,
+        ) {
+            let robots: Vec<([f64; 2], bool)> = offsets
+                .iter()
+                .map(|&(c, dx, dy, here)| {
+                    let (x, y) = centres[c % centres.len()];
+                    ([x + dx, y + dy], here)
+                })
+                .collect();
+            let p: Vec<[f64; 2]> = robots.iter().map(|r| r.0).collect();
+            let present: Vec<bool> = robots.iter().map(|r| r.1).collect();
+            check(&p, cell, r, |i| present[i]);
+            check_pairs(&p, cell, 0.999 * cell, |i| present[i]);
+            check_pairs(&p, cell, r.min(0.999 * cell), |i| present[i]);
         }
     }
 }

@@ -4,13 +4,14 @@
 //! read by every robot and written by none until the step ends:
 //!
 //! 1. each running robot i (in parallel, fixed chunks) gathers its `K`
-//!    nearest neighbours by gap `σ_ij = ‖p_i − p_j‖ − (r_i + r_j)` from the
-//!    grid, updates its keep-apart slots, steps its NSB controller
+//!    nearest neighbours by gap `σ_ij = ‖p_i − p_j‖ − (r_i + r_j)` from its
+//!    list of neighbours within reach, updates its keep-apart slots, steps its NSB controller
 //!    (`v = v_1 + N_1 (v_2 + N_2 (… + v_goal))`, eq. 8), enforces the damper
 //!    half-planes `n_j·v ≥ λ (d − σ'_j) + n_j·u'_j` ([`crate::halfplane`]) and
 //!    moves: `p_{k+1} = p_k + v Δt` (or the unicycle's Euler step);
-//! 2. the new states are published, the grid rebuilt and contacts
-//!    (`‖c_i − c_j‖ < r_i + r_j` between disc centres) counted.
+//! 2. the new states are published, the grid rebuilt, and one sweep of it
+//!    over the pairs of nearby robots counts contacts (`‖c_i − c_j‖ < r_i + r_j`
+//!    between disc centres) and makes every robot's list of neighbours.
 
 use nsb_core::limits::check;
 use nsb_core::nalgebra::Vector2;
@@ -22,6 +23,7 @@ use crate::agent::{Agent, Body, KeepApart, Recipe, World};
 use crate::contacts::{Bodies, Contacts};
 use crate::error::SwarmError;
 use crate::grid::Grid;
+use crate::neighbours::Neighbours;
 use crate::options::{MAX_TASKS, Model, SwarmOptions};
 use crate::report::Report;
 
@@ -71,6 +73,27 @@ impl PerRobot<'_> {
     }
 }
 
+/// What a robot's step leaves for the swarm to publish, written by the step
+/// itself while the robot's state is still in cache.
+#[derive(Clone, Copy, Debug)]
+struct Moved {
+    position: [f64; 2],
+    centre: [f64; 2],
+    velocity: [f64; 2],
+    outcome: Outcome,
+}
+
+impl Moved {
+    fn of(a: &Agent) -> Self {
+        Self {
+            position: a.body.position().into(),
+            centre: a.body.centre().into(),
+            velocity: a.velocity.into(),
+            outcome: a.outcome,
+        }
+    }
+}
+
 /// A swarm of robots, each with its own NSB stack (see the crate docs).
 ///
 /// # Example
@@ -87,6 +110,8 @@ impl PerRobot<'_> {
 #[derive(Clone, Debug)]
 pub struct Swarm {
     agents: Vec<Agent>,
+    /// Each robot's state as its latest step (or [`Swarm::publish`]) left it.
+    moved: Vec<Moved>,
     positions: Vec<[f64; 2]>,
     velocities: Vec<[f64; 2]>,
     centres: Vec<[f64; 2]>,
@@ -100,6 +125,7 @@ pub struct Swarm {
     obstacles: Vec<Shape<f64, 2>>,
     recipe: Recipe,
     grid: Grid,
+    neighbours: Neighbours,
     steps: usize,
     last_arrival: Option<usize>,
     contacts: Contacts,
@@ -182,10 +208,12 @@ impl Swarm {
             obstacles: options.obstacles,
             recipe,
             grid: Grid::default(),
+            neighbours: Neighbours::default(),
             steps: 0,
             last_arrival: None,
             contacts: Contacts::default(),
             serial: false,
+            moved: agents.iter().map(Moved::of).collect(),
             agents,
         };
         swarm.publish();
@@ -204,29 +232,34 @@ impl Swarm {
             velocities: &self.velocities,
             radii: &self.radii,
             running: &self.running,
-            grid: &self.grid,
+            neighbours: &self.neighbours,
             obstacles: &self.obstacles,
             recipe: &self.recipe,
             step: self.steps,
         };
-        let step_chunk = |(c, chunk): (usize, &mut [Agent])| {
-            for (o, a) in chunk.iter_mut().enumerate() {
-                a.step(c * CHUNK + o, &world);
+        let step_chunk = |(c, (chunk, moved)): (usize, (&mut [Agent], &mut [Moved]))| {
+            for (o, (a, m)) in chunk.iter_mut().zip(moved).enumerate() {
+                if a.outcome == Outcome::Running {
+                    a.step(c * CHUNK + o, &world);
+                    *m = Moved::of(a);
+                }
             }
         };
         if !self.serial && crate::parallel() {
             self.agents
                 .par_chunks_mut(CHUNK)
+                .zip(self.moved.par_chunks_mut(CHUNK))
                 .enumerate()
                 .for_each(step_chunk);
         } else {
             self.agents
                 .chunks_mut(CHUNK)
+                .zip(self.moved.chunks_mut(CHUNK))
                 .enumerate()
                 .for_each(step_chunk);
         }
         self.steps += 1;
-        self.publish();
+        self.publish_moved();
         true
     }
 
@@ -239,52 +272,79 @@ impl Swarm {
                 break;
             }
         }
-        for (a, o) in self.agents.iter_mut().zip(&mut self.outcomes) {
+        for ((a, o), m) in self
+            .agents
+            .iter_mut()
+            .zip(&mut self.outcomes)
+            .zip(&mut self.moved)
+        {
             if a.outcome == Outcome::Running {
                 a.outcome = Outcome::TimedOut;
                 a.velocity = Vector2::zeros();
                 *o = Outcome::TimedOut;
+                *m = Moved::of(a);
             }
         }
         self.report()
     }
 
     /// Copies every robot's state into the flat arrays the next step reads,
-    /// re-indexes them and counts contacts at the new state.
+    /// re-indexes them and counts contacts at the new state (after the
+    /// robots' states were changed from outside a step).
     fn publish(&mut self) {
-        for (i, a) in self.agents.iter().enumerate() {
-            if a.outcome == Outcome::Diverged {
+        for (m, a) in self.moved.iter_mut().zip(&self.agents) {
+            *m = Moved::of(a);
+        }
+        self.publish_moved();
+    }
+
+    /// [`Swarm::publish`] from what the robots' steps left in `moved`
+    /// (a robot that did not run left what it had).
+    fn publish_moved(&mut self) {
+        for (i, m) in self.moved.iter().enumerate() {
+            if m.outcome == Outcome::Diverged {
                 // Its last finite state stays published; it is no obstacle any more.
                 self.present[i] = false;
                 self.velocities[i] = [0.0; 2];
             } else {
-                self.positions[i] = a.body.position().into();
-                self.centres[i] = a.body.centre().into();
-                self.velocities[i] = a.velocity.into();
+                self.positions[i] = m.position;
+                self.centres[i] = m.centre;
+                self.velocities[i] = m.velocity;
             }
-            if a.outcome == Outcome::Reached && self.outcomes[i] != Outcome::Reached {
+            if m.outcome == Outcome::Reached && self.outcomes[i] != Outcome::Reached {
                 self.last_arrival = Some(self.steps);
             }
-            self.outcomes[i] = a.outcome;
-            self.running[i] = a.outcome == Outcome::Running;
+            self.outcomes[i] = m.outcome;
+            self.running[i] = m.outcome == Outcome::Running;
         }
         let r = &self.recipe;
-        let reach = r.detection + 2.0 * (r.largest_radius + r.look_ahead);
+        // Neighbours are the pairs of points within the longest gather
+        // reach, `thr + 2 (largest radius + look-ahead)`; contacts need
+        // pairs within `2 (largest radius + look-ahead) + d`. Both with a
+        // margin for rounding (each robot's gather tests its own, exact
+        // reach), in cells wider than both (see `Grid::for_each_pair`).
+        let body = 2.0 * (r.largest_radius + r.look_ahead);
+        let points_within = (body + r.clearance) * 1.001;
+        let link_within = (r.detection + body).max(points_within) * (1.0 + 1e-9);
         let present = &self.present;
-        self.grid = Grid::build(&self.positions, reach / 3.0, |i| present[i]);
+        self.grid
+            .rebuild(&self.positions, link_within / 0.99, |i| present[i]);
         let bodies = Bodies {
-            positions: &self.positions,
             centres: &self.centres,
             radii: &self.radii,
-            present: &self.present,
             grid: &self.grid,
-            offset: r.look_ahead,
             reach: r.clearance,
-            largest_radius: r.largest_radius,
+            points_within,
+            link_within,
         };
         let parallel = !self.serial && crate::parallel();
-        self.contacts
-            .record(self.steps, &bodies, &mut self.touched, parallel);
+        self.contacts.record(
+            self.steps,
+            &bodies,
+            &mut self.touched,
+            &mut self.neighbours,
+            parallel,
+        );
     }
 
     /// With `serial`, every step runs on the calling thread alone, whatever
@@ -416,12 +476,13 @@ impl Swarm {
     pub fn bytes(&self) -> usize {
         use std::mem::size_of;
         let n = self.agents.capacity();
-        n * size_of::<Agent>()
+        n * (size_of::<Agent>() + size_of::<Moved>())
             + (self.positions.capacity() * 3 + self.goals.capacity()) * size_of::<[f64; 2]>()
             + (self.radii.capacity() + self.max_speeds.capacity()) * size_of::<f64>()
             + self.outcomes.capacity() * size_of::<Outcome>()
             + (self.present.capacity() + self.running.capacity() + self.touched.capacity())
             + self.grid.bytes()
+            + self.neighbours.bytes()
     }
 }
 
