@@ -89,14 +89,21 @@ pub struct KeepApart {
     contact: f64,
 }
 
-/// A step's half-planes, by level (see [`Agent::settle`]): computed with the
-/// command, used once, never stored with the robot.
-struct Planes {
-    /// The damper's, for a detected level.
-    damper: [Option<HalfPlane>; LEVELS],
-    /// The contact guard's, for a level inside `d`.
-    guard: [Option<HalfPlane>; LEVELS],
+/// One detected level's half-planes of a step (see [`Agent::settle`]):
+/// computed with the command, used once, never stored with the robot.
+#[derive(Clone, Copy, Debug)]
+struct LevelPlanes {
+    /// The level's gap σ, which orders the inequality pass.
+    gap: f64,
+    /// The damper's half-plane.
+    damper: HalfPlane,
+    /// The contact guard's bound (on the damper's normal), for a level inside `d`.
+    guard: Option<f64>,
 }
+
+/// The detected levels' half-planes, lowest priority first (the order the
+/// command visits the levels in); only what a step fills is written.
+type Planes = heapless::Vec<LevelPlanes, LEVELS>;
 
 impl KeepApart {
     /// What it keeps apart from: `(true, j)` for robot j, `(false, s)` for static obstacle s.
@@ -229,14 +236,10 @@ impl Agent {
         }
         let r = world.recipe;
         let p = self.body.position();
-        let mut near = heapless::Vec::<Candidate, MAX_TASKS>::new();
-        self.gather(i, &p, world, &mut near);
+        let near = self.gather(i, &p, world);
         self.update_levels(i, world, &near);
-        let mut planes = Planes {
-            damper: [None; LEVELS],
-            guard: [None; LEVELS],
-        };
-        let v = self.command(&p, world, &mut planes);
+        let mut planes = Planes::new();
+        let v = self.command(i, &p, world, &mut planes);
         let v = if r.inequalities {
             self.settle(v, &planes)
         } else {
@@ -271,14 +274,23 @@ impl Agent {
     /// The stack's command at `p`, as nsb-core's `Controller::step` gives it:
     /// the goal, then each keep-apart level from the lowest priority up, each
     /// seeing what the levels below it propose; saturated at the speed limit;
-    /// zero if not finite.
+    /// zero if not finite. Each level first follows its neighbour (see
+    /// [`follow`]); a detected level's half-planes go to `planes`.
     fn command(
         &mut self,
+        i: usize,
         p: &Vector2<f64>,
         world: &World<'_>,
         planes: &mut Planes,
     ) -> Vector2<f64> {
+        let own_velocity = self.velocity;
         if !nsb_core::limits::in_range(p) {
+            // No command, but the levels follow their neighbours all the same.
+            for level in self.levels.iter_mut() {
+                if let Key::Robot(j) = level.key {
+                    follow(level, i, j as usize, p, &own_velocity, world);
+                }
+            }
             self.previous = Vector2::zeros();
             return self.previous;
         }
@@ -292,7 +304,9 @@ impl Agent {
         };
         let goal = self.goal_task.evaluate(&ctx);
         ctx.lower = scheme.combine(&goal, &tuning, ctx.lower);
-        let mut outputs = [TaskOutput::<f64, 2>::inactive(); LEVELS];
+        // The strict scheme's outputs, lowest priority first (NSB and the
+        // others need none: each level is combined as it comes).
+        let mut outputs = heapless::Vec::<TaskOutput<f64, 2>, LEVELS>::new();
         let strict = scheme == Scheme::NsbStrict;
         let lazy = scheme == Scheme::Nsb;
         let mut params = Distance {
@@ -303,39 +317,45 @@ impl Agent {
             reference: r.prototype.reference(),
             escape: self.escape,
         };
-        for (s, level) in self.levels.iter_mut().enumerate().rev() {
+        for level in self.levels.iter_mut().rev() {
             let near = match level.key {
-                Key::Robot(_) => Shape::<f64, 2>::Circle {
-                    centre: level.centre,
-                    radius: level.radius,
+                Key::Robot(j) => {
+                    follow(level, i, j as usize, p, &own_velocity, world);
+                    params.escape = self.escape;
+                    Shape::<f64, 2>::Circle {
+                        centre: level.centre,
+                        radius: level.radius,
+                    }
+                    .nearest(p)
                 }
-                .nearest(p),
-                Key::Obstacle(o) => world.obstacles[o as usize].nearest(p),
+                Key::Obstacle(o) => {
+                    params.escape = self.obstacle_escape;
+                    world.obstacles[o as usize].nearest(p)
+                }
             };
             params.desired = level.desired;
             params.detection = level.detection;
-            params.escape = match level.key {
-                Key::Robot(_) => self.escape,
-                Key::Obstacle(_) => self.obstacle_escape,
-            };
             let m = params.measure(&near, &level.velocity, &level.memory, &ctx);
             let a = &m.approach;
             level.activation = m.activation;
             level.gap = a.clearance;
-            let fed = m.r_hat.dot(&level.velocity);
-            planes.damper[s] = a.detected().then_some(HalfPlane {
-                normal: m.r_hat,
-                bound: a.gain * (a.desired - a.clearance) + fed,
-            });
-            // Inside d, the damper asks for more than the speed may give (two
-            // neighbours on either side, both inside): the guard, taken
-            // before every damper plane, lets this robot's share of the gap
-            // close by at most half in a step, so no pair touches whatever
-            // the dampers give up.
-            planes.guard[s] = (a.clearance < a.desired).then_some(HalfPlane {
-                normal: m.r_hat,
-                bound: -0.5 * (a.clearance - level.contact) / r.dt + fed,
-            });
+            if a.detected() {
+                let fed = m.r_hat.dot(&level.velocity);
+                let _ = planes.push(LevelPlanes {
+                    gap: a.clearance,
+                    damper: HalfPlane {
+                        normal: m.r_hat,
+                        bound: a.gain * (a.desired - a.clearance) + fed,
+                    },
+                    // Inside d, the damper asks for more than the speed may
+                    // give (two neighbours on either side, both inside): the
+                    // guard, taken before every damper plane, lets this
+                    // robot's share of the gap close by at most half in a
+                    // step, so no pair touches whatever the dampers give up.
+                    guard: (a.clearance < a.desired)
+                        .then(|| -0.5 * (a.clearance - level.contact) / r.dt + fed),
+                });
+            }
             if lazy && m.activation <= 0.0 {
                 // NSB passes an inactive level's `below` through unchanged.
                 params.forget(&m, &mut level.memory);
@@ -344,12 +364,11 @@ impl Agent {
             let out = params.finish(&m, &mut level.memory);
             ctx.lower = scheme.combine(&out, &tuning, ctx.lower);
             if strict {
-                outputs[s] = out;
+                let _ = outputs.push(out);
             }
         }
         let v = if strict {
-            let n = self.levels.len();
-            nsb_core::coordination::nsb::strict(outputs[..n].iter().chain([&goal]))
+            nsb_core::coordination::nsb::strict(outputs.iter().rev().chain([&goal]))
         } else {
             ctx.lower
         };
@@ -367,18 +386,11 @@ impl Agent {
 
     /// The nearest neighbours (at most K) and obstacles within the detection
     /// gap, nearest first (ties by key), at most `MAX_TASKS − 1` in all.
-    fn gather(
-        &self,
-        i: usize,
-        p: &Vector2<f64>,
-        world: &World<'_>,
-        near: &mut heapless::Vec<Candidate, MAX_TASKS>,
-    ) {
+    fn gather(&self, i: usize, p: &Vector2<f64>, world: &World<'_>) -> Near {
         let r = world.recipe;
         let own = world.radii[i] + r.look_ahead;
         let reach = r.detection + own + r.largest_radius + r.look_ahead;
-        let room = LEVELS.min(r.neighbours);
-        let mut found = Nearest::new(room);
+        let mut found = Nearest::new(LEVELS.min(r.neighbours));
         world.grid.for_each_near(&[p.x, p.y], reach, |j, q| {
             let (dx, dy) = (q[0] - p.x, q[1] - p.y);
             let contact = own + world.radii[j] + r.look_ahead;
@@ -392,15 +404,12 @@ impl Agent {
             }
         });
         // With no obstacle yet, the K nearest are the list the obstacles join.
-        for c in found.as_slice() {
-            let _ = near.push(*c);
-        }
+        let mut near = found.items;
         for (s, shape) in world.obstacles.iter().enumerate() {
             let gap = shape.nearest(p).clearance - own;
             if gap < r.detection {
                 insert_sorted(
-                    near,
-                    LEVELS,
+                    &mut near,
                     Candidate {
                         gap,
                         key: Key::Obstacle(s as u32),
@@ -408,55 +417,36 @@ impl Agent {
                 );
             }
         }
+        near
     }
 
-    /// Keeps the levels of neighbours still near (updating where they are and
-    /// how fast they move), drops the others and adds new ones below the
-    /// kept ones, above the goal. A kept level never moves, so its task keeps
-    /// its state (hysteresis memory, escape side): the priority among
-    /// neighbours is the order they came near in (the inequality pass takes
-    /// them nearest first).
+    /// Keeps the levels of neighbours still near, drops the others and adds
+    /// new ones below the kept ones, above the goal (where they are and how
+    /// fast they move is [`follow`]ed with the command). A kept level never
+    /// moves, so its task keeps its state (hysteresis memory, escape side):
+    /// the priority among neighbours is the order they came near in (the
+    /// inequality pass takes them nearest first).
     fn update_levels(&mut self, i: usize, world: &World<'_>, near: &[Candidate]) {
         // Each level finds its candidate (one pass of key comparisons); the
         // levels that keep one close up in order, the others are dropped.
-        let mut matched = [false; MAX_TASKS];
+        let mut matched = [false; LEVELS];
         let mut kept = 0;
         for l in 0..self.levels.len() {
             let key = self.levels[l].key;
             if let Some(c) = near.iter().position(|c| c.key == key) {
                 matched[c] = true;
-                self.levels[kept] = self.levels[l];
-                self.follow(kept, i, world);
+                if kept != l {
+                    self.levels[kept] = self.levels[l];
+                }
                 kept += 1;
             }
         }
         self.levels.truncate(kept);
         // The new ones below, in the order of `near` (nearest first).
         for (c, _) in near.iter().zip(matched).filter(|(_, m)| !m) {
-            let Some(level) = self.new_level(i, c.key, world) else {
-                continue;
-            };
-            if self.levels.push(level).is_ok() {
-                self.follow(self.levels.len() - 1, i, world);
+            if let Some(level) = self.new_level(i, c.key, world) {
+                let _ = self.levels.push(level);
             }
-        }
-    }
-
-    /// Level `l`'s neighbour where it is now and how fast it moves (see
-    /// [`Agent::share`]); a static obstacle's level has nothing to follow.
-    fn follow(&mut self, l: usize, i: usize, world: &World<'_>) {
-        if let Key::Robot(j) = self.levels[l].key {
-            let (centre, velocity, half) = self.share(i, j as usize, world);
-            let level = &mut self.levels[l];
-            // As `Obstacle::set_centre` moves a circle: by the difference.
-            level.centre += centre - level.centre;
-            level.velocity = velocity;
-            // σ' = ½ (σ + d) when shared: ½ d at contact.
-            level.contact = if half {
-                0.5 * world.recipe.clearance
-            } else {
-                0.0
-            };
         }
     }
 
@@ -464,65 +454,49 @@ impl Agent {
     /// `v` (see [`crate::halfplane`]): every detected neighbour's and
     /// obstacle's damper constraint `r̂·v ≥ λ (d − σ) + r̂·u`, nearest first.
     fn settle(&self, v: Vector2<f64>, planes: &Planes) -> Vector2<f64> {
-        let levels = &self.levels;
-        // The detected levels by gap, nearest first; ties keep the level order.
-        let mut order = [0usize; LEVELS];
-        let mut n = 0;
-        for (l, level) in levels.iter().enumerate() {
-            if planes.damper[l].is_some() {
-                let mut at = n;
-                while at > 0 && level.gap < levels[order[at - 1]].gap {
-                    order[at] = order[at - 1];
-                    at -= 1;
-                }
-                order[at] = l;
-                n += 1;
+        let max_speed = self.max_speed.min(1e9);
+        let clipped = halfplane::into_disc(v, max_speed);
+        // Where no plane binds the command (most robots of a sparse swarm),
+        // the pass keeps it as it is: no order to build.
+        let binds = planes.iter().any(|l| {
+            l.damper.violated(&clipped)
+                || l.guard.is_some_and(|bound| {
+                    HalfPlane {
+                        normal: l.damper.normal,
+                        bound,
+                    }
+                    .violated(&clipped)
+                })
+        });
+        if !binds {
+            return clipped;
+        }
+        // The detected levels by gap, nearest first; ties keep the level
+        // order (`planes` holds the lowest priority first: read backwards).
+        let mut order = heapless::Vec::<usize, LEVELS>::new();
+        for (k, l) in planes.iter().enumerate().rev() {
+            let _ = order.push(k);
+            let mut at = order.len() - 1;
+            while at > 0 && l.gap < planes[order[at - 1]].gap {
+                order[at] = order[at - 1];
+                at -= 1;
             }
+            order[at] = k;
         }
         // The contact guards first, then the dampers, each nearest first.
-        let mut sorted = [HalfPlane {
-            normal: Vector2::zeros(),
-            bound: 0.0,
-        }; halfplane::MAX_PLANES];
-        let guards = order[..n].iter().filter_map(|&l| planes.guard[l]);
-        let dampers = order[..n].iter().filter_map(|&l| planes.damper[l]);
-        let mut count = 0;
-        for (to, plane) in sorted.iter_mut().zip(guards.chain(dampers)) {
-            *to = plane;
-            count += 1;
+        let mut sorted = heapless::Vec::<HalfPlane, { halfplane::MAX_PLANES }>::new();
+        for &k in &order {
+            if let Some(bound) = planes[k].guard {
+                let _ = sorted.push(HalfPlane {
+                    normal: planes[k].damper.normal,
+                    bound,
+                });
+            }
         }
-        halfplane::solve(v, &sorted[..count], self.max_speed.min(1e9))
-    }
-
-    /// Where robot i's keep-apart task for neighbour j puts the obstacle,
-    /// and how fast it says it moves: the reciprocal damper (see the crate
-    /// docs). With share α of the avoidance, the circle of radius
-    /// `R = r_i + r_j (+ 2b)` is placed `R + α σ + (1 − α) d` from `p_i`
-    /// towards `p_j` (so its gap σ' obeys `σ' − d = α (σ − d)`), moving at
-    /// `(1 − α) v_i + α v_j`. α = ½ for a running neighbour (it does its half),
-    /// 1 for one that has stopped, or without reciprocity.
-    /// Whether the avoidance is shared is the third value.
-    fn share(&self, i: usize, j: usize, world: &World<'_>) -> (Vector2<f64>, Vector2<f64>, bool) {
-        let r = world.recipe;
-        let p = self.body.position();
-        let q = Vector2::from(world.positions[j]);
-        let u = Vector2::from(world.velocities[j]);
-        if !(r.reciprocal && world.running[j]) {
-            return (q, u, false);
+        for &k in &order {
+            let _ = sorted.push(planes[k].damper);
         }
-        let offset = q - p;
-        let distance = offset.norm();
-        if distance <= 0.0 {
-            return (q, u, false);
-        }
-        let reach = world.radii[i] + world.radii[j] + 2.0 * r.look_ahead;
-        let gap = distance - reach;
-        let placed = reach + 0.5 * gap + 0.5 * r.clearance;
-        (
-            p + offset * (placed / distance),
-            (self.velocity + u) * 0.5,
-            true,
-        )
+        halfplane::solve(v, &mut sorted, max_speed)
     }
 
     /// A fresh keep-apart level for `key`, seen from robot `i`.
@@ -569,66 +543,129 @@ impl Agent {
     }
 }
 
+/// Level `level`'s neighbour j where it is now and how fast it moves, seen
+/// from robot i at `p` moving at `own_velocity` (see [`share`]).
+#[inline]
+fn follow(
+    level: &mut KeepApart,
+    i: usize,
+    j: usize,
+    p: &Vector2<f64>,
+    own_velocity: &Vector2<f64>,
+    world: &World<'_>,
+) {
+    let (centre, velocity, half) = share(level.radius, i, j, p, own_velocity, world);
+    // As `Obstacle::set_centre` moves a circle: by the difference.
+    level.centre += centre - level.centre;
+    level.velocity = velocity;
+    // σ' = ½ (σ + d) when shared: ½ d at contact.
+    level.contact = if half {
+        0.5 * world.recipe.clearance
+    } else {
+        0.0
+    };
+}
+
+/// Where robot i's keep-apart task for neighbour j puts the obstacle,
+/// and how fast it says it moves: the reciprocal damper (see the crate
+/// docs). With share α of the avoidance, the circle of radius
+/// `R = r_i + r_j (+ 2b)` (`reach`, the level's radius) is placed
+/// `R + α σ + (1 − α) d` from `p_i` towards `p_j` (so its gap σ' obeys
+/// `σ' − d = α (σ − d)`), moving at `(1 − α) v_i + α v_j`. α = ½ for a
+/// running neighbour (it does its half), 1 for one that has stopped, or
+/// without reciprocity. Whether the avoidance is shared is the third value.
+#[inline]
+fn share(
+    reach: f64,
+    i: usize,
+    j: usize,
+    p: &Vector2<f64>,
+    own_velocity: &Vector2<f64>,
+    world: &World<'_>,
+) -> (Vector2<f64>, Vector2<f64>, bool) {
+    let r = world.recipe;
+    let q = Vector2::from(world.positions[j]);
+    let u = Vector2::from(world.velocities[j]);
+    if !(r.reciprocal && world.running[j]) {
+        return (q, u, false);
+    }
+    debug_assert_eq!(
+        reach,
+        world.radii[i] + world.radii[j] + 2.0 * r.look_ahead,
+        "a neighbour's level holds R"
+    );
+    let offset = q - p;
+    let distance = offset.norm();
+    if distance <= 0.0 {
+        return (q, u, false);
+    }
+    let gap = distance - reach;
+    let placed = reach + 0.5 * gap + 0.5 * r.clearance;
+    (
+        p + offset * (placed / distance),
+        (own_velocity + u) * 0.5,
+        true,
+    )
+}
+
 /// `a` comes before `b`: by gap, then key (a total order: gaps are finite).
 #[inline]
 fn before(a: &Candidate, b: &Candidate) -> bool {
     a.gap < b.gap || (a.gap == b.gap && a.key < b.key)
 }
 
+/// A step's neighbours and obstacles in reach, nearest first.
+type Near = heapless::Vec<Candidate, LEVELS>;
+
 /// The K nearest candidates so far, sorted by [`before`]: a crowd offers
 /// dozens within reach, most of them farther than the K-th, which costs one
 /// comparison; a nearer one is put in place by one insertion-sort pass.
 struct Nearest {
     cap: usize,
-    len: usize,
-    items: [Candidate; LEVELS],
+    items: Near,
 }
 
 impl Nearest {
     fn new(cap: usize) -> Self {
         Self {
             cap: cap.min(LEVELS),
-            len: 0,
-            items: [Candidate {
-                gap: f64::INFINITY,
-                key: Key::Robot(0),
-            }; LEVELS],
+            items: Near::new(),
         }
     }
 
     #[inline]
     fn offer(&mut self, c: Candidate) {
-        if self.len == self.cap {
-            if self.cap == 0 || !before(&c, &self.items[self.cap - 1]) {
-                return;
+        if self.items.len() >= self.cap {
+            match self.items.last() {
+                Some(last) if before(&c, last) => {
+                    self.items.pop();
+                }
+                _ => return,
             }
-        } else {
-            self.len += 1;
         }
-        let mut at = self.len - 1;
-        while at > 0 && before(&c, &self.items[at - 1]) {
-            self.items[at] = self.items[at - 1];
+        if self.items.push(c).is_err() {
+            return;
+        }
+        let items = &mut self.items[..];
+        let mut at = items.len() - 1;
+        while at > 0 && before(&c, &items[at - 1]) {
+            items[at] = items[at - 1];
             at -= 1;
         }
-        self.items[at] = c;
-    }
-
-    fn as_slice(&self) -> &[Candidate] {
-        &self.items[..self.len]
+        items[at] = c;
     }
 }
 
-/// Inserts `c` into `list` (sorted by gap, then key), keeping at most `cap`.
-fn insert_sorted<const M: usize>(list: &mut heapless::Vec<Candidate, M>, cap: usize, c: Candidate) {
-    let before = |a: &Candidate, b: &Candidate| a.gap < b.gap || (a.gap == b.gap && a.key < b.key);
+/// Inserts `c` into `list` (sorted by [`before`]), keeping at most [`LEVELS`].
+fn insert_sorted(list: &mut Near, c: Candidate) {
     let at = list
         .iter()
         .position(|x| before(&c, x))
         .unwrap_or(list.len());
-    if at >= cap {
+    if at >= LEVELS {
         return;
     }
-    if list.len() >= cap {
+    if list.is_full() {
         list.pop();
     }
     let _ = list.insert(at, c);

@@ -23,38 +23,52 @@ pub(crate) struct HalfPlane {
     pub bound: f64,
 }
 
+impl HalfPlane {
+    /// Whether `v` lies outside the half-plane (beyond the solver's tolerance).
+    #[inline]
+    pub(crate) fn violated(&self, v: &Vector2<f64>) -> bool {
+        self.normal.dot(v) < self.bound - EPS
+    }
+}
+
 const EPS: f64 = 1e-12;
 
 /// The most half-planes [`solve`] takes (two per keep-apart level: the
 /// contact guard and the damper); any beyond are left out.
 pub(crate) const MAX_PLANES: usize = 2 * crate::options::MAX_TASKS;
 
-/// The velocity closest to `preferred` (clipped to the disc) that satisfies
-/// `planes` in order; a plane that cannot hold with those before it is met
-/// as nearly as they allow (its deficit minimised), and that level is then
-/// kept for the planes after it.
-pub(crate) fn solve(preferred: Vector2<f64>, planes: &[HalfPlane], max_speed: f64) -> Vector2<f64> {
-    let mut v = if preferred.norm_squared() > max_speed * max_speed {
+/// `preferred` clipped to the speed disc `|v| ≤ max_speed`: where [`solve`] starts.
+#[inline]
+pub(crate) fn into_disc(preferred: Vector2<f64>, max_speed: f64) -> Vector2<f64> {
+    if preferred.norm_squared() > max_speed * max_speed {
         preferred * (max_speed / preferred.norm())
     } else {
         preferred
-    };
-    let mut taken = [HalfPlane {
-        normal: Vector2::zeros(),
-        bound: 0.0,
-    }; MAX_PLANES];
-    for (count, h) in planes.iter().take(taken.len()).enumerate() {
-        let mut h = *h;
-        if h.normal.dot(&v) < h.bound - EPS {
-            match on_line(&h, &taken[..count], preferred, max_speed) {
+    }
+}
+
+/// The velocity closest to `preferred` (clipped to the disc) that satisfies
+/// `planes` in order; a plane that cannot hold with those before it is met
+/// as nearly as they allow (its deficit minimised), and that level is then
+/// kept for the planes after it: its bound in `planes` becomes the one met.
+pub(crate) fn solve(
+    preferred: Vector2<f64>,
+    planes: &mut [HalfPlane],
+    max_speed: f64,
+) -> Vector2<f64> {
+    let mut v = into_disc(preferred, max_speed);
+    for count in 0..planes.len().min(MAX_PLANES) {
+        let (taken, rest) = planes.split_at_mut(count);
+        let h = &mut rest[0];
+        if h.violated(&v) {
+            match on_line(h, taken, preferred, max_speed) {
                 Some(w) => v = w,
                 None => {
-                    v = best_effort(&h, &taken[..count], v, max_speed);
+                    v = best_effort(h, taken, v, max_speed);
                     h.bound = h.normal.dot(&v);
                 }
             }
         }
-        taken[count] = h;
     }
     v
 }
@@ -163,7 +177,7 @@ mod tests {
     fn squeeze_is_solved_exactly() {
         let eps = 0.0125;
         let planes = [plane(eps, -0.01), plane(std::f64::consts::PI - eps, -0.01)];
-        let v = solve(Vector2::new(0.0, -2.0), &planes, 2.0);
+        let v = solve(Vector2::new(0.0, -2.0), &mut planes.clone(), 2.0);
         for h in &planes {
             assert!(h.normal.dot(&v) >= h.bound - 1e-9, "{v}");
         }
@@ -181,16 +195,16 @@ mod tests {
     #[test]
     fn lower_priority_gives_way() {
         let planes = [plane(0.0, 1.0), plane(2.5, 1.5), plane(1.5, -3.0)];
-        let v = solve(Vector2::new(-1.0, 0.0), &planes, 2.0);
+        let v = solve(Vector2::new(-1.0, 0.0), &mut planes.clone(), 2.0);
         assert!(v.x >= 1.0 - 1e-12, "{v}");
         let best = Vector2::new(1.0, 3.0_f64.sqrt());
         assert!((v - best).norm() < 1e-9, "{v}");
         assert!(planes[2].normal.dot(&v) >= -3.0);
         // Infeasible on its own: flee at full speed along its normal.
-        let v = solve(Vector2::new(0.0, 0.0), &[plane(0.0, 5.0)], 2.0);
+        let v = solve(Vector2::new(0.0, 0.0), &mut [plane(0.0, 5.0)], 2.0);
         assert!((v - Vector2::new(2.0, 0.0)).norm() < 1e-12);
         // Unconstrained: the preferred velocity, clipped to the disc.
-        let v = solve(Vector2::new(3.0, 4.0), &[], 1.0);
+        let v = solve(Vector2::new(3.0, 4.0), &mut [], 1.0);
         assert!((v - Vector2::new(0.6, 0.8)).norm() < 1e-15, "{v}");
     }
 }
