@@ -225,6 +225,7 @@ impl<T: Real> Rule<T> {
 
     /// The activation level in `[0, 1]` for `approach`; `was_active` is whether
     /// the task was active at the previous step (only [`Rule::Hysteresis`] reads it).
+    #[inline]
     pub fn level(&self, a: &Approach<T>, was_active: bool) -> T {
         let on = |b: bool| if b { T::one() } else { T::zero() };
         match *self {

@@ -11,7 +11,8 @@
 use nsb_core::linalg::saturate;
 use nsb_core::nalgebra::Vector2;
 use nsb_core::prelude::*;
-use nsb_core::task::{Distance, Escape, Memory};
+use nsb_core::real::{norm, tolerance};
+use nsb_core::task::{Distance, Escape, Measured, Memory, Nearest as ShapeNearest};
 
 use crate::grid::Grid;
 use crate::halfplane::{self, HalfPlane};
@@ -236,7 +237,8 @@ impl Agent {
         }
         let r = world.recipe;
         let p = self.body.position();
-        let near = self.gather(i, &p, world);
+        let mut near = Near::new();
+        self.gather(i, &p, world, &mut near);
         self.update_levels(i, world, &near);
         let mut planes = Planes::new();
         let v = self.command(i, &p, world, &mut planes);
@@ -295,82 +297,60 @@ impl Agent {
             return self.previous;
         }
         let r = world.recipe;
-        let scheme = r.scheme;
-        let tuning = Tuning::default();
-        let mut ctx = Context {
-            position: *p,
-            lower: Vector2::zeros(),
-            previous: self.previous,
+        let mut pass = Pass {
+            ctx: Context {
+                position: *p,
+                lower: Vector2::zeros(),
+                previous: self.previous,
+            },
+            params: Distance {
+                desired: 0.0,
+                detection: 0.0,
+                gain: r.prototype.gain(),
+                rule: r.prototype.rule(),
+                reference: r.prototype.reference(),
+                escape: self.escape,
+            },
+            scheme: r.scheme,
+            dt: r.dt,
+            planes,
+            outputs: heapless::Vec::new(),
         };
-        let goal = self.goal_task.evaluate(&ctx);
-        ctx.lower = scheme.combine(&goal, &tuning, ctx.lower);
-        // The strict scheme's outputs, lowest priority first (NSB and the
-        // others need none: each level is combined as it comes).
-        let mut outputs = heapless::Vec::<TaskOutput<f64, 2>, LEVELS>::new();
-        let strict = scheme == Scheme::NsbStrict;
-        let lazy = scheme == Scheme::Nsb;
-        let mut params = Distance {
-            desired: 0.0,
-            detection: 0.0,
-            gain: r.prototype.gain(),
-            rule: r.prototype.rule(),
-            reference: r.prototype.reference(),
-            escape: self.escape,
-        };
+        let goal = self.goal_task.evaluate(&pass.ctx);
+        pass.ctx.lower = pass
+            .scheme
+            .combine(&goal, &Tuning::default(), pass.ctx.lower);
         for level in self.levels.iter_mut().rev() {
-            let near = match level.key {
+            pass.params.desired = level.desired;
+            pass.params.detection = level.detection;
+            // Each kind of level measured and taken apart: no shape or
+            // measure of either kind to pass between them.
+            match level.key {
                 Key::Robot(j) => {
                     follow(level, i, j as usize, p, &own_velocity, world);
-                    params.escape = self.escape;
-                    Shape::<f64, 2>::Circle {
-                        centre: level.centre,
-                        radius: level.radius,
+                    pass.params.escape = self.escape;
+                    match measure_circle(&pass.params, level, p, &pass.ctx) {
+                        Some(m) => pass.take(level, m),
+                        None => {
+                            let near = Shape::<f64, 2>::Circle {
+                                centre: level.centre,
+                                radius: level.radius,
+                            }
+                            .nearest(p);
+                            pass.take_at(level, &near);
+                        }
                     }
-                    .nearest(p)
                 }
                 Key::Obstacle(o) => {
-                    params.escape = self.obstacle_escape;
-                    world.obstacles[o as usize].nearest(p)
+                    pass.params.escape = self.obstacle_escape;
+                    pass.take_at(level, &world.obstacles[o as usize].nearest(p));
                 }
-            };
-            params.desired = level.desired;
-            params.detection = level.detection;
-            let m = params.measure(&near, &level.velocity, &level.memory, &ctx);
-            let a = &m.approach;
-            level.activation = m.activation;
-            level.gap = a.clearance;
-            if a.detected() {
-                let fed = m.r_hat.dot(&level.velocity);
-                let _ = planes.push(LevelPlanes {
-                    gap: a.clearance,
-                    damper: HalfPlane {
-                        normal: m.r_hat,
-                        bound: a.gain * (a.desired - a.clearance) + fed,
-                    },
-                    // Inside d, the damper asks for more than the speed may
-                    // give (two neighbours on either side, both inside): the
-                    // guard, taken before every damper plane, lets this
-                    // robot's share of the gap close by at most half in a
-                    // step, so no pair touches whatever the dampers give up.
-                    guard: (a.clearance < a.desired)
-                        .then(|| -0.5 * (a.clearance - level.contact) / r.dt + fed),
-                });
-            }
-            if lazy && m.activation <= 0.0 {
-                // NSB passes an inactive level's `below` through unchanged.
-                params.forget(&m, &mut level.memory);
-                continue;
-            }
-            let out = params.finish(&m, &mut level.memory);
-            ctx.lower = scheme.combine(&out, &tuning, ctx.lower);
-            if strict {
-                let _ = outputs.push(out);
             }
         }
-        let v = if strict {
-            nsb_core::coordination::nsb::strict(outputs.iter().rev().chain([&goal]))
+        let v = if pass.scheme == Scheme::NsbStrict {
+            nsb_core::coordination::nsb::strict(pass.outputs.iter().rev().chain([&goal]))
         } else {
-            ctx.lower
+            pass.ctx.lower
         };
         let v = match self.speed_limit {
             Some(limit) => saturate(v, limit),
@@ -386,11 +366,14 @@ impl Agent {
 
     /// The nearest neighbours (at most K) and obstacles within the detection
     /// gap, nearest first (ties by key), at most `MAX_TASKS − 1` in all.
-    fn gather(&self, i: usize, p: &Vector2<f64>, world: &World<'_>) -> Near {
+    fn gather(&self, i: usize, p: &Vector2<f64>, world: &World<'_>, near: &mut Near) {
         let r = world.recipe;
         let own = world.radii[i] + r.look_ahead;
         let reach = r.detection + own + r.largest_radius + r.look_ahead;
-        let mut found = Nearest::new(LEVELS.min(r.neighbours));
+        let mut found = Nearest {
+            cap: LEVELS.min(r.neighbours),
+            items: near,
+        };
         world.grid.for_each_near(&[p.x, p.y], reach, |j, q| {
             let (dx, dy) = (q[0] - p.x, q[1] - p.y);
             let contact = own + world.radii[j] + r.look_ahead;
@@ -403,13 +386,12 @@ impl Agent {
                 });
             }
         });
-        // With no obstacle yet, the K nearest are the list the obstacles join.
-        let mut near = found.items;
+        // The K nearest are the list the obstacles join.
         for (s, shape) in world.obstacles.iter().enumerate() {
             let gap = shape.nearest(p).clearance - own;
             if gap < r.detection {
                 insert_sorted(
-                    &mut near,
+                    near,
                     Candidate {
                         gap,
                         key: Key::Obstacle(s as u32),
@@ -417,7 +399,6 @@ impl Agent {
                 );
             }
         }
-        near
     }
 
     /// Keeps the levels of neighbours still near, drops the others and adds
@@ -543,9 +524,139 @@ impl Agent {
     }
 }
 
+/// The command's pass over the levels, from the lowest priority up: what
+/// the levels below propose (`ctx.lower`) and what each level leaves.
+struct Pass<'a> {
+    ctx: Context<f64, 2>,
+    /// The level's distance task (its `d`, `thr` and escape set per level).
+    params: Distance<f64>,
+    scheme: Scheme,
+    dt: f64,
+    planes: &'a mut Planes,
+    /// The strict scheme's outputs, lowest priority first (NSB and the
+    /// others need none: each level is combined as it comes).
+    outputs: heapless::Vec<TaskOutput<f64, 2>, LEVELS>,
+}
+
+impl Pass<'_> {
+    /// Level `level`, whose shape is nearest at `near`, over the levels
+    /// below: the general path, out of line (obstacles, a robot at a
+    /// neighbour's centre).
+    #[inline(never)]
+    fn take_at(&mut self, level: &mut KeepApart, near: &ShapeNearest<f64, 2>) {
+        let m = self
+            .params
+            .measure(near, &level.velocity, &level.memory, &self.ctx);
+        self.combine(level, &m);
+    }
+
+    /// Level `level`, measured as `m`, over the levels below: an inactive
+    /// one under NSB inline (most levels), the others out of line.
+    #[inline(always)]
+    fn take(&mut self, level: &mut KeepApart, m: Measured<f64, 2>) {
+        if self.scheme == Scheme::Nsb && m.activation <= 0.0 {
+            // NSB passes an inactive level's `below` through unchanged.
+            self.record(level, &m);
+            self.params.forget(&m, &mut level.memory);
+        } else {
+            self.combine(level, &m);
+        }
+    }
+
+    /// An active level (or any level under the other schemes) over the
+    /// levels below.
+    #[inline(never)]
+    fn combine(&mut self, level: &mut KeepApart, m: &Measured<f64, 2>) {
+        self.record(level, m);
+        if self.scheme == Scheme::Nsb && m.activation <= 0.0 {
+            self.params.forget(m, &mut level.memory);
+            return;
+        }
+        let out = self.params.finish(m, &mut level.memory);
+        self.ctx.lower = self
+            .scheme
+            .combine(&out, &Tuning::default(), self.ctx.lower);
+        if self.scheme == Scheme::NsbStrict {
+            let _ = self.outputs.push(out);
+        }
+    }
+
+    /// What the level keeps of its measure `m`, and its half-planes if detected.
+    #[inline(always)]
+    fn record(&mut self, level: &mut KeepApart, m: &Measured<f64, 2>) {
+        let a = &m.approach;
+        level.activation = m.activation;
+        level.gap = a.clearance;
+        if a.detected() {
+            let fed = m.r_hat.dot(&level.velocity);
+            let _ = self.planes.push(LevelPlanes {
+                gap: a.clearance,
+                damper: HalfPlane {
+                    normal: m.r_hat,
+                    bound: a.gain * (a.desired - a.clearance) + fed,
+                },
+                // Inside d, the damper asks for more than the speed may give
+                // (two neighbours on either side, both inside): the guard,
+                // taken before every damper plane, lets this robot's share of
+                // the gap close by at most half in a step, so no pair touches
+                // whatever the dampers give up.
+                guard: (a.clearance < a.desired)
+                    .then(|| -0.5 * (a.clearance - level.contact) / self.dt + fed),
+            });
+        }
+    }
+}
+
+/// nsb-core's `Shape::nearest` of a neighbour level's circle, then
+/// `Distance::measure` at it: the same floating-point operations in the same
+/// order, so the same bits, without the general shape's other cases and
+/// nearest point; `None` where r̂ is undefined (`p` at the circle's centre),
+/// which the general path handles. `params` holds the level's `d` and `thr`.
+#[inline(always)]
+fn measure_circle(
+    params: &Distance<f64>,
+    level: &KeepApart,
+    p: &Vector2<f64>,
+    ctx: &Context<f64, 2>,
+) -> Option<Measured<f64, 2>> {
+    let offset = p - level.centre;
+    let distance = norm(&offset);
+    let r_hat = (distance > tolerance::<f64>()).then(|| offset / distance)?;
+    let v_ref = ctx.reference(params.reference);
+    let towards = r_hat.dot(&level.velocity);
+    let approach = Approach::new(
+        distance,
+        level.radius,
+        params.desired,
+        params.detection,
+        -r_hat.dot(&v_ref),
+        v_ref.norm_squared(),
+    )
+    .with_motion(-towards, params.gain);
+    let activation = match params.rule {
+        // The default rule's level (nsb-core's `Rule::level`), inline: its
+        // test alone, without the other rules' geometry.
+        Rule::Damper => {
+            if approach.detected() && approach.too_fast() {
+                1.0
+            } else {
+                0.0
+            }
+        }
+        rule => rule.level(&approach, level.memory.was_active),
+    };
+    Some(Measured {
+        r_hat,
+        v_ref,
+        towards,
+        approach,
+        activation,
+    })
+}
+
 /// Level `level`'s neighbour j where it is now and how fast it moves, seen
 /// from robot i at `p` moving at `own_velocity` (see [`share`]).
-#[inline]
+#[inline(always)]
 fn follow(
     level: &mut KeepApart,
     i: usize,
@@ -574,7 +685,7 @@ fn follow(
 /// `σ' − d = α (σ − d)`), moving at `(1 − α) v_i + α v_j`. α = ½ for a
 /// running neighbour (it does its half), 1 for one that has stopped, or
 /// without reciprocity. Whether the avoidance is shared is the third value.
-#[inline]
+#[inline(always)]
 fn share(
     reach: f64,
     i: usize,
@@ -620,19 +731,12 @@ type Near = heapless::Vec<Candidate, LEVELS>;
 /// The K nearest candidates so far, sorted by [`before`]: a crowd offers
 /// dozens within reach, most of them farther than the K-th, which costs one
 /// comparison; a nearer one is put in place by one insertion-sort pass.
-struct Nearest {
+struct Nearest<'a> {
     cap: usize,
-    items: Near,
+    items: &'a mut Near,
 }
 
-impl Nearest {
-    fn new(cap: usize) -> Self {
-        Self {
-            cap: cap.min(LEVELS),
-            items: Near::new(),
-        }
-    }
-
+impl Nearest<'_> {
     #[inline]
     fn offer(&mut self, c: Candidate) {
         if self.items.len() >= self.cap {
