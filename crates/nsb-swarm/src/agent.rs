@@ -31,7 +31,29 @@ pub enum Key {
 #[derive(Clone, Copy, Debug)]
 struct Candidate {
     gap: f64,
-    key: Key,
+    /// Its [`Key::code`].
+    code: u64,
+}
+
+impl Key {
+    /// The key as one integer in the keys' order (robots first, by index),
+    /// so that a candidate's key is one comparison.
+    #[inline]
+    fn code(self) -> u64 {
+        match self {
+            Key::Robot(j) => u64::from(j),
+            Key::Obstacle(s) => 1 << 32 | u64::from(s),
+        }
+    }
+
+    /// The key of [`Key::code`] `code`.
+    fn from_code(code: u64) -> Self {
+        if code >> 32 == 0 {
+            Key::Robot(code as u32)
+        } else {
+            Key::Obstacle(code as u32)
+        }
+    }
 }
 
 /// The robot's body: what turns a command into motion.
@@ -329,17 +351,7 @@ impl Agent {
                 Key::Robot(j) => {
                     follow(level, i, j as usize, p, &own_velocity, world);
                     pass.params.escape = self.escape;
-                    match measure_circle(&pass.params, level, p, &pass.ctx) {
-                        Some(m) => pass.take(level, m),
-                        None => {
-                            let near = Shape::<f64, 2>::Circle {
-                                centre: level.centre,
-                                radius: level.radius,
-                            }
-                            .nearest(p);
-                            pass.take_at(level, &near);
-                        }
-                    }
+                    pass.take_neighbour(level, p);
                 }
                 Key::Obstacle(o) => {
                     pass.params.escape = self.obstacle_escape;
@@ -382,7 +394,7 @@ impl Agent {
             if d2 < within * within && j != i {
                 found.offer(Candidate {
                     gap: d2.sqrt() - contact,
-                    key: Key::Robot(j as u32),
+                    code: Key::Robot(j as u32).code(),
                 });
             }
         });
@@ -394,7 +406,7 @@ impl Agent {
                     near,
                     Candidate {
                         gap,
-                        key: Key::Obstacle(s as u32),
+                        code: Key::Obstacle(s as u32).code(),
                     },
                 );
             }
@@ -413,8 +425,8 @@ impl Agent {
         let mut matched = [false; LEVELS];
         let mut kept = 0;
         for l in 0..self.levels.len() {
-            let key = self.levels[l].key;
-            if let Some(c) = near.iter().position(|c| c.key == key) {
+            let code = self.levels[l].key.code();
+            if let Some(c) = near.iter().position(|c| c.code == code) {
                 matched[c] = true;
                 if kept != l {
                     self.levels[kept] = self.levels[l];
@@ -425,7 +437,7 @@ impl Agent {
         self.levels.truncate(kept);
         // The new ones below, in the order of `near` (nearest first).
         for (c, _) in near.iter().zip(matched).filter(|(_, m)| !m) {
-            if let Some(level) = self.new_level(i, c.key, world) {
+            if let Some(level) = self.new_level(i, Key::from_code(c.code), world) {
                 let _ = self.levels.push(level);
             }
         }
@@ -540,8 +552,7 @@ struct Pass<'a> {
 
 impl Pass<'_> {
     /// Level `level`, whose shape is nearest at `near`, over the levels
-    /// below: the general path, out of line (obstacles, a robot at a
-    /// neighbour's centre).
+    /// below: the general path (obstacles, a robot at a neighbour's centre).
     #[inline(never)]
     fn take_at(&mut self, level: &mut KeepApart, near: &ShapeNearest<f64, 2>) {
         let m = self
@@ -550,22 +561,38 @@ impl Pass<'_> {
         self.combine(level, &m);
     }
 
-    /// Level `level`, measured as `m`, over the levels below: an inactive
-    /// one under NSB inline (most levels), the others out of line.
+    /// A neighbour's level over the levels below: an inactive one under NSB
+    /// inline (most levels), the others out of line.
     #[inline(always)]
-    fn take(&mut self, level: &mut KeepApart, m: Measured<f64, 2>) {
-        if self.scheme == Scheme::Nsb && m.activation <= 0.0 {
+    fn take_neighbour(&mut self, level: &mut KeepApart, p: &Vector2<f64>) {
+        match measure_circle(&self.params, level, p, &self.ctx) {
             // NSB passes an inactive level's `below` through unchanged.
-            self.record(level, &m);
-            self.params.forget(&m, &mut level.memory);
-        } else {
-            self.combine(level, &m);
+            Some(m) if self.scheme == Scheme::Nsb && m.activation <= 0.0 => {
+                self.record(level, &m);
+                self.params.forget(&m, &mut level.memory);
+            }
+            _ => self.combine_neighbour(level, p),
         }
     }
 
-    /// An active level (or any level under the other schemes) over the
-    /// levels below.
+    /// [`Pass::take_neighbour`] out of line: measured again (the same
+    /// bits), so that the inline path keeps its measure in registers.
     #[inline(never)]
+    fn combine_neighbour(&mut self, level: &mut KeepApart, p: &Vector2<f64>) {
+        match measure_circle(&self.params, level, p, &self.ctx) {
+            Some(m) => self.combine(level, &m),
+            None => {
+                let near = Shape::<f64, 2>::Circle {
+                    centre: level.centre,
+                    radius: level.radius,
+                }
+                .nearest(p);
+                self.take_at(level, &near);
+            }
+        }
+    }
+
+    /// A level measured as `m` over the levels below.
     fn combine(&mut self, level: &mut KeepApart, m: &Measured<f64, 2>) {
         self.record(level, m);
         if self.scheme == Scheme::Nsb && m.activation <= 0.0 {
@@ -722,7 +749,7 @@ fn share(
 /// `a` comes before `b`: by gap, then key (a total order: gaps are finite).
 #[inline]
 fn before(a: &Candidate, b: &Candidate) -> bool {
-    a.gap < b.gap || (a.gap == b.gap && a.key < b.key)
+    a.gap < b.gap || (a.gap == b.gap && a.code < b.code)
 }
 
 /// A step's neighbours and obstacles in reach, nearest first.
@@ -774,3 +801,6 @@ fn insert_sorted(list: &mut Near, c: Candidate) {
     }
     let _ = list.insert(at, c);
 }
+
+#[cfg(test)]
+mod tests;
