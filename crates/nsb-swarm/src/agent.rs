@@ -600,6 +600,11 @@ impl Pass<'_> {
             return;
         }
         let out = self.params.finish(m, &mut level.memory);
+        if self.scheme == Scheme::Nsb {
+            // `Scheme::combine` for NSB, with the output kept nowhere else.
+            self.ctx.lower = nsb_core::coordination::nsb::nested(&out, self.ctx.lower);
+            return;
+        }
         self.ctx.lower = self
             .scheme
             .combine(&out, &Tuning::default(), self.ctx.lower);

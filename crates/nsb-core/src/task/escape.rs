@@ -61,6 +61,7 @@ impl<T: Real> Escape<T> {
     /// assert!((b - Vector2::new(0.0, 2.0)).norm() < 1e-12);
     /// assert_eq!(side, Some(1.0));
     /// ```
+    #[inline]
     pub fn bias<const N: usize>(
         &self,
         r_hat: &SVector<T, N>,
