@@ -343,8 +343,6 @@ impl Agent {
             .scheme
             .combine(&goal, &Tuning::default(), pass.ctx.lower);
         for level in self.levels.iter_mut().rev() {
-            pass.params.desired = level.desired;
-            pass.params.detection = level.detection;
             // Each kind of level measured and taken apart: no shape or
             // measure of either kind to pass between them.
             match level.key {
@@ -555,6 +553,8 @@ impl Pass<'_> {
     /// below: the general path (obstacles, a robot at a neighbour's centre).
     #[inline(never)]
     fn take_at(&mut self, level: &mut KeepApart, near: &ShapeNearest<f64, 2>) {
+        self.params.desired = level.desired;
+        self.params.detection = level.detection;
         let m = self
             .params
             .measure(near, &level.velocity, &level.memory, &self.ctx);
@@ -579,6 +579,8 @@ impl Pass<'_> {
     /// bits), so that the inline path keeps its measure in registers.
     #[inline(never)]
     fn combine_neighbour(&mut self, level: &mut KeepApart, p: &Vector2<f64>) {
+        self.params.desired = level.desired;
+        self.params.detection = level.detection;
         match measure_circle(&self.params, level, p, &self.ctx) {
             Some(m) => self.combine(level, &m),
             None => {
@@ -640,10 +642,12 @@ impl Pass<'_> {
 }
 
 /// nsb-core's `Shape::nearest` of a neighbour level's circle, then
-/// `Distance::measure` at it: the same floating-point operations in the same
-/// order, so the same bits, without the general shape's other cases and
-/// nearest point; `None` where r̂ is undefined (`p` at the circle's centre),
-/// which the general path handles. `params` holds the level's `d` and `thr`.
+/// `Distance::measure` at it with the level's `d` and `thr` under the damper
+/// (`params` gives the rest): the same floating-point operations in the same
+/// order, so the same bits, without the general shape's other cases, its
+/// nearest point and the other rules' geometry. `None` under another rule or
+/// where r̂ is undefined (`p` at the circle's centre): the general path
+/// measures those.
 #[inline(always)]
 fn measure_circle(
     params: &Distance<f64>,
@@ -651,6 +655,9 @@ fn measure_circle(
     p: &Vector2<f64>,
     ctx: &Context<f64, 2>,
 ) -> Option<Measured<f64, 2>> {
+    if params.rule != Rule::Damper {
+        return None;
+    }
     let offset = p - level.centre;
     let distance = norm(&offset);
     let r_hat = (distance > tolerance::<f64>()).then(|| offset / distance)?;
@@ -659,23 +666,17 @@ fn measure_circle(
     let approach = Approach::new(
         distance,
         level.radius,
-        params.desired,
-        params.detection,
+        level.desired,
+        level.detection,
         -r_hat.dot(&v_ref),
         v_ref.norm_squared(),
     )
     .with_motion(-towards, params.gain);
-    let activation = match params.rule {
-        // The default rule's level (nsb-core's `Rule::level`), inline: its
-        // test alone, without the other rules' geometry.
-        Rule::Damper => {
-            if approach.detected() && approach.too_fast() {
-                1.0
-            } else {
-                0.0
-            }
-        }
-        rule => rule.level(&approach, level.memory.was_active),
+    // `Rule::Damper.level`, inline.
+    let activation = if approach.detected() && approach.too_fast() {
+        1.0
+    } else {
+        0.0
     };
     Some(Measured {
         r_hat,

@@ -233,8 +233,9 @@ fn every_rule_gives_the_controllers_command() {
     }
 }
 
-/// The lean measure of a neighbour's circle against the general one, on
-/// random geometry, every rule and reference, both memories.
+/// The lean measure of a neighbour's circle (the damper's) against the
+/// general one, on random geometry, both references and memories; it
+/// leaves the other rules to the general path.
 #[test]
 fn the_lean_circle_measure_is_the_general_one() {
     let mut s = Stream(11);
@@ -290,9 +291,13 @@ fn the_lean_circle_measure_is_the_general_one() {
                 assert_eq!(format!("{lean:?}"), format!("{general:?}"), "case {case}");
                 compared += 1;
             }
-            // Only where r̂ is undefined, which the general path handles.
-            None => assert!(near.normal.is_none(), "case {case}"),
+            // Only under another rule or where r̂ is undefined, which the
+            // general path handles.
+            None => assert!(
+                params.rule != Rule::Damper || near.normal.is_none(),
+                "case {case}"
+            ),
         }
     }
-    assert!(compared > 3900);
+    assert!(compared > 600, "{compared}");
 }
