@@ -333,6 +333,7 @@ impl Agent {
                 reference: r.prototype.reference(),
                 escape: self.escape,
             },
+            neighbour_escape: self.escape,
             scheme: r.scheme,
             dt: r.dt,
             planes,
@@ -348,7 +349,6 @@ impl Agent {
             match level.key {
                 Key::Robot(j) => {
                     follow(level, i, j as usize, p, &own_velocity, world);
-                    pass.params.escape = self.escape;
                     pass.take_neighbour(level, p);
                 }
                 Key::Obstacle(o) => {
@@ -538,8 +538,12 @@ impl Agent {
 /// the levels below propose (`ctx.lower`) and what each level leaves.
 struct Pass<'a> {
     ctx: Context<f64, 2>,
-    /// The level's distance task (its `d`, `thr` and escape set per level).
+    /// The level's distance task: its `d`, `thr` and escape are set where a
+    /// level is measured or combined by it (not by [`measure_circle`], and
+    /// an inactive level's [`Distance::forget`] reads no escape).
     params: Distance<f64>,
+    /// The escape of the levels for neighbours.
+    neighbour_escape: Escape<f64>,
     scheme: Scheme,
     dt: f64,
     planes: &'a mut Planes,
@@ -581,6 +585,7 @@ impl Pass<'_> {
     fn combine_neighbour(&mut self, level: &mut KeepApart, p: &Vector2<f64>) {
         self.params.desired = level.desired;
         self.params.detection = level.detection;
+        self.params.escape = self.neighbour_escape;
         match measure_circle(&self.params, level, p, &self.ctx) {
             Some(m) => self.combine(level, &m),
             None => {
