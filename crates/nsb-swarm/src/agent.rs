@@ -600,6 +600,7 @@ impl Pass<'_> {
     }
 
     /// A level measured as `m` over the levels below.
+    #[inline(always)]
     fn combine(&mut self, level: &mut KeepApart, m: &Measured<f64, 2>) {
         self.record(level, m);
         if self.scheme == Scheme::Nsb && m.activation <= 0.0 {

@@ -108,7 +108,12 @@ fn segment(
     max_speed: f64,
 ) -> Option<(Vector2<f64>, Vector2<f64>)> {
     let (p, d, mut lo, mut hi) = line_in_disc(h, max_speed)?;
-    for g in before.iter().chain(after) {
+    // Two loops, not a chain: the same clips in the same order, without the
+    // chain's test per plane (this is the inner loop of a crowd's pass).
+    for g in before {
+        (lo, hi) = clip(g, &p, &d, lo, hi)?;
+    }
+    for g in after {
         (lo, hi) = clip(g, &p, &d, lo, hi)?;
     }
     Some((p + d * lo, p + d * hi))
