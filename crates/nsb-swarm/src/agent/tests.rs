@@ -9,6 +9,7 @@ use nsb_core::nalgebra::Vector2;
 use nsb_core::prelude::*;
 use nsb_core::task::{Distance, Memory};
 
+use super::pass::measure_circle;
 use super::*;
 use crate::grid::Grid;
 

@@ -1,0 +1,235 @@
+//! The command's pass over a robot's levels: each level follows its
+//! neighbour and is measured, the common one (a neighbour under the damper,
+//! inactive under NSB) inline and lean, the others by nsb-core's general path.
+
+use nsb_core::nalgebra::Vector2;
+use nsb_core::prelude::*;
+use nsb_core::real::{norm, tolerance};
+use nsb_core::task::{Distance, Measured, Nearest as ShapeNearest};
+
+use super::{KeepApart, LEVELS, LevelPlanes, Planes, World};
+use crate::halfplane::HalfPlane;
+
+/// The command's pass over the levels, from the lowest priority up: what
+/// the levels below propose (`ctx.lower`) and what each level leaves.
+pub(super) struct Pass<'a> {
+    pub(super) ctx: Context<f64, 2>,
+    /// The level's distance task: its `d`, `thr` and escape are set where a
+    /// level is measured or combined by it (not by [`measure_circle`], and
+    /// an inactive level's [`Distance::forget`] reads no escape).
+    pub(super) params: Distance<f64>,
+    /// The escape of the levels for neighbours.
+    pub(super) neighbour_escape: Escape<f64>,
+    pub(super) scheme: Scheme,
+    pub(super) dt: f64,
+    pub(super) planes: &'a mut Planes,
+    /// The strict scheme's outputs, lowest priority first (NSB and the
+    /// others need none: each level is combined as it comes).
+    pub(super) outputs: heapless::Vec<TaskOutput<f64, 2>, LEVELS>,
+}
+
+impl Pass<'_> {
+    /// Level `level`, whose shape is nearest at `near`, over the levels
+    /// below: the general path (obstacles, a robot at a neighbour's centre).
+    #[inline(never)]
+    pub(super) fn take_at(&mut self, level: &mut KeepApart, near: &ShapeNearest<f64, 2>) {
+        self.params.desired = level.desired;
+        self.params.detection = level.detection;
+        let m = self
+            .params
+            .measure(near, &level.velocity, &level.memory, &self.ctx);
+        self.combine(level, &m);
+    }
+
+    /// A neighbour's level over the levels below: an inactive one under NSB
+    /// inline (most levels), the others out of line.
+    #[inline(always)]
+    pub(super) fn take_neighbour(&mut self, level: &mut KeepApart, p: &Vector2<f64>) {
+        match measure_circle(&self.params, level, p, &self.ctx) {
+            // NSB passes an inactive level's `below` through unchanged.
+            Some(m) if self.scheme == Scheme::Nsb && m.activation <= 0.0 => {
+                self.record(level, &m);
+                self.params.forget(&m, &mut level.memory);
+            }
+            _ => self.combine_neighbour(level, p),
+        }
+    }
+
+    /// [`Pass::take_neighbour`] out of line: measured again (the same
+    /// bits), so that the inline path keeps its measure in registers.
+    #[inline(never)]
+    fn combine_neighbour(&mut self, level: &mut KeepApart, p: &Vector2<f64>) {
+        self.params.desired = level.desired;
+        self.params.detection = level.detection;
+        self.params.escape = self.neighbour_escape;
+        match measure_circle(&self.params, level, p, &self.ctx) {
+            Some(m) => self.combine(level, &m),
+            None => {
+                let near = Shape::<f64, 2>::Circle {
+                    centre: level.centre,
+                    radius: level.radius,
+                }
+                .nearest(p);
+                self.take_at(level, &near);
+            }
+        }
+    }
+
+    /// A level measured as `m` over the levels below.
+    #[inline(always)]
+    fn combine(&mut self, level: &mut KeepApart, m: &Measured<f64, 2>) {
+        self.record(level, m);
+        if self.scheme == Scheme::Nsb && m.activation <= 0.0 {
+            self.params.forget(m, &mut level.memory);
+            return;
+        }
+        let out = self.params.finish(m, &mut level.memory);
+        if self.scheme == Scheme::Nsb {
+            // `Scheme::combine` for NSB, with the output kept nowhere else.
+            self.ctx.lower = nsb_core::coordination::nsb::nested(&out, self.ctx.lower);
+            return;
+        }
+        self.ctx.lower = self
+            .scheme
+            .combine(&out, &Tuning::default(), self.ctx.lower);
+        if self.scheme == Scheme::NsbStrict {
+            let _ = self.outputs.push(out);
+        }
+    }
+
+    /// What the level keeps of its measure `m`, and its half-planes if detected.
+    #[inline(always)]
+    fn record(&mut self, level: &mut KeepApart, m: &Measured<f64, 2>) {
+        let a = &m.approach;
+        level.activation = m.activation;
+        level.gap = a.clearance;
+        if a.detected() {
+            let fed = m.r_hat.dot(&level.velocity);
+            let _ = self.planes.push(LevelPlanes {
+                gap: a.clearance,
+                damper: HalfPlane {
+                    normal: m.r_hat,
+                    bound: a.gain * (a.desired - a.clearance) + fed,
+                },
+                // Inside d, the damper asks for more than the speed may give
+                // (two neighbours on either side, both inside): the guard,
+                // taken before every damper plane, lets this robot's share of
+                // the gap close by at most half in a step, so no pair touches
+                // whatever the dampers give up.
+                guard: (a.clearance < a.desired)
+                    .then(|| -0.5 * (a.clearance - level.contact) / self.dt + fed),
+            });
+        }
+    }
+}
+
+/// nsb-core's `Shape::nearest` of a neighbour level's circle, then
+/// `Distance::measure` at it with the level's `d` and `thr` under the damper
+/// (`params` gives the rest): the same floating-point operations in the same
+/// order, so the same bits, without the general shape's other cases, its
+/// nearest point and the other rules' geometry. `None` under another rule or
+/// where r̂ is undefined (`p` at the circle's centre): the general path
+/// measures those.
+#[inline(always)]
+pub(super) fn measure_circle(
+    params: &Distance<f64>,
+    level: &KeepApart,
+    p: &Vector2<f64>,
+    ctx: &Context<f64, 2>,
+) -> Option<Measured<f64, 2>> {
+    if params.rule != Rule::Damper {
+        return None;
+    }
+    let offset = p - level.centre;
+    let distance = norm(&offset);
+    let r_hat = (distance > tolerance::<f64>()).then(|| offset / distance)?;
+    let v_ref = ctx.reference(params.reference);
+    let towards = r_hat.dot(&level.velocity);
+    let approach = Approach::new(
+        distance,
+        level.radius,
+        level.desired,
+        level.detection,
+        -r_hat.dot(&v_ref),
+        v_ref.norm_squared(),
+    )
+    .with_motion(-towards, params.gain);
+    // `Rule::Damper.level`, inline.
+    let activation = if approach.detected() && approach.too_fast() {
+        1.0
+    } else {
+        0.0
+    };
+    Some(Measured {
+        r_hat,
+        v_ref,
+        towards,
+        approach,
+        activation,
+    })
+}
+
+/// Level `level`'s neighbour j where it is now and how fast it moves, seen
+/// from robot i at `p` moving at `own_velocity` (see [`share`]).
+#[inline(always)]
+pub(super) fn follow(
+    level: &mut KeepApart,
+    i: usize,
+    j: usize,
+    p: &Vector2<f64>,
+    own_velocity: &Vector2<f64>,
+    world: &World<'_>,
+) {
+    let (centre, velocity, half) = share(level.radius, i, j, p, own_velocity, world);
+    // As `Obstacle::set_centre` moves a circle: by the difference.
+    level.centre += centre - level.centre;
+    level.velocity = velocity;
+    // σ' = ½ (σ + d) when shared: ½ d at contact.
+    level.contact = if half {
+        0.5 * world.recipe.clearance
+    } else {
+        0.0
+    };
+}
+
+/// Where robot i's keep-apart task for neighbour j puts the obstacle,
+/// and how fast it says it moves: the reciprocal damper (see the crate
+/// docs). With share α of the avoidance, the circle of radius
+/// `R = r_i + r_j (+ 2b)` (`reach`, the level's radius) is placed
+/// `R + α σ + (1 − α) d` from `p_i` towards `p_j` (so its gap σ' obeys
+/// `σ' − d = α (σ − d)`), moving at `(1 − α) v_i + α v_j`. α = ½ for a
+/// running neighbour (it does its half), 1 for one that has stopped, or
+/// without reciprocity. Whether the avoidance is shared is the third value.
+#[inline(always)]
+fn share(
+    reach: f64,
+    i: usize,
+    j: usize,
+    p: &Vector2<f64>,
+    own_velocity: &Vector2<f64>,
+    world: &World<'_>,
+) -> (Vector2<f64>, Vector2<f64>, bool) {
+    let r = world.recipe;
+    let q = Vector2::from(world.positions[j]);
+    let u = Vector2::from(world.velocities[j]);
+    if !(r.reciprocal && world.running[j]) {
+        return (q, u, false);
+    }
+    debug_assert_eq!(
+        reach,
+        world.radii[i] + world.radii[j] + 2.0 * r.look_ahead,
+        "a neighbour's level holds R"
+    );
+    let offset = q - p;
+    let distance = offset.norm();
+    if distance <= 0.0 {
+        return (q, u, false);
+    }
+    let gap = distance - reach;
+    let placed = reach + 0.5 * gap + 0.5 * r.clearance;
+    (
+        p + offset * (placed / distance),
+        (own_velocity + u) * 0.5,
+        true,
+    )
+}
