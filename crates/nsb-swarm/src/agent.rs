@@ -81,6 +81,9 @@ impl Body {
 /// The most keep-apart levels a robot holds: one slot of [`MAX_TASKS`] is its goal.
 const LEVELS: usize = MAX_TASKS - 1;
 
+// A step marks its matched candidates in one `u32` (see `update_levels`).
+const _: () = assert!(LEVELS <= 32);
+
 /// One keep-apart level of a robot's stack: a neighbour or a static obstacle,
 /// with its distance task's state and latest output.
 #[derive(Clone, Copy, Debug)]
@@ -186,23 +189,30 @@ pub(crate) struct Recipe {
 }
 
 /// One robot's private state, updated only by its own step.
+///
+/// In declared order (`repr(C)`): what every step reads first, then the
+/// levels from their length up, then what only a stall window or a static
+/// obstacle reads. A step of a robot with k levels then touches one run of
+/// about `300 + 112 k` bytes, not a head, the levels and a tail 1.2 KB
+/// apart, so the next line is the one the hardware fetches anyway.
 #[derive(Clone, Debug)]
+#[repr(C)]
 pub(crate) struct Agent {
-    /// The keep-apart levels, highest priority first; the goal below them.
-    levels: heapless::Vec<KeepApart, LEVELS>,
+    pub body: Body,
     pub goal_task: Goal<f64, 2>,
     escape: Escape<f64>,
-    /// The escape of the levels for static obstacles (`escape` unless set).
-    pub obstacle_escape: Escape<f64>,
     speed_limit: Option<f64>,
     /// The latest command (the reference of tasks that read the previous one).
     previous: Vector2<f64>,
-    pub body: Body,
     pub velocity: Vector2<f64>,
-    pub outcome: Outcome,
     pub goal: Vector2<f64>,
     pub tolerance: f64,
     pub max_speed: f64,
+    pub outcome: Outcome,
+    /// The keep-apart levels, highest priority first; the goal below them.
+    levels: heapless::Vec<KeepApart, LEVELS>,
+    /// The escape of the levels for static obstacles (`escape` unless set).
+    pub obstacle_escape: Escape<f64>,
     pub stall_distance: f64,
     checkpoint: Vector2<f64>,
 }
@@ -414,12 +424,14 @@ impl Agent {
     fn update_levels(&mut self, i: usize, world: &World<'_>, near: &[Candidate]) {
         // Each level finds its candidate (one pass of key comparisons); the
         // levels that keep one close up in order, the others are dropped.
-        let mut matched = [false; LEVELS];
+        // One bit per candidate, in a register: an array of flags written
+        // byte by byte and read back as a word stalls the store buffer.
+        let mut matched = 0u32;
         let mut kept = 0;
         for l in 0..self.levels.len() {
             let code = self.levels[l].key.code();
             if let Some(c) = near.iter().position(|c| c.code == code) {
-                matched[c] = true;
+                matched |= 1 << c;
                 if kept != l {
                     self.levels[kept] = self.levels[l];
                 }
@@ -428,7 +440,10 @@ impl Agent {
         }
         self.levels.truncate(kept);
         // The new ones below, in the order of `near` (nearest first).
-        for (c, _) in near.iter().zip(matched).filter(|(_, m)| !m) {
+        for (k, c) in near.iter().enumerate() {
+            if matched & 1 << k != 0 {
+                continue;
+            }
             if let Some(level) = self.new_level(i, Key::from_code(c.code), world) {
                 let _ = self.levels.push(level);
             }
