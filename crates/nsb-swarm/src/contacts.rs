@@ -56,11 +56,10 @@ pub(crate) struct Bodies<'a> {
     pub grid: &'a Grid,
     /// The search radius beyond the two radii.
     pub reach: f64,
-    /// How far apart two indexed points may be for their discs to come
-    /// within `reach`, at most.
-    pub points_within: f64,
-    /// The pairs of points closer than this (below `0.999` cell, at least
-    /// `points_within`) become each other's neighbours.
+    /// The pairs of points closer than this (below `0.999` cell) become
+    /// each other's neighbours: at least as far as two indexed points may
+    /// be apart for their discs to come within `reach`, so every pair in
+    /// reach is a link.
     pub link_within: f64,
 }
 
@@ -76,22 +75,23 @@ impl Contacts {
         links: &mut Neighbours,
         parallel: bool,
     ) {
-        let near2 = bodies.points_within * bodies.points_within;
         let n = bodies.grid.len();
         // Chunk c's pairs into `links` (the pairs within
-        // `Bodies::link_within`), its contacts into the tally.
+        // `Bodies::link_within`), its contacts into the tally: every link
+        // is tested, as that test is exact and every pair in reach is a
+        // link (see `Bodies::link_within`): a filter on the points'
+        // distance first would be a branch as likely taken as not.
         let count = |c: usize, links: &mut Vec<(u32, u32)>| {
             let mut tally = Tally::default();
-            bodies.grid.for_each_pair(
+            let from = links.len();
+            bodies.grid.collect_pairs(
                 c * CHUNK..((c + 1) * CHUNK).min(n),
                 bodies.link_within,
-                |i, j, d2| {
-                    links.push((i as u32, j as u32));
-                    if d2 < near2 {
-                        bodies.tally(i, j, &mut tally);
-                    }
-                },
+                links,
             );
+            for &(i, j) in &links[from..] {
+                bodies.tally(i as usize, j as usize, &mut tally);
+            }
             tally
         };
         // Fixed order, exact operations (integer sums, a total order for the

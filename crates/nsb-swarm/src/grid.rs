@@ -9,7 +9,7 @@
 //! finishes it in O(n) (a full sort when it would not, or when robots came
 //! or went).
 //!
-//! What the engine asks of it is [`Grid::for_each_pair`]: every pair of
+//! What the engine asks of it is [`Grid::collect_pairs`]: every pair of
 //! robots closer than (about) a cell, each pair once. In row-major order a
 //! robot's own cell and the next one of its row follow its entry, and the
 //! three cells of the row above are one run further on, whose start only
@@ -60,6 +60,14 @@ const OFFSET: f64 = 2_147_483_648.0;
 #[inline]
 fn pack(x: u32, y: u32) -> u64 {
     (u64::from(y) << 32) | u64::from(x)
+}
+
+/// The squared distance between two entries' points as a robot's gather
+/// computes it, bit for bit.
+#[inline(always)]
+fn d2(e: &Entry, f: &Entry) -> f64 {
+    let (dx, dy) = (f.point[0] - e.point[0], f.point[1] - e.point[1]);
+    dx * dx + dy * dy
 }
 
 impl Grid {
@@ -179,7 +187,7 @@ impl Grid {
     /// of the next cell of its row (the entries right after it), and of
     /// the three cells of the next row. Over all entries, every such pair
     /// once.
-    #[inline]
+    #[cfg(test)]
     pub fn for_each_pair(
         &self,
         range: std::ops::Range<usize>,
@@ -187,18 +195,39 @@ impl Grid {
         mut visit: impl FnMut(usize, usize, f64),
     ) {
         let r2 = r * r;
-        // The squared distance as a robot's gather computes it, bit for bit.
-        let d2 = |e: &Entry, f: &Entry| {
-            let (dx, dy) = (f.point[0] - e.point[0], f.point[1] - e.point[1]);
-            dx * dx + dy * dy
-        };
-        let entries = &self.entries;
-        let mut test = |e: &Entry, f: &Entry| {
+        self.sweep(range, |e, f| {
             let d2 = d2(e, f);
             if d2 < r2 {
                 visit(e.index as usize, f.index as usize, d2);
             }
-        };
+        });
+    }
+
+    /// Appends to `out` the pairs `(i, j)` that [`Grid::for_each_pair`]
+    /// visits, in its order. Without a branch on each pair's distance:
+    /// every candidate is written at the end and kept by adding the test's
+    /// outcome to the length, since whether a robot of the next cells is
+    /// within `r` is a coin toss the branch predictor loses about half the
+    /// time.
+    pub fn collect_pairs(&self, range: std::ops::Range<usize>, r: f64, out: &mut Vec<(u32, u32)>) {
+        let r2 = r * r;
+        let mut len = out.len();
+        self.sweep(range, |e, f| {
+            if len == out.len() {
+                out.resize(2 * len + 64, (0, 0));
+            }
+            out[len] = (e.index, f.index);
+            len += usize::from(d2(e, f) < r2);
+        });
+        out.truncate(len);
+    }
+
+    /// Calls `test(e, f)` for every entry `e` among `range` and every entry
+    /// `f` after it in its own and next cell of its row, then in the three
+    /// cells of the next row (see [`Grid::for_each_pair`]).
+    #[inline(always)]
+    fn sweep(&self, range: std::ops::Range<usize>, mut test: impl FnMut(&Entry, &Entry)) {
+        let entries = &self.entries;
         // The first entry at or after the next row's run: only moves
         // forward, as the runs do along the sorted entries.
         let mut above = None;

@@ -322,7 +322,7 @@ impl Swarm {
         // reach, `thr + 2 (largest radius + look-ahead)`; contacts need
         // pairs within `2 (largest radius + look-ahead) + d`. Both with a
         // margin for rounding (each robot's gather tests its own, exact
-        // reach), in cells wider than both (see `Grid::for_each_pair`).
+        // reach), in cells wider than both (see `Grid::collect_pairs`).
         let body = 2.0 * (r.largest_radius + r.look_ahead);
         let points_within = (body + r.clearance) * 1.001;
         let link_within = (r.detection + body).max(points_within) * (1.0 + 1e-9);
@@ -334,7 +334,6 @@ impl Swarm {
             radii: &self.radii,
             grid: &self.grid,
             reach: r.clearance,
-            points_within,
             link_within,
         };
         let parallel = !self.serial && crate::parallel();
