@@ -205,21 +205,17 @@ impl Grid {
 
     /// Appends to `out` the pairs `(i, j)` that [`Grid::for_each_pair`]
     /// visits, in its order. Without a branch on each pair's distance:
-    /// every candidate is written at the end and kept by adding the test's
-    /// outcome to the length, since whether a robot of the next cells is
+    /// every candidate is pushed and dropped again unless the test holds
+    /// (both steps predictable), since whether a robot of the next cells is
     /// within `r` is a coin toss the branch predictor loses about half the
     /// time.
     pub fn collect_pairs(&self, range: std::ops::Range<usize>, r: f64, out: &mut Vec<(u32, u32)>) {
         let r2 = r * r;
-        let mut len = out.len();
         self.sweep(range, |e, f| {
-            if len == out.len() {
-                out.resize(2 * len + 64, (0, 0));
-            }
-            out[len] = (e.index, f.index);
-            len += usize::from(d2(e, f) < r2);
+            let keep = usize::from(d2(e, f) < r2);
+            out.push((e.index, f.index));
+            out.truncate(out.len() - 1 + keep);
         });
-        out.truncate(len);
     }
 
     /// Calls `test(e, f)` for every entry `e` among `range` and every entry
@@ -345,13 +341,19 @@ mod tests {
     fn check_pairs(p: &[[f64; 2]], cell: f64, r: f64, present: impl Fn(usize) -> bool + Copy) {
         let grid = Grid::build(p, cell, present);
         let mut found = Vec::new();
+        let (mut visited, mut collected) = (Vec::new(), vec![(7, 7)]);
         let n = grid.len();
         for from in (0..n).step_by(7) {
             grid.for_each_pair(from..(from + 7).min(n), r, |i, j, _| {
                 assert_ne!(i, j);
                 found.push((i.min(j), i.max(j)));
+                visited.push((i as u32, j as u32));
             });
+            grid.collect_pairs(from..(from + 7).min(n), r, &mut collected);
         }
+        // The engine's branch-free sweep appends the same pairs in the same order.
+        assert_eq!(collected[0], (7, 7), "collect_pairs appends");
+        assert_eq!(collected[1..], visited[..]);
         let all = found.len();
         found.sort_unstable();
         found.dedup();
