@@ -345,11 +345,11 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
         };
         // A task whose output overflowed or was NaN (a user task's bug, an absurd
         // gain) must not reach the motors: such a command is replaced by zero.
-        self.previous = if v.iter().all(|x| x.is_finite()) {
-            v
-        } else {
-            SVector::zeros()
-        };
+        // `x − x` is +0 for every finite x and NaN for ±∞ and NaN: the test
+        // `is_finite` makes, as one vector subtraction and comparison.
+        #[allow(clippy::eq_op)]
+        let finite = (v - v).iter().all(|d| *d == T::zero());
+        self.previous = if finite { v } else { SVector::zeros() };
         self.previous
     }
 }

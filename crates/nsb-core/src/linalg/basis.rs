@@ -3,8 +3,9 @@
 
 use nalgebra::{SMatrix, SVector};
 
+use crate::linalg::is_unit;
 use crate::linalg::jacobian::negligible;
-use crate::real::{Real, norm};
+use crate::real::{Real, lit, norm};
 
 /// At most `N` orthonormal vectors (a row space has rank ≤ N).
 pub(crate) struct Basis<T: Real, const N: usize> {
@@ -21,10 +22,20 @@ impl<T: Real, const N: usize> Basis<T, N> {
     }
 
     /// Adds `w` (already restricted, with nothing to orthogonalise against)
-    /// unless it is negligible next to `scale`, the length of the row it came from.
-    pub(crate) fn push_single(&mut self, w: SVector<T, N>, scale: T) {
+    /// unless it is negligible next to the length of `row`, the row it came from.
+    pub(crate) fn push_single(&mut self, w: SVector<T, N>, row: &SVector<T, N>) {
+        if self.rank >= N {
+            return;
+        }
+        // ‖w‖ = 1 exactly (see `is_unit`) and ‖row‖ ≤ 2: 1 exceeds the threshold
+        // `√ε · max(1, ‖row‖)`, and `w / 1 = w`; no square root or division needed.
+        if is_unit(w.norm_squared()) && row.norm_squared() <= lit(4.0) {
+            self.vectors[self.rank] = w;
+            self.rank += 1;
+            return;
+        }
         let length = norm(&w);
-        if !negligible(length, scale) && self.rank < N {
+        if !negligible(length, norm(row)) {
             self.vectors[self.rank] = w / length;
             self.rank += 1;
         }
@@ -48,7 +59,7 @@ impl<T: Real, const N: usize> Basis<T, N> {
         for q in &self.vectors[..self.rank] {
             w -= q * q.dot(&w);
         }
-        self.push_single(w, norm(&row));
+        self.push_single(w, &row);
     }
 
     /// `Σ q qᵀ`: the orthogonal projector onto the span.

@@ -7,6 +7,7 @@
 use nalgebra::{SMatrix, SVector};
 
 use crate::linalg::basis::Basis;
+use crate::linalg::is_unit;
 use crate::real::{Real, lit, norm, tolerance};
 
 /// The most rows of a Jacobian given row by row ([`Jacobian::from_rows`]):
@@ -266,7 +267,7 @@ impl<T: Real, const N: usize> Jacobian<T, N> {
         let mut basis = Basis::new();
         if let Form::Row(a) = self.form {
             // One row (every distance task): nothing to orthogonalise against.
-            basis.push_single(restrict(restrict(a)), norm(&a));
+            basis.push_single(restrict(restrict(a)), &a);
             return basis;
         }
         for i in 0..self.dim() {
@@ -356,6 +357,10 @@ fn barycenter_projector<T: Real, const N: usize>() -> SMatrix<T, N, N> {
 /// `a / ‖a‖`, or `None` for a row too short to count: the one-row case of
 /// [`Basis`], with the same arithmetic.
 fn unit<T: Real, const N: usize>(a: &SVector<T, N>) -> Option<SVector<T, N>> {
+    // Already unit to rounding (an obstacle's r̂): `a / 1 = a`, and 1 is not negligible.
+    if is_unit(a.norm_squared()) {
+        return Some(*a);
+    }
     let length = norm(a);
     (!negligible(length, length)).then(|| a / length)
 }

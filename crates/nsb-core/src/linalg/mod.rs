@@ -31,8 +31,24 @@ pub fn planar_tangent<T: Real, const N: usize>(r_hat: &SVector<T, N>) -> Option<
     let mut t = SVector::<T, N>::zeros();
     t[0] = -r_hat[1];
     t[1] = r_hat[0];
+    if is_unit(t.norm_squared()) {
+        return Some(t);
+    }
     let length = norm(&t);
     (length > tolerance::<T>()).then(|| t / length)
+}
+
+/// Whether the correctly rounded `√n2` (IEEE 754's `sqrt`, which [`sqrt`]
+/// is on every target) is exactly 1: for `n2 ∈ [1, 1 + ε]` and no other
+/// value (`√(1 + ε)` lies just below the midpoint `1 + ε/2`; the largest
+/// value below 1 has a root below 1). A vector `v` divided by its own norm
+/// (an obstacle's r̂ = offset/‖offset‖) has such a squared norm about 70 %
+/// of the time, and then `v / ‖v‖ = v` bit for bit: callers skip the square
+/// root and the division, the longest latencies of a projector, without
+/// changing one bit of the result.
+#[inline(always)]
+pub(crate) fn is_unit<T: Real>(n2: T) -> bool {
+    n2 >= T::one() && n2 <= T::one() + T::default_epsilon()
 }
 
 /// Scales `v` down to norm `max` if it is longer; shorter vectors pass unchanged.
@@ -115,6 +131,36 @@ mod tests {
             saturate(Vector2::new(1e100, 0.0), 1e300),
             Vector2::new(1e100, 0.0)
         );
+    }
+
+    /// `is_unit` is exactly "the square root is 1", in both precisions: the
+    /// values around its ends, and vectors normalised by their norm.
+    #[test]
+    fn is_unit_is_where_the_root_is_one() {
+        let one = 1.0_f64.to_bits();
+        for x in (one - 8..=one + 8).map(f64::from_bits) {
+            assert_eq!(is_unit(x), sqrt(x) == 1.0, "{x:e}");
+        }
+        let one = 1.0_f32.to_bits();
+        for x in (one - 8..=one + 8).map(f32::from_bits) {
+            assert_eq!(is_unit(x), sqrt(x) == 1.0, "{x:e}");
+        }
+        assert!(is_unit(1.0_f64 + f64::EPSILON) && !is_unit(1.0_f64 + 2.0 * f64::EPSILON));
+        assert!(!is_unit(1.0_f32 - f32::EPSILON / 2.0) && is_unit(1.0_f32 + f32::EPSILON));
+        // Normalised vectors: the fast path and the division agree bit for bit.
+        let mut hits = 0;
+        for k in 0..2000 {
+            let a = f64::from(k) * 0.7318;
+            let v = Vector2::new(a.cos() * (1.0 + f64::from(k)), a.sin() * 3.1);
+            let r = v / norm(&v);
+            let n2 = r.norm_squared();
+            assert_eq!(is_unit(n2), sqrt(n2) == 1.0);
+            if is_unit(n2) {
+                hits += 1;
+                assert_eq!(r / sqrt(n2), r);
+            }
+        }
+        assert!(hits > 1000, "{hits}");
     }
 
     /// `restricted_row_space_projector(I)` is `row_space_projector`, and with a
