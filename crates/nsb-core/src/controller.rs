@@ -6,7 +6,7 @@ use nalgebra::SVector;
 use crate::coordination::{Scheme, Tuning, nsb};
 use crate::error::{Error, Param};
 use crate::limits::{check, in_range};
-use crate::linalg::{Limit, saturate_robots};
+use crate::linalg::{saturate, saturate_robots};
 use crate::real::Real;
 use crate::task::{Context, Task, TaskOutput};
 
@@ -60,7 +60,7 @@ impl<T: Real, K, const N: usize> Slot<T, K, N> {
 pub struct Controller<T: Real, K, const N: usize, const CAP: usize> {
     scheme: Scheme,
     slots: Vec<Slot<T, K, N>, CAP>,
-    speed_limit: Option<Limit<T>>,
+    speed_limit: Option<T>,
     robot_speed_limit: Option<T>,
     previous: SVector<T, N>,
 }
@@ -125,7 +125,7 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
 
     /// Saturates the commanded velocity's norm at `limit`.
     pub fn with_speed_limit(mut self, limit: T) -> Result<Self, Error> {
-        self.speed_limit = Some(Limit::new(check(limit, Param::SpeedLimit)?));
+        self.speed_limit = Some(check(limit, Param::SpeedLimit)?);
         Ok(self)
     }
 
@@ -194,7 +194,7 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
 
     /// The speed limit, if any.
     pub fn speed_limit(&self) -> Option<T> {
-        self.speed_limit.map(|l| l.max())
+        self.speed_limit
     }
 
     /// Limits every robot of a team (`N = 2n`, see [`crate::task::team`]) to
@@ -335,8 +335,8 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
             Scheme::NsbStrict => nsb::strict(self.slots.iter().map(|s| &s.output)),
             _ => ctx.lower,
         };
-        let v = match &self.speed_limit {
-            Some(limit) => limit.apply(v),
+        let v = match self.speed_limit {
+            Some(limit) => saturate(v, limit),
             None => v,
         };
         let v = match self.robot_speed_limit {

@@ -7,10 +7,8 @@
 
 mod basis;
 pub(crate) mod jacobian;
-mod limit;
 
 pub use jacobian::{Jacobian, MAX_ROWS};
-pub(crate) use limit::Limit;
 
 use nalgebra::SVector;
 
