@@ -123,18 +123,30 @@ fn combine(c: &mut Criterion) {
 }
 
 /// Stepping a batch of robots from one template controller (what Python's
-/// `step_many` does per robot), with the command line's controller type (64
-/// task slots): a fresh `clone()` per robot against `clone_from` into one
-/// scratch controller, which copies only the tasks in use.
+/// `step_many` does per robot), with the controller type of the command line
+/// and of Python (`nsb_scenario::PlanarController`: 64 task slots, outlines
+/// of up to 64 vertices): a fresh `clone()` per robot against `clone_from`
+/// into one scratch controller, which copies only the tasks in use (for
+/// controllers with memory), and the memoryless case, where one scratch
+/// controller steps every row as it is: `rows_1000` is 1000 robots scattered
+/// over the scene as `benches/python/compare.py` scatters them (about a tenth
+/// in the detection zone): `step_many`'s memoryless loop, rows whose branches
+/// the predictor cannot learn. (Inlined differently in this binary than in the
+/// Python module: compare it with itself across changes, not with `step_many`.)
 fn batch(c: &mut Criterion) {
+    type Planar = Controller<f64, Builtin<f64, 2, 64>, 2, 64>;
     let mut group = c.benchmark_group("batch");
     let paper = nsb::paper::controller::<f64>(Scheme::Nsb);
-    let mut template = Controller::<f64, Builtin<f64, 2>, 2, 64>::new(Scheme::Nsb)
-        .with_speed_limit(5.0)
-        .unwrap();
+    let mut template = Planar::new(Scheme::Nsb).with_speed_limit(5.0).unwrap();
     for slot in paper.slots() {
-        template.push_tuned(slot.task, *slot.tuning()).unwrap();
+        let task: Builtin<f64, 2, 64> = match slot.task {
+            Builtin::Obstacle(o) => o.to_capacity().unwrap().into(),
+            Builtin::Goal(g) => g.into(),
+            _ => unreachable!("the paper has an obstacle and a goal"),
+        };
+        template.push_tuned(task, *slot.tuning()).unwrap();
     }
+    assert!(template.is_memoryless());
     let p = common::inside::<f64>();
     group.bench_function("clone_step", |b| {
         b.iter(|| black_box(&template).clone().step(black_box(&p)));
@@ -144,6 +156,25 @@ fn batch(c: &mut Criterion) {
         b.iter(|| {
             scratch.clone_from(black_box(&template));
             scratch.step(black_box(&p))
+        });
+    });
+    // A fixed pseudo-random scatter over [0, 40] × [-15, 5] cm (a 64-bit LCG).
+    let mut state = 5_u64;
+    let mut uniform = move || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (state >> 11) as f64 / (1_u64 << 53) as f64
+    };
+    let rows: Vec<Vector2<f64>> = (0..1000)
+        .map(|_| Vector2::new(40.0 * uniform(), 20.0 * uniform() - 15.0))
+        .collect();
+    let mut scratch = template.clone();
+    group.bench_function("rows_1000", |b| {
+        b.iter(|| {
+            for p in black_box(&rows) {
+                black_box(scratch.step(p));
+            }
         });
     });
     group.finish();

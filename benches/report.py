@@ -39,10 +39,14 @@ COUNTS = [1, 2, 4, 8, 16, 32]
 
 # The issue's targets (measured, never asserted).
 TARGET_NSB_NS = 30.0
+# Issue #11: the single-robot step of its swarms, NSB with avoidance on (f64).
+TARGET_NSB_INSIDE_NS = 20.0
 TARGET_STRICT_RATIO = 2.0
 TARGET_PY_STEP_S = 1e-6
 TARGET_PY_VS_NUMPY = 20.0
 TARGET_MANY_RATE = 20e6
+# Issue #11: `step_many` on one core.
+TARGET_MANY_RATE_ONE_CORE = 30e6
 TARGET_MANY_VS_NUMPY = 5.0
 TARGET_CLI_S = 0.050
 TARGET_FORM_RATIO = 1.2
@@ -177,7 +181,16 @@ def python_section(py: dict) -> tuple[list[str], list[str]]:
         lines.append(f"| {r['what']} | {seconds(r['nsb_s'])} | {seconds(r['numpy_s'])} | {r['numpy_s'] / r['nsb_s']:.1f}× |")
     many = next(r for r in rows if r["what"].startswith("step_many"))
     rate, base_rate = many["count"] / many["nsb_s"], many["count"] / many["numpy_s"]
-    lines += ["", f"`step_many`: nsb {rate / 1e6:.1f} M robot-steps/s, vectorised NumPy {base_rate / 1e6:.1f} M robot-steps/s."]
+    threads = py.get("step_many_threads")
+    best = py.get("step_many_best_s")
+    on = f" on {threads} thread{'s' if threads != 1 else ''}" if threads else ""
+    best_rate = f"fastest repeat {many['count'] / best / 1e6:.1f} M/s" if best else ""
+    fastest = f" ({best_rate})" if best else ""
+    lines += [
+        "",
+        f"`step_many`{on}: nsb {rate / 1e6:.1f} M robot-steps/s{fastest},"
+        f" vectorised NumPy {base_rate / 1e6:.1f} M robot-steps/s.",
+    ]
     step_in = next(r for r in rows if r["what"].startswith("step, one robot (inside)"))
     step_out = next(r for r in rows if r["what"].startswith("step, one robot (outside)"))
     worst = max(step_in["nsb_s"], step_out["nsb_s"])
@@ -186,6 +199,16 @@ def python_section(py: dict) -> tuple[list[str], list[str]]:
         verdict(worst <= TARGET_PY_STEP_S, f"`Controller.step` ≤ 1 µs (slower case {seconds(worst)})"),
         verdict(least >= TARGET_PY_VS_NUMPY, f"`Controller.step` ≥ 20× NumPy one-step ({least:.1f}×)"),
         verdict(rate >= TARGET_MANY_RATE, f"`step_many` ≥ 20 M robot-steps/s ({rate / 1e6:.1f} M/s)"),
+    ]
+    if threads == 1:
+        targets.append(
+            verdict(
+                rate >= TARGET_MANY_RATE_ONE_CORE,
+                f"issue #11: `step_many` ≥ 30 M robot-steps/s on one core (median {rate / 1e6:.1f} M/s"
+                + (f", {best_rate})" if best else ")"),
+            )
+        )
+    targets += [
         verdict(
             many["numpy_s"] / many["nsb_s"] >= TARGET_MANY_VS_NUMPY,
             f"`step_many` ≥ 5× vectorised NumPy at N = {many['count']} ({many['numpy_s'] / many['nsb_s']:.2f}×)",
@@ -237,6 +260,11 @@ def main() -> None:
         verdict(
             nsb_worst <= TARGET_NSB_NS,
             f"NSB step f64 ≤ 30 ns (median of the slower case {ns(nsb_worst)}; its fastest sample {ns(nsb_fast)})",
+        ),
+        verdict(
+            m["step/nsb_f64/inside"] <= TARGET_NSB_INSIDE_NS,
+            f"issue #11: NSB step f64 with avoidance on ≤ 20 ns (median {ns(m['step/nsb_f64/inside'])};"
+            f" its fastest sample {ns(fast['step/nsb_f64/inside'])})",
         ),
         verdict(strict_ratio <= TARGET_STRICT_RATIO, f"strict NSB ≤ 2× NSB ({strict_ratio:.2f}× in the worse case)"),
     ]

@@ -28,7 +28,12 @@ from pathlib import Path
 
 import numpy as np
 
-import nsb
+# One core for nsb, as issue #11's `step_many` target is stated (from 32 768
+# rows on `step_many` would otherwise split the batch over every core); set
+# RAYON_NUM_THREADS to measure more. Read by rayon when nsb first uses it.
+os.environ.setdefault("RAYON_NUM_THREADS", "1")
+
+import nsb  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import input_forms  # noqa: E402
@@ -41,8 +46,14 @@ SCHEME = "nsb"
 
 def median_seconds(stmt, number: int, repeat: int) -> float:
     """Median over ``repeat`` runs of the time of one call, each run ``number`` calls."""
+    return median_and_best(stmt, number, repeat)[0]
+
+
+def median_and_best(stmt, number: int, repeat: int) -> tuple[float, float]:
+    """The median and the fastest of ``repeat`` runs, as the time of one call (each run
+    ``number`` calls); the fastest is the run least disturbed by other load."""
     runs = timeit.repeat(stmt, number=number, repeat=repeat)
-    return statistics.median(runs) / number
+    return statistics.median(runs) / number, min(runs) / number
 
 
 def check_same_scenario(scenario: nsb.Scenario) -> None:
@@ -128,7 +139,7 @@ def main() -> None:
         ours = median_seconds(lambda: controller.step(p), 20_000, repeat)
         theirs = median_seconds(lambda: base.step(p, SCHEME), 2_000, repeat)
         rows.append((f"step, one robot ({where})", ours, theirs, 1))
-    ours = median_seconds(lambda: controller.step_many(P), 3, repeat)
+    ours, many_best = median_and_best(lambda: controller.step_many(P), 3, repeat)
     theirs = median_seconds(lambda: base.step_many(P, SCHEME), 3, repeat)
     rows.append((f"step_many, N = {args.n}", ours, theirs, args.n))
     steps = agreement[f"steps_{SCHEME}"]
@@ -146,7 +157,11 @@ def main() -> None:
     for what, ours, theirs, count in rows:
         print(f"{what:44} {fmt(ours):>12} {fmt(theirs):>12} {theirs / ours:>9.1f}x")
     many = rows[2]
-    print(f"step_many: nsb {many[3] / many[1] / 1e6:.1f} M robot-steps/s, numpy {many[3] / many[2] / 1e6:.1f} M robot-steps/s")
+    threads = os.environ["RAYON_NUM_THREADS"]
+    print(
+        f"step_many: nsb {many[3] / many[1] / 1e6:.1f} M robot-steps/s (fastest repeat {many[3] / many_best / 1e6:.1f} M/s,"
+        f" RAYON_NUM_THREADS={threads}), numpy {many[3] / many[2] / 1e6:.1f} M robot-steps/s"
+    )
     input_forms.print_table(forms)
 
     if args.json:
@@ -164,6 +179,8 @@ def main() -> None:
                         {"what": w, "nsb_s": o, "numpy_s": t, "count": c} for w, o, t, c in rows
                     ],
                     "input_forms": forms,
+                    "step_many_best_s": many_best,
+                    "step_many_threads": int(threads),
                 },
                 indent=2,
             )
