@@ -263,6 +263,17 @@ mod tests {
     use super::*;
     use proptest::prelude::*;
 
+    /// Uniform draws in [0, 1) from a 64-bit LCG (Knuth's MMIX constants):
+    /// the same points every run, without a dependency for them.
+    fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
+        move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
     /// The robots `for_each_near` visits within `r` of each present robot,
     /// against a brute-force scan; each visited at most once, at its position.
     fn check(p: &[[f64; 2]], cell: f64, r: f64, present: impl Fn(usize) -> bool + Copy) {
@@ -300,13 +311,7 @@ mod tests {
             (30.0, 2.0, 0.7),
             (30.0, 2.0, 9.0),
         ] {
-            let mut seed = 12345u64;
-            let mut next = || {
-                seed = seed
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
-                (seed >> 11) as f64 / (1u64 << 53) as f64
-            };
+            let mut next = uniform(12345);
             let p: Vec<[f64; 2]> = (0..400)
                 .map(|_| [next() * spread - spread / 2.0, next() * spread])
                 .collect();
@@ -372,13 +377,7 @@ mod tests {
 
     #[test]
     fn finds_every_pair_within_a_cell() {
-        let mut seed = 99u64;
-        let mut next = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = uniform(99);
         let p: Vec<[f64; 2]> = (0..300)
             .map(|_| [next() * 40.0 - 20.0, next() * 40.0 - 20.0])
             .collect();
@@ -393,13 +392,7 @@ mod tests {
     /// moved far (the full sort).
     #[test]
     fn a_rebuild_from_an_old_order_is_a_fresh_build() {
-        let mut seed = 7u64;
-        let mut next = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = uniform(7);
         let mut p: Vec<[f64; 2]> = (0..500).map(|_| [next() * 60.0, next() * 60.0]).collect();
         let mut grid = Grid::build(&p, 2.0, |_| true);
         for (round, jump) in [(0, 0.3), (1, 0.3), (2, 50.0), (3, 0.3)] {
