@@ -52,7 +52,7 @@ pub(crate) struct Bodies<'a> {
     pub radii: &'a [f64],
     /// The index of the robots present, over the controlled points, with
     /// cells at least `2 (largest_radius + offset) + reach` wide (see
-    /// [`Grid::for_each_pair`]).
+    /// [`Grid::collect_pairs`]).
     pub grid: &'a Grid,
     /// The search radius beyond the two radii.
     pub reach: f64,

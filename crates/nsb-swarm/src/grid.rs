@@ -2,7 +2,11 @@
 //!
 //! Cells are squares of a fixed side anchored at the origin, so where the
 //! robots are does not matter, only how many there are: tiled copies of a
-//! swarm 450 m apart cost per robot what one copy costs. The robots are
+//! swarm 450 m apart cost per robot what one copy costs. That holds within
+//! 2³¹ cells of the origin (±16 000 km with the 7.6 m cells of the RVO2
+//! circle, ±64 km with 3 cm ones); beyond, coordinates saturate into the
+//! outermost row or column, where every pair is still found but robots far
+//! apart share a cell, so the sweep compares more pairs. The robots are
 //! kept sorted by cell in row-major order (then by index), in one buffer
 //! kept from step to step: a step moves a robot by a fraction of a cell,
 //! so the order of the step before is almost right and an insertion sort
@@ -16,8 +20,10 @@
 //! moves forward as the sweep does: no look-up at all, and half of the
 //! 3 × 3 block a query per robot would scan. The engine makes cells as wide
 //! as the longest reach between two robots (`thr + 2 (largest radius +
-//! look-ahead)`); that one sweep both counts contacts and gives every robot
-//! its list of neighbours for the next step ([`crate::neighbours`]).
+//! look-ahead)`, or the contact reach if longer, with margins for
+//! rounding: `Swarm::publish_moved`); that one sweep both counts contacts
+//! and gives every robot its list of neighbours for the next step
+//! ([`crate::neighbours`]).
 //!
 //! A query (`Grid::for_each_near`, kept for the tests) visits the cells
 //! that the square `[p − r, p + r]²` touches: a superset of the robots
@@ -96,7 +102,7 @@ impl Grid {
         if same {
             for e in &mut self.entries {
                 let i = e.index as usize;
-                if !present(i) {
+                if i >= positions.len() || !present(i) {
                     same = false;
                     break;
                 }
@@ -180,13 +186,9 @@ impl Grid {
         self.entries.len()
     }
 
-    /// Calls `visit(i, j, d²)` once for every unordered pair of indexed
-    /// robots whose indexed points are closer than `r ≤ 0.999` cell (`d`
-    /// apart), of which the first lies among the entries `range` (in the
-    /// index's own order): the pairs of each robot's own cell after it and
-    /// of the next cell of its row (the entries right after it), and of
-    /// the three cells of the next row. Over all entries, every such pair
-    /// once.
+    /// Calls `visit(i, j, d²)` for each pair [`Grid::collect_pairs`]
+    /// collects, in its order, with the squared distance of their points:
+    /// the same sweep behind a branch, for the tests.
     #[cfg(test)]
     pub fn for_each_pair(
         &self,
@@ -203,12 +205,17 @@ impl Grid {
         });
     }
 
-    /// Appends to `out` the pairs `(i, j)` that [`Grid::for_each_pair`]
-    /// visits, in its order. Without a branch on each pair's distance:
-    /// every candidate is pushed and dropped again unless the test holds
-    /// (both steps predictable), since whether a robot of the next cells is
-    /// within `r` is a coin toss the branch predictor loses about half the
-    /// time.
+    /// Appends to `out` every unordered pair `(i, j)` of indexed robots
+    /// whose indexed points are closer than `r ≤ 0.999` cell, of which the
+    /// first lies among the entries `range` (in the index's own order): the
+    /// pairs of each robot's own cell after it and of the next cell of its
+    /// row (the entries right after it), and of the three cells of the next
+    /// row. Over all entries, every such pair once.
+    ///
+    /// Without a branch on each pair's distance: every candidate is pushed
+    /// and dropped again unless the test holds (both steps predictable),
+    /// since whether a robot of the next cells is within `r` is a coin toss
+    /// the branch predictor loses about half the time.
     pub fn collect_pairs(&self, range: std::ops::Range<usize>, r: f64, out: &mut Vec<(u32, u32)>) {
         let r2 = r * r;
         self.sweep(range, |e, f| {
@@ -220,7 +227,7 @@ impl Grid {
 
     /// Calls `test(e, f)` for every entry `e` among `range` and every entry
     /// `f` after it in its own and next cell of its row, then in the three
-    /// cells of the next row (see [`Grid::for_each_pair`]).
+    /// cells of the next row (see [`Grid::collect_pairs`]).
     #[inline(always)]
     fn sweep(&self, range: std::ops::Range<usize>, mut test: impl FnMut(&Entry, &Entry)) {
         let entries = &self.entries;
@@ -334,8 +341,8 @@ mod tests {
         assert!(a.bytes() <= 256 * 80, "{} bytes", a.bytes());
     }
 
-    /// A radius far beyond the cells (more cells than robots) takes the
-    /// scan of every entry, with the same result.
+    /// A query radius far beyond the cells (more cells than robots) still
+    /// visits every robot within it.
     #[test]
     fn a_huge_radius_still_finds_everyone() {
         let p: Vec<[f64; 2]> = (0..50).map(|i| [i as f64 * 3.0, -(i as f64)]).collect();
@@ -363,10 +370,14 @@ mod tests {
         found.sort_unstable();
         found.dedup();
         assert_eq!(found.len(), all, "a pair visited twice");
+        // The sweep's own test, `d² < r²` with d² as a gather computes it:
+        // every pair it reports must pass it, and every pair that passes it
+        // must be reported.
         let close = |&(i, j): &(usize, usize)| {
-            ((p[j][0] - p[i][0]).powi(2) + (p[j][1] - p[i][1]).powi(2)).sqrt() < r
+            let (dx, dy) = (p[j][0] - p[i][0], p[j][1] - p[i][1]);
+            dx * dx + dy * dy < r * r
         };
-        let found: Vec<(usize, usize)> = found.into_iter().filter(close).collect();
+        assert!(found.iter().all(close), "a pair beyond r");
         let expected: Vec<(usize, usize)> = (0..p.len())
             .flat_map(|i| (i + 1..p.len()).map(move |j| (i, j)))
             .filter(|&(i, j)| present(i) && present(j))

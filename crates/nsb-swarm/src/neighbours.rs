@@ -1,18 +1,24 @@
 //! Each robot's neighbours for the next step: the pairs of indexed points
 //! closer than the gather reach, found by the same sweep of the grid that
-//! counts contacts (each pair once, see [`Grid::for_each_pair`]), stored as
-//! one list per robot (compressed rows), buffers kept between steps.
+//! counts contacts (each pair once, see [`Grid::collect_pairs`]), stored as
+//! one list per robot (compressed rows), buffers kept between steps (on
+//! one thread; the parallel sweep gathers each chunk's pairs first).
 //!
 //! A robot's gather then reads its list instead of querying 3 × 3 cells:
 //! in a sparse swarm most of those look-ups find nothing, and the sweep
 //! shares each pair's test between its two robots.
 //!
-//! [`Grid::for_each_pair`]: crate::grid::Grid::for_each_pair
+//! [`Grid::collect_pairs`]: crate::grid::Grid::collect_pairs
 
 /// Robot i's neighbours are `list[start[i]..start[i + 1]]`.
+///
+/// Memory grows with the pairs within the gather reach `thr + 2 (largest
+/// radius + look-ahead)`: a few per robot at the default detection gap, but
+/// all n²/2 pairs if `thr` spans the whole swarm.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Neighbours {
-    start: Vec<u32>,
+    /// `usize`: the total of all lists (twice the pairs) may pass `u32`.
+    start: Vec<usize>,
     list: Vec<u32>,
     /// The pairs of the latest sweep, each once (see [`Neighbours::pairs`]).
     pairs: Vec<(u32, u32)>,
@@ -43,12 +49,12 @@ impl Neighbours {
             *s = sum;
         }
         self.start[robots] = sum;
-        self.list.resize(sum as usize, 0);
+        self.list.resize(sum, 0);
         for &(i, j) in pairs.iter().rev() {
             for (a, b) in [(j, i), (i, j)] {
                 let at = &mut self.start[a as usize];
                 *at -= 1;
-                self.list[*at as usize] = b;
+                self.list[*at] = b;
             }
         }
     }
@@ -57,7 +63,7 @@ impl Neighbours {
     #[inline]
     pub(crate) fn of(&self, i: usize) -> &[u32] {
         match (self.start.get(i), self.start.get(i + 1)) {
-            (Some(&a), Some(&z)) => self.list.get(a as usize..z as usize).unwrap_or_default(),
+            (Some(&a), Some(&z)) => self.list.get(a..z).unwrap_or_default(),
             _ => &[],
         }
     }
@@ -78,8 +84,8 @@ impl Neighbours {
 
     /// Bytes held.
     pub(crate) fn bytes(&self) -> usize {
-        (self.start.capacity() + self.list.capacity() + 2 * self.pairs.capacity())
-            * std::mem::size_of::<u32>()
+        self.start.capacity() * std::mem::size_of::<usize>()
+            + (self.list.capacity() + 2 * self.pairs.capacity()) * std::mem::size_of::<u32>()
     }
 }
 

@@ -307,6 +307,10 @@ impl Swarm {
                 self.present[i] = false;
                 self.velocities[i] = [0.0; 2];
             } else {
+                // Indexed again: a host's `command` may set a diverged
+                // robot running from a sensed state, and it must see (and
+                // be seen by) its neighbours.
+                self.present[i] = true;
                 self.positions[i] = m.position;
                 self.centres[i] = m.centre;
                 self.velocities[i] = m.velocity;
