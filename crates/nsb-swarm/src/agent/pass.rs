@@ -51,8 +51,18 @@ impl Pass<'_> {
                 self.record(level, &m);
                 self.params.forget(&m, &mut level.memory);
             }
-            _ => self.combine_neighbour(level, p),
+            Some(m) => self.combine_measured(level, &m),
+            None => self.combine_neighbour(level, p),
         }
+    }
+
+    /// An active neighbour's level, measured inline, out of line.
+    #[inline(never)]
+    fn combine_measured(&mut self, level: &mut KeepApart, m: &Measured<f64, 2>) {
+        self.params.desired = level.desired;
+        self.params.detection = level.detection;
+        self.params.escape = self.neighbour_escape;
+        self.combine(level, m);
     }
 
     /// [`Pass::take_neighbour`] out of line: measured again (the same
