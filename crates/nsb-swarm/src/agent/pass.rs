@@ -51,38 +51,33 @@ impl Pass<'_> {
                 self.record(level, &m);
                 self.params.forget(&m, &mut level.memory);
             }
-            Some(m) => self.combine_measured(level, &m),
-            None => self.combine_neighbour(level, p),
+            Some(m) => self.combine_neighbour(level, &m),
+            None => self.take_circle(level, p),
         }
     }
 
-    /// An active neighbour's level, measured inline, out of line.
+    /// [`Pass::take_neighbour`]'s level measured as `m`, out of line (an
+    /// active one, or any under another scheme than NSB): the inline path
+    /// keeps the common case's code small, this one reuses its measure.
     #[inline(never)]
-    fn combine_measured(&mut self, level: &mut KeepApart, m: &Measured<f64, 2>) {
+    fn combine_neighbour(&mut self, level: &mut KeepApart, m: &Measured<f64, 2>) {
         self.params.desired = level.desired;
         self.params.detection = level.detection;
         self.params.escape = self.neighbour_escape;
         self.combine(level, m);
     }
 
-    /// [`Pass::take_neighbour`] out of line: measured again (the same
-    /// bits), so that the inline path keeps its measure in registers.
+    /// A neighbour's level by the general path: another rule than the
+    /// damper, or `p` at the circle's centre (see [`measure_circle`]).
     #[inline(never)]
-    fn combine_neighbour(&mut self, level: &mut KeepApart, p: &Vector2<f64>) {
-        self.params.desired = level.desired;
-        self.params.detection = level.detection;
+    fn take_circle(&mut self, level: &mut KeepApart, p: &Vector2<f64>) {
         self.params.escape = self.neighbour_escape;
-        match measure_circle(&self.params, level, p, &self.ctx) {
-            Some(m) => self.combine(level, &m),
-            None => {
-                let near = Shape::<f64, 2>::Circle {
-                    centre: level.centre,
-                    radius: level.radius,
-                }
-                .nearest(p);
-                self.take_at(level, &near);
-            }
+        let near = Shape::<f64, 2>::Circle {
+            centre: level.centre,
+            radius: level.radius,
         }
+        .nearest(p);
+        self.take_at(level, &near);
     }
 
     /// A level measured as `m` over the levels below.
