@@ -33,8 +33,12 @@ The largest tilings (``--capped-copies``, by default 64 and 256 copies:
 (500), when every agent runs: their rows give the rates and the contacts
 of those steps, not a makespan (``—``).
 
+A last table splits the first layout's run (the classic 250) into windows of
+``--phases`` steps (250; 0: none): each contestant's median step there, and
+nsb's over ORCA's, to show which phase of the swap the whole-run ratio comes from.
+
 Usage: python benches/python/swarm_vs_orca.py [--quick] [--copies 1 4 16] [--capped-copies 64 256]
-       [--capped-steps 500] [--crowd 1000] [--max-steps N]
+       [--capped-steps 500] [--crowd 1000] [--max-steps N] [--phases STEPS]
 """
 
 from __future__ import annotations
@@ -266,7 +270,36 @@ def race(kind, layout, max_steps: int, threads):
         "pair_steps": tally.pair_steps,
         "touched": int(tally.touched.sum()),
         "closest": tally.closest,
+        "seconds": seconds,
     }
+
+
+def phase_table(rows, window: int) -> None:
+    """Where the ratio comes from: each contestant's median step over
+    windows of `window` steps of one layout, as agent-steps/s, and nsb's
+    over ORCA's (the sparse ring, the rings' meeting in the middle, the
+    ring parting, robots parking). A run that has ended shows —."""
+    by = {r["contestant"]: r for r in rows}
+    names = [k.name for k in (NsbSwarm, NsbSwarmRvo2, Orca) if k.name in by]
+    if not names:
+        return
+    n = by[names[0]]["robots"]
+    longest = max(len(by[c]["seconds"]) for c in names)
+    print()
+    print(f"Median step by phase ({n} robots, windows of {window} steps), agent-steps/s:")
+    print()
+    ratios = [c for c in names if c != "ORCA (pyrvo)" and "ORCA (pyrvo)" in by]
+    print("| steps | " + " | ".join(names) + "".join(f" | {c} / ORCA" for c in ratios) + " |")
+    print("|" + " --- |" * (1 + len(names) + len(ratios)))
+    for start in range(0, longest, window):
+        rate = {}
+        for c in names:
+            part = by[c]["seconds"][start : start + window]
+            rate[c] = n / statistics.median(part) if part else None
+        cells = [f"{rate[c] / 1e6:.3f} M" if rate[c] else "—" for c in names]
+        orca = rate.get("ORCA (pyrvo)")
+        cells += [f"{rate[c] / orca:.2f}×" if rate[c] and orca else "—" for c in ratios]
+        print(f"| {start + 1}–{min(start + window, longest)} | " + " | ".join(cells) + " |")
 
 
 def main() -> int:
@@ -285,6 +318,12 @@ def main() -> int:
     ap.add_argument("--max-steps", type=int, default=10000)
     ap.add_argument("--numpy-max-robots", type=int, default=250, help="skip the all-pairs NumPy controller beyond")
     ap.add_argument("--threads", type=int, default=1, help="nsb.Swarm's threads (default 1: one core)")
+    ap.add_argument(
+        "--phases",
+        type=int,
+        default=250,
+        help="window (steps) of the by-phase table of the first layout, printed at the end; 0: none",
+    )
     args = ap.parse_args()
     per_circle, circle, copies, max_steps = 250, CIRCLE, args.copies, args.max_steps
     crowds = args.crowd
@@ -316,8 +355,10 @@ def main() -> int:
         for k in args.capped_copies
     ]
     layouts += [(f"{n} crowd", crowd(n, per_circle, circle), max_steps) for n in crowds]
+    first_rows = None
     for label, layout, cap in layouts:
         rows = []
+        first_rows = rows if first_rows is None else first_rows
         for kind in kinds:
             if kind is PushAway and len(layout[0]) > args.numpy_max_robots:
                 continue
@@ -346,6 +387,8 @@ def main() -> int:
                     f"| {nsb_r['rate'] / orca['rate']:.2f}× | | {span} | | | | |",
                     flush=True,
                 )
+    if args.phases > 0 and first_rows:
+        phase_table(first_rows, args.phases)
     return 0
 
 
