@@ -94,17 +94,14 @@ pub struct KeepApart {
     radius: f64,
     /// The velocity fed forward (eq. 4): the shared one of a neighbour, 0 for an obstacle.
     velocity: Vector2<f64>,
-    /// `d` and `thr`: grown by the robot's radius for a static obstacle.
-    desired: f64,
-    detection: f64,
     memory: Memory<f64>,
     activation: f64,
     /// The latest gap σ.
     gap: f64,
-    /// The task's σ at contact: half the clearance for a neighbour that
-    /// takes half (see the crate docs), the body's radius for a static obstacle.
-    contact: f64,
 }
+// Its `d` and `thr` (the recipe's for a neighbour, grown by the robot's
+// radius for a static obstacle) and its σ at contact are not kept: the
+// step derives them (see `Zone`), and a level is read every step.
 
 /// One detected level's half-planes of a step (see [`Agent::settle`]):
 /// computed with the command, used once, never stored with the robot.
@@ -193,7 +190,7 @@ pub(crate) struct Recipe {
 /// In declared order (`repr(C)`): what every step reads first, then the
 /// levels from their length up, then what only a stall window or a static
 /// obstacle reads. A step of a robot with k levels then touches one run of
-/// about `300 + 112 k` bytes, not a head, the levels and a tail 1.2 KB
+/// about `240 + 88 k` bytes, not a head, the levels and a tail 1 KB
 /// apart, so the next line is the one the hardware fetches anyway.
 #[derive(Clone, Debug)]
 #[repr(C)]
@@ -205,7 +202,6 @@ pub(crate) struct Agent {
     /// The latest command (the reference of tasks that read the previous one).
     previous: Vector2<f64>,
     pub velocity: Vector2<f64>,
-    pub goal: Vector2<f64>,
     pub tolerance: f64,
     pub max_speed: f64,
     pub outcome: Outcome,
@@ -228,7 +224,6 @@ impl Agent {
     ) -> Self {
         let mut agent = Self {
             levels: heapless::Vec::new(),
-            goal: goal_task.target(),
             goal_task,
             escape,
             obstacle_escape: escape,
@@ -247,7 +242,7 @@ impl Agent {
     }
 
     fn check_arrival(&mut self) {
-        if (self.body.position() - self.goal).norm() < self.tolerance {
+        if (self.body.position() - self.goal_task.target()).norm() < self.tolerance {
             self.outcome = Outcome::Reached;
             self.velocity = Vector2::zeros();
         }
@@ -314,7 +309,7 @@ impl Agent {
             // No command, but the levels follow their neighbours all the same.
             for level in self.levels.iter_mut() {
                 if let Key::Robot(j) = level.key {
-                    follow(level, i, j as usize, p, &own_velocity, world);
+                    let _ = follow(level, i, j as usize, p, &own_velocity, world);
                 }
             }
             self.previous = Vector2::zeros();
@@ -335,6 +330,10 @@ impl Agent {
                 reference: r.prototype.reference(),
                 escape: self.escape,
             },
+            neighbour_zone: Zone {
+                desired: r.prototype.desired(),
+                detection: r.prototype.detection(),
+            },
             neighbour_escape: self.escape,
             scheme: r.scheme,
             dt: r.dt,
@@ -350,12 +349,14 @@ impl Agent {
             // measure of either kind to pass between them.
             match level.key {
                 Key::Robot(j) => {
-                    follow(level, i, j as usize, p, &own_velocity, world);
-                    pass.take_neighbour(level, p);
+                    let contact = follow(level, i, j as usize, p, &own_velocity, world);
+                    pass.take_neighbour(level, contact, p);
                 }
                 Key::Obstacle(o) => {
                     pass.params.escape = self.obstacle_escape;
-                    pass.take_at(level, &world.obstacles[o as usize].nearest(p));
+                    let zone = obstacle_zone(i, world);
+                    let near = world.obstacles[o as usize].nearest(p);
+                    pass.take_at(level, zone, zone.desired - r.clearance, &near);
                 }
             }
         }
@@ -502,25 +503,19 @@ impl Agent {
     /// A fresh keep-apart level for `key`, seen from robot `i`.
     fn new_level(&self, i: usize, key: Key, world: &World<'_>) -> Option<KeepApart> {
         let r = world.recipe;
-        let (centre, radius, desired, detection) = match key {
+        let (centre, radius) = match key {
             Key::Robot(j) => {
                 let j = j as usize;
                 let radius = world.radii[i] + world.radii[j] + 2.0 * r.look_ahead;
-                let o = &r.prototype;
-                (
-                    Vector2::from(world.positions[j]),
-                    radius,
-                    o.desired(),
-                    o.detection(),
-                )
+                (Vector2::from(world.positions[j]), radius)
             }
             Key::Obstacle(s) => {
                 // The shape inflated by the body: d and thr grow by its radius
                 // (checked as the obstacle task checks them).
-                let own = world.radii[i] + r.look_ahead;
+                let zone = obstacle_zone(i, world);
                 let shape = world.obstacles[s as usize];
-                let o = Obstacle::new(shape, r.clearance + own, r.detection + own).ok()?;
-                (shape.centre(), 0.0, o.desired(), o.detection())
+                Obstacle::new(shape, zone.desired, zone.detection).ok()?;
+                (shape.centre(), 0.0)
             }
         };
         Some(KeepApart {
@@ -528,12 +523,9 @@ impl Agent {
             centre,
             radius,
             velocity: Vector2::zeros(),
-            desired,
-            detection,
             memory: Memory::default(),
             activation: 0.0,
             gap: f64::INFINITY,
-            contact: desired - r.clearance,
         })
     }
 
@@ -543,11 +535,22 @@ impl Agent {
     }
 }
 
+/// The `d` and `thr` of robot i's levels for static obstacles: the
+/// recipe's grown by its radius (and look-ahead).
+fn obstacle_zone(i: usize, world: &World<'_>) -> Zone {
+    let r = world.recipe;
+    let own = world.radii[i] + r.look_ahead;
+    Zone {
+        desired: r.clearance + own,
+        detection: r.detection + own,
+    }
+}
+
 mod near;
 mod pass;
 
 use near::{Candidate, Near, Nearest, insert_sorted};
-use pass::{Pass, follow};
+use pass::{Pass, Zone, follow};
 
 #[cfg(test)]
 mod tests;

@@ -433,7 +433,6 @@ impl Swarm {
         a.goal_task
             .set_target(target)
             .map_err(robot_err(i, "goals"))?;
-        a.goal = target;
         if a.outcome == Outcome::Reached {
             a.outcome = Outcome::Running;
         }

@@ -18,6 +18,8 @@ pub(super) struct Pass<'a> {
     /// level is measured or combined by it (not by [`measure_circle`], and
     /// an inactive level's [`Distance::forget`] reads no escape).
     pub(super) params: Distance<f64>,
+    /// The `d` and `thr` of the levels for neighbours.
+    pub(super) neighbour_zone: Zone,
     /// The escape of the levels for neighbours.
     pub(super) neighbour_escape: Escape<f64>,
     pub(super) scheme: Scheme,
@@ -28,31 +30,49 @@ pub(super) struct Pass<'a> {
     pub(super) outputs: heapless::Vec<TaskOutput<f64, 2>, LEVELS>,
 }
 
+/// A level's `d` and `thr`: the recipe's for a neighbour, grown by the
+/// robot's radius for a static obstacle (as its task was checked, see
+/// `Agent::new_level`). The same for all of a robot's neighbours, so a
+/// step derives them instead of reading them from every level.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Zone {
+    pub(super) desired: f64,
+    pub(super) detection: f64,
+}
+
 impl Pass<'_> {
-    /// Level `level`, whose shape is nearest at `near`, over the levels
-    /// below: the general path (obstacles, a robot at a neighbour's centre).
+    /// Level `level` in `zone`, whose shape is nearest at `near`, with σ
+    /// `contact` at contact, over the levels below: the general path
+    /// (obstacles, a robot at a neighbour's centre).
     #[inline(never)]
-    pub(super) fn take_at(&mut self, level: &mut KeepApart, near: &ShapeNearest<f64, 2>) {
-        self.params.desired = level.desired;
-        self.params.detection = level.detection;
+    pub(super) fn take_at(
+        &mut self,
+        level: &mut KeepApart,
+        zone: Zone,
+        contact: f64,
+        near: &ShapeNearest<f64, 2>,
+    ) {
+        self.params.desired = zone.desired;
+        self.params.detection = zone.detection;
         let m = self
             .params
             .measure(near, &level.velocity, &level.memory, &self.ctx);
-        self.combine(level, &m);
+        self.combine(level, &m, contact);
     }
 
-    /// A neighbour's level over the levels below: an inactive one under NSB
-    /// inline (most levels), the others out of line.
+    /// A neighbour's level, with σ `contact` at contact (see [`follow`]),
+    /// over the levels below: an inactive one under NSB inline (most
+    /// levels), the others out of line.
     #[inline(always)]
-    pub(super) fn take_neighbour(&mut self, level: &mut KeepApart, p: &Vector2<f64>) {
-        match measure_circle(&self.params, level, p, &self.ctx) {
+    pub(super) fn take_neighbour(&mut self, level: &mut KeepApart, contact: f64, p: &Vector2<f64>) {
+        match measure_circle(&self.params, self.neighbour_zone, level, p, &self.ctx) {
             // NSB passes an inactive level's `below` through unchanged.
             Some(m) if self.scheme == Scheme::Nsb && m.activation <= 0.0 => {
-                self.record(level, &m);
+                self.record(level, &m, contact);
                 self.params.forget(&m, &mut level.memory);
             }
-            Some(m) => self.combine_neighbour(level, &m),
-            None => self.take_circle(level, p),
+            Some(m) => self.combine_neighbour(level, &m, contact),
+            None => self.take_circle(level, contact, p),
         }
     }
 
@@ -60,30 +80,30 @@ impl Pass<'_> {
     /// active one, or any under another scheme than NSB): the inline path
     /// keeps the common case's code small, this one reuses its measure.
     #[inline(never)]
-    fn combine_neighbour(&mut self, level: &mut KeepApart, m: &Measured<f64, 2>) {
-        self.params.desired = level.desired;
-        self.params.detection = level.detection;
+    fn combine_neighbour(&mut self, level: &mut KeepApart, m: &Measured<f64, 2>, contact: f64) {
+        self.params.desired = self.neighbour_zone.desired;
+        self.params.detection = self.neighbour_zone.detection;
         self.params.escape = self.neighbour_escape;
-        self.combine(level, m);
+        self.combine(level, m, contact);
     }
 
     /// A neighbour's level by the general path: another rule than the
     /// damper, or `p` at the circle's centre (see [`measure_circle`]).
     #[inline(never)]
-    fn take_circle(&mut self, level: &mut KeepApart, p: &Vector2<f64>) {
+    fn take_circle(&mut self, level: &mut KeepApart, contact: f64, p: &Vector2<f64>) {
         self.params.escape = self.neighbour_escape;
         let near = Shape::<f64, 2>::Circle {
             centre: level.centre,
             radius: level.radius,
         }
         .nearest(p);
-        self.take_at(level, &near);
+        self.take_at(level, self.neighbour_zone, contact, &near);
     }
 
     /// A level measured as `m` over the levels below.
     #[inline(always)]
-    fn combine(&mut self, level: &mut KeepApart, m: &Measured<f64, 2>) {
-        self.record(level, m);
+    fn combine(&mut self, level: &mut KeepApart, m: &Measured<f64, 2>, contact: f64) {
+        self.record(level, m, contact);
         if self.scheme == Scheme::Nsb && m.activation <= 0.0 {
             self.params.forget(m, &mut level.memory);
             return;
@@ -102,9 +122,10 @@ impl Pass<'_> {
         }
     }
 
-    /// What the level keeps of its measure `m`, and its half-planes if detected.
+    /// What the level keeps of its measure `m`, and its half-planes if
+    /// detected (the guard's from σ `contact` at contact).
     #[inline(always)]
-    fn record(&mut self, level: &mut KeepApart, m: &Measured<f64, 2>) {
+    fn record(&mut self, level: &mut KeepApart, m: &Measured<f64, 2>, contact: f64) {
         let a = &m.approach;
         level.activation = m.activation;
         level.gap = a.clearance;
@@ -122,14 +143,14 @@ impl Pass<'_> {
                 // the gap close by at most half in a step, so no pair touches
                 // whatever the dampers give up.
                 guard: (a.clearance < a.desired)
-                    .then(|| -0.5 * (a.clearance - level.contact) / self.dt + fed),
+                    .then(|| -0.5 * (a.clearance - contact) / self.dt + fed),
             });
         }
     }
 }
 
 /// nsb-core's `Shape::nearest` of a neighbour level's circle, then
-/// `Distance::measure` at it with the level's `d` and `thr` under the damper
+/// `Distance::measure` at it with `zone`'s `d` and `thr` under the damper
 /// (`params` gives the rest): the same floating-point operations in the same
 /// order, so the same bits, without the general shape's other cases, its
 /// nearest point and the other rules' geometry. `None` under another rule or
@@ -138,6 +159,7 @@ impl Pass<'_> {
 #[inline(always)]
 pub(super) fn measure_circle(
     params: &Distance<f64>,
+    zone: Zone,
     level: &KeepApart,
     p: &Vector2<f64>,
     ctx: &Context<f64, 2>,
@@ -153,8 +175,8 @@ pub(super) fn measure_circle(
     let approach = Approach::new(
         distance,
         level.radius,
-        level.desired,
-        level.detection,
+        zone.desired,
+        zone.detection,
         -r_hat.dot(&v_ref),
         v_ref.norm_squared(),
     )
@@ -175,7 +197,9 @@ pub(super) fn measure_circle(
 }
 
 /// Level `level`'s neighbour j where it is now and how fast it moves, seen
-/// from robot i at `p` moving at `own_velocity` (see [`share`]).
+/// from robot i at `p` moving at `own_velocity` (see [`share`]). Returns
+/// the level's σ at contact: half the clearance for a neighbour that takes
+/// half (see the crate docs), else 0.
 #[inline(always)]
 pub(super) fn follow(
     level: &mut KeepApart,
@@ -184,17 +208,17 @@ pub(super) fn follow(
     p: &Vector2<f64>,
     own_velocity: &Vector2<f64>,
     world: &World<'_>,
-) {
+) -> f64 {
     let (centre, velocity, half) = share(level.radius, i, j, p, own_velocity, world);
     // As `Obstacle::set_centre` moves a circle: by the difference.
     level.centre += centre - level.centre;
     level.velocity = velocity;
     // σ' = ½ (σ + d) when shared: ½ d at contact.
-    level.contact = if half {
+    if half {
         0.5 * world.recipe.clearance
     } else {
         0.0
-    };
+    }
 }
 
 /// Where robot i's keep-apart task for neighbour j puts the obstacle,

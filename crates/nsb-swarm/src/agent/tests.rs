@@ -258,15 +258,16 @@ fn the_lean_circle_measure_is_the_general_one() {
             centre,
             radius,
             velocity: v(2.0),
-            desired: 0.3,
-            detection: 1.5,
             memory: Memory {
                 was_active: case % 2 == 0,
                 escape_side: None,
             },
             activation: 0.0,
             gap: 0.0,
-            contact: 0.0,
+        };
+        let zone = Zone {
+            desired: 0.3,
+            detection: 1.5,
         };
         let ctx = Context {
             position: p,
@@ -274,8 +275,8 @@ fn the_lean_circle_measure_is_the_general_one() {
             previous: v(3.0),
         };
         let params = Distance {
-            desired: level.desired,
-            detection: level.detection,
+            desired: zone.desired,
+            detection: zone.detection,
             gain: 10.0,
             rule: rules[case % rules.len()],
             reference: if case % 3 == 0 {
@@ -287,7 +288,7 @@ fn the_lean_circle_measure_is_the_general_one() {
         };
         let near = Shape::<f64, 2>::Circle { centre, radius }.nearest(&p);
         let general = params.measure(&near, &level.velocity, &level.memory, &ctx);
-        match measure_circle(&params, &level, &p, &ctx) {
+        match measure_circle(&params, zone, &level, &p, &ctx) {
             Some(lean) => {
                 assert_eq!(format!("{lean:?}"), format!("{general:?}"), "case {case}");
                 compared += 1;
