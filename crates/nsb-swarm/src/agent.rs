@@ -401,17 +401,15 @@ impl Agent {
                 });
             }
         }
-        // The K nearest are the list the obstacles join.
+        // The K nearest are the list the obstacles join, up to every level.
+        found.cap = LEVELS;
         for (s, shape) in world.obstacles.iter().enumerate() {
             let gap = shape.nearest(p).clearance - own;
             if gap < r.detection {
-                insert_sorted(
-                    near,
-                    Candidate {
-                        gap,
-                        code: Key::Obstacle(s as u32).code(),
-                    },
-                );
+                found.offer(Candidate {
+                    gap,
+                    code: Key::Obstacle(s as u32).code(),
+                });
             }
         }
     }
@@ -549,7 +547,7 @@ fn obstacle_zone(i: usize, world: &World<'_>) -> Zone {
 mod near;
 mod pass;
 
-use near::{Candidate, Near, Nearest, insert_sorted};
+use near::{Candidate, Near, Nearest};
 use pass::{Pass, Zone, follow};
 
 #[cfg(test)]

@@ -52,17 +52,60 @@ impl Nearest<'_> {
     }
 }
 
-/// Inserts `c` into `list` (sorted by [`before`]), keeping at most [`LEVELS`].
-pub(super) fn insert_sorted(list: &mut Near, c: Candidate) {
-    let at = list
-        .iter()
-        .position(|x| before(&c, x))
-        .unwrap_or(list.len());
-    if at >= LEVELS {
-        return;
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Whatever the order they are offered in, the kept candidates are the
+    /// `cap` first of all of them sorted by gap, then key; a cap raised
+    /// midway (the obstacles join the K nearest neighbours) keeps up to it.
+    #[test]
+    fn keeps_the_nearest_in_order() {
+        let mut seed = 7u64;
+        let mut draw = move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            seed >> 33
+        };
+        for round in 0..300 {
+            let (k, more) = (1 + round % LEVELS, (round / 7) % 9);
+            // Few distinct gaps, so that ties by key are common.
+            let all: Vec<Candidate> = (0..k + more + round % 5)
+                .map(|n| Candidate {
+                    gap: (draw() % 6) as f64 * 0.5 - 1.0,
+                    code: if n % 3 == 2 {
+                        1 << 32 | n as u64
+                    } else {
+                        draw() % 50
+                    },
+                })
+                .collect();
+            let split = all.len() / 2;
+            let mut near = Near::new();
+            let mut found = Nearest {
+                cap: k,
+                items: &mut near,
+            };
+            for &c in &all[..split] {
+                found.offer(c);
+            }
+            found.cap = LEVELS;
+            for &c in &all[split..] {
+                found.offer(c);
+            }
+            let mut first: Vec<Candidate> = all[..split].to_vec();
+            first.sort_by(|a, b| a.gap.total_cmp(&b.gap).then(a.code.cmp(&b.code)));
+            first.truncate(k);
+            first.extend_from_slice(&all[split..]);
+            first.sort_by(|a, b| a.gap.total_cmp(&b.gap).then(a.code.cmp(&b.code)));
+            first.truncate(LEVELS);
+            let key = |c: &Candidate| (c.gap.to_bits(), c.code);
+            assert_eq!(
+                near.iter().map(key).collect::<Vec<_>>(),
+                first.iter().map(key).collect::<Vec<_>>(),
+                "round {round}"
+            );
+        }
     }
-    if list.is_full() {
-        list.pop();
-    }
-    let _ = list.insert(at, c);
 }
