@@ -454,7 +454,14 @@ impl Agent {
     /// obstacle's damper constraint `r̂·v ≥ λ (d − σ) + r̂·u`, nearest first.
     fn settle(&self, v: Vector2<f64>, planes: &Planes) -> Vector2<f64> {
         let max_speed = self.max_speed.min(1e9);
-        let clipped = halfplane::into_disc(v, max_speed);
+        // A branch, not the select the compiler makes of `into_disc`
+        // inline: a sparse swarm's command is rarely clipped, and the
+        // select waits on a square root and a division every step.
+        let clipped = if v.norm_squared() > max_speed * max_speed {
+            into_disc_cold(v, max_speed)
+        } else {
+            v
+        };
         // Where no plane binds the command (most robots of a sparse swarm),
         // the pass keeps it as it is: no order to build.
         let binds = planes.iter().any(|l| {
@@ -531,6 +538,13 @@ impl Agent {
     pub(crate) fn levels(&self) -> &[KeepApart] {
         &self.levels
     }
+}
+
+/// [`halfplane::into_disc`] out of line (see [`Agent::settle`]).
+#[cold]
+#[inline(never)]
+fn into_disc_cold(v: Vector2<f64>, max_speed: f64) -> Vector2<f64> {
+    halfplane::into_disc(v, max_speed)
 }
 
 /// The `d` and `thr` of robot i's levels for static obstacles: the
