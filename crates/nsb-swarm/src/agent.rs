@@ -202,7 +202,8 @@ pub(crate) struct Agent {
     /// The latest command (the reference of tasks that read the previous one).
     previous: Vector2<f64>,
     pub velocity: Vector2<f64>,
-    pub tolerance: f64,
+    /// The goal tolerance as a bound on the squared distance (see [`below_root`]).
+    arrival: f64,
     pub max_speed: f64,
     pub outcome: Outcome,
     /// The keep-apart levels, highest priority first; the goal below them.
@@ -233,7 +234,7 @@ impl Agent {
             body,
             velocity: Vector2::zeros(),
             outcome: Outcome::Running,
-            tolerance,
+            arrival: below_root(tolerance),
             max_speed,
             stall_distance: 0.0,
         };
@@ -242,7 +243,9 @@ impl Agent {
     }
 
     fn check_arrival(&mut self) {
-        if (self.body.position() - self.goal_task.target()).norm() < self.tolerance {
+        // `‖p − g‖ < tolerance`, bit for bit, without the square root
+        // that the step's end would wait on.
+        if (self.body.position() - self.goal_task.target()).norm_squared() < self.arrival {
             self.outcome = Outcome::Reached;
             self.velocity = Vector2::zeros();
         }
@@ -538,6 +541,21 @@ impl Agent {
     pub(crate) fn levels(&self) -> &[KeepApart] {
         &self.levels
     }
+}
+
+/// The least `x` with `sqrt(x) ≥ t` (for a finite `t > 0`), so that
+/// `sqrt(y) < t ⇔ y < x` for every `y ≥ 0` (NaN and ∞ too): the correctly
+/// rounded square root never decreases, so the `y` whose root is below `t`
+/// are all the doubles below one bound.
+fn below_root(t: f64) -> f64 {
+    let mut x = t * t;
+    while x > 0.0 && x.next_down().sqrt() >= t {
+        x = x.next_down();
+    }
+    while x.sqrt() < t {
+        x = x.next_up();
+    }
+    x
 }
 
 /// [`halfplane::into_disc`] out of line (see [`Agent::settle`]).

@@ -309,3 +309,36 @@ fn the_lean_circle_measure_is_the_general_one() {
     }
     assert!(compared > 600, "{compared}");
 }
+
+/// The arrival test's bound on squares gives the square root's answer,
+/// at the bound and around it and anywhere else.
+#[test]
+fn the_squared_arrival_bound_is_the_roots() {
+    let mut s = Stream(5);
+    for case in 0..2000 {
+        let t = match case {
+            0 => 0.5,
+            1 => 1e-300,
+            2 => 1e150,
+            _ => (s.next() * 40.0 - 20.0).exp2(),
+        };
+        let x = below_root(t);
+        assert!(x.sqrt() >= t && x.next_down().sqrt() < t, "t {t}");
+        let mut y = x;
+        for _ in 0..40 {
+            y = y.next_down();
+        }
+        for _ in 0..80 {
+            // A squared distance is never below zero.
+            if y >= 0.0 {
+                assert_eq!(y.sqrt() < t, y < x, "t {t}, y {y}");
+            }
+            y = y.next_up();
+        }
+        let z = s.next() * 4.0 * t * t;
+        assert_eq!(z.sqrt() < t, z < x, "t {t}, z {z}");
+    }
+    for y in [f64::NAN, f64::INFINITY, 0.0] {
+        assert_eq!(y.sqrt() < 0.5, y < below_root(0.5));
+    }
+}
