@@ -65,18 +65,13 @@ impl Pass<'_> {
     /// levels), the others out of line.
     #[inline(always)]
     pub(super) fn take_neighbour(&mut self, level: &mut KeepApart, contact: f64, p: &Vector2<f64>) {
-        let zone = self.neighbour_zone;
-        match measure_circle(&self.params, zone, level, p, &self.ctx) {
-            // NSB passes an inactive level's `below` through unchanged: it
-            // reads no tangent ratio, whose division is then left undone.
+        match measure_circle(&self.params, self.neighbour_zone, level, p, &self.ctx) {
+            // NSB passes an inactive level's `below` through unchanged.
             Some(m) if self.scheme == Scheme::Nsb && m.activation <= 0.0 => {
                 self.record(level, &m, contact);
                 self.params.forget(&m, &mut level.memory);
             }
-            Some(mut m) => {
-                m.approach.tangent_ratio = f64::NAN;
-                self.combine_neighbour(level, &m, contact);
-            }
+            Some(m) => self.combine_neighbour(level, &m, contact),
             None => self.take_circle(level, contact, p),
         }
     }
@@ -86,13 +81,10 @@ impl Pass<'_> {
     /// keeps the common case's code small, this one reuses its measure.
     #[inline(never)]
     fn combine_neighbour(&mut self, level: &mut KeepApart, m: &Measured<f64, 2>, contact: f64) {
-        let zone = self.neighbour_zone;
-        self.params.desired = zone.desired;
-        self.params.detection = zone.detection;
+        self.params.desired = self.neighbour_zone.desired;
+        self.params.detection = self.neighbour_zone.detection;
         self.params.escape = self.neighbour_escape;
-        let mut m = *m;
-        m.approach.tangent_ratio = tangent_ratio(level.radius, zone, m.approach.distance);
-        self.combine(level, &m, contact);
+        self.combine(level, m, contact);
     }
 
     /// A neighbour's level by the general path: another rule than the
@@ -202,18 +194,6 @@ pub(super) fn measure_circle(
         approach,
         activation,
     })
-}
-
-/// `Approach::new`'s `(R + d) / ‖r‖` (1 within `R + d`), the same bits:
-/// [`Pass::take_neighbour`] hands an active level over without it.
-#[inline(always)]
-pub(super) fn tangent_ratio(radius: f64, zone: Zone, distance: f64) -> f64 {
-    let reach = radius + zone.desired;
-    if distance > reach {
-        reach / distance
-    } else {
-        1.0
-    }
 }
 
 /// Level `level`'s neighbour j where it is now and how fast it moves, seen

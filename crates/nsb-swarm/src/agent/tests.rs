@@ -9,7 +9,7 @@ use nsb_core::nalgebra::Vector2;
 use nsb_core::prelude::*;
 use nsb_core::task::{Distance, Memory};
 
-use super::pass::{measure_circle, tangent_ratio};
+use super::pass::measure_circle;
 use super::*;
 use crate::neighbours::Neighbours;
 
@@ -291,12 +291,6 @@ fn the_lean_circle_measure_is_the_general_one() {
         match measure_circle(&params, zone, &level, &p, &ctx) {
             Some(lean) => {
                 assert_eq!(format!("{lean:?}"), format!("{general:?}"), "case {case}");
-                // What an active level's out-of-line path puts back.
-                assert_eq!(
-                    tangent_ratio(level.radius, zone, lean.approach.distance).to_bits(),
-                    general.approach.tangent_ratio.to_bits(),
-                    "case {case}"
-                );
                 compared += 1;
             }
             // Only under another rule or where r̂ is undefined, which the
