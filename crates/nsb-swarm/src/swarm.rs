@@ -301,25 +301,37 @@ impl Swarm {
     /// [`Swarm::publish`] from what the robots' steps left in `moved`
     /// (a robot that did not run left what it had).
     fn publish_moved(&mut self) {
-        for (i, m) in self.moved.iter().enumerate() {
+        // One walk over all the arrays together (no index to check).
+        let published = self
+            .positions
+            .iter_mut()
+            .zip(&mut self.centres)
+            .zip(&mut self.velocities)
+            .zip(self.present.iter_mut().zip(&mut self.running))
+            .zip(&mut self.outcomes);
+        let mut arrived = false;
+        for (m, ((((position, centre), velocity), (present, running)), outcome)) in
+            self.moved.iter().zip(published)
+        {
             if m.outcome == Outcome::Diverged {
                 // Its last finite state stays published; it is no obstacle any more.
-                self.present[i] = false;
-                self.velocities[i] = [0.0; 2];
+                *present = false;
+                *velocity = [0.0; 2];
             } else {
                 // Indexed again: a host's `command` may set a diverged
                 // robot running from a sensed state, and it must see (and
                 // be seen by) its neighbours.
-                self.present[i] = true;
-                self.positions[i] = m.position;
-                self.centres[i] = m.centre;
-                self.velocities[i] = m.velocity;
+                *present = true;
+                *position = m.position;
+                *centre = m.centre;
+                *velocity = m.velocity;
             }
-            if m.outcome == Outcome::Reached && self.outcomes[i] != Outcome::Reached {
-                self.last_arrival = Some(self.steps);
-            }
-            self.outcomes[i] = m.outcome;
-            self.running[i] = m.outcome == Outcome::Running;
+            arrived |= m.outcome == Outcome::Reached && *outcome != Outcome::Reached;
+            *outcome = m.outcome;
+            *running = m.outcome == Outcome::Running;
+        }
+        if arrived {
+            self.last_arrival = Some(self.steps);
         }
         let r = &self.recipe;
         // Neighbours are the pairs of points within the longest gather
