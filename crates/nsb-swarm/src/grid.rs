@@ -212,17 +212,28 @@ impl Grid {
     /// row (the entries right after it), and of the three cells of the next
     /// row. Over all entries, every such pair once.
     ///
-    /// Without a branch on each pair's distance: every candidate is pushed
+    /// Without a branch on each pair's distance: every candidate is written
     /// and dropped again unless the test holds (both steps predictable),
     /// since whether a robot of the next cells is within `r` is a coin toss
     /// the branch predictor loses about half the time.
     pub fn collect_pairs(&self, range: std::ops::Range<usize>, r: f64, out: &mut Vec<(u32, u32)>) {
+        // Into a batch on the stack first: its slot is a mask of a
+        // counter kept in a register (no index check, no length to load
+        // and store back as a `Vec`'s push and truncate do), handed over
+        // whenever it fills.
+        const BATCH: usize = 64;
         let r2 = r * r;
+        let mut batch = [(0u32, 0u32); BATCH];
+        let mut held = 0;
         self.sweep(range, |e, f| {
-            let keep = usize::from(d2(e, f) < r2);
-            out.push((e.index, f.index));
-            out.truncate(out.len() - 1 + keep);
+            batch[held % BATCH] = (e.index, f.index);
+            held += usize::from(d2(e, f) < r2);
+            if held == BATCH {
+                out.extend_from_slice(&batch);
+                held = 0;
+            }
         });
+        out.extend_from_slice(&batch[..held]);
     }
 
     /// Calls `test(e, f)` for every entry `e` among `range` and every entry
