@@ -98,10 +98,10 @@ pub struct KeepApart {
     activation: f64,
     /// The latest gap σ.
     gap: f64,
+    // Its `d` and `thr` (the recipe's for a neighbour, grown by the robot's
+    // radius for a static obstacle) and its σ at contact are not kept: the
+    // step derives them (see `Zone`), and a level is read every step.
 }
-// Its `d` and `thr` (the recipe's for a neighbour, grown by the robot's
-// radius for a static obstacle) and its σ at contact are not kept: the
-// step derives them (see `Zone`), and a level is read every step.
 
 /// One detected level's half-planes of a step (see [`Agent::settle`]):
 /// computed with the command, used once, never stored with the robot.
