@@ -241,9 +241,11 @@ impl Grid {
     /// cells of the next row (see [`Grid::collect_pairs`]).
     #[inline(always)]
     fn sweep(&self, range: std::ops::Range<usize>, mut test: impl FnMut(&Entry, &Entry)) {
-        let entries = &self.entries;
+        let entries = &self.entries[..];
+        let n = entries.len();
         // The first entry at or after the next row's run: only moves
-        // forward, as the runs do along the sorted entries.
+        // forward, as the runs do along the sorted entries (found by a
+        // search for the first entry of `range` that has a row above).
         let mut above = None;
         for k in range {
             let e = &entries[k];
@@ -251,21 +253,28 @@ impl Grid {
             // Saturated coordinates (beyond 2³¹ cells) have no cell past
             // them: they all share the last one.
             let row_end = pack(x.saturating_add(1), y);
-            for f in entries[k + 1..].iter().take_while(|f| f.cell <= row_end) {
-                test(e, f);
+            let mut j = k + 1;
+            while j < n && entries[j].cell <= row_end {
+                test(e, &entries[j]);
+                j += 1;
             }
             if y == u32::MAX {
                 continue;
             }
             let low = pack(x.saturating_sub(1), y + 1);
             let high = pack(x.saturating_add(1), y + 1);
-            let mut at = above.unwrap_or_else(|| entries.partition_point(|f| f.cell < low));
-            while at < entries.len() && entries[at].cell < low {
+            let mut at = match above {
+                Some(at) => at,
+                None => entries.partition_point(|f| f.cell < low),
+            };
+            while at < n && entries[at].cell < low {
                 at += 1;
             }
             above = Some(at);
-            for f in entries[at..].iter().take_while(|f| f.cell <= high) {
-                test(e, f);
+            let mut j = at;
+            while j < n && entries[j].cell <= high {
+                test(e, &entries[j]);
+                j += 1;
             }
         }
     }
