@@ -212,17 +212,28 @@ impl Grid {
     /// row (the entries right after it), and of the three cells of the next
     /// row. Over all entries, every such pair once.
     ///
-    /// Without a branch on each pair's distance: every candidate is pushed
+    /// Without a branch on each pair's distance: every candidate is written
     /// and dropped again unless the test holds (both steps predictable),
     /// since whether a robot of the next cells is within `r` is a coin toss
     /// the branch predictor loses about half the time.
     pub fn collect_pairs(&self, range: std::ops::Range<usize>, r: f64, out: &mut Vec<(u32, u32)>) {
+        // Into a batch on the stack first: its slot is a mask of a
+        // counter kept in a register (no index check, no length to load
+        // and store back as a `Vec`'s push and truncate do), handed over
+        // whenever it fills.
+        const BATCH: usize = 64;
         let r2 = r * r;
+        let mut batch = [(0u32, 0u32); BATCH];
+        let mut held = 0;
         self.sweep(range, |e, f| {
-            let keep = usize::from(d2(e, f) < r2);
-            out.push((e.index, f.index));
-            out.truncate(out.len() - 1 + keep);
+            batch[held % BATCH] = (e.index, f.index);
+            held += usize::from(d2(e, f) < r2);
+            if held == BATCH {
+                out.extend_from_slice(&batch);
+                held = 0;
+            }
         });
+        out.extend_from_slice(&batch[..held]);
     }
 
     /// Calls `test(e, f)` for every entry `e` among `range` and every entry
@@ -230,9 +241,11 @@ impl Grid {
     /// cells of the next row (see [`Grid::collect_pairs`]).
     #[inline(always)]
     fn sweep(&self, range: std::ops::Range<usize>, mut test: impl FnMut(&Entry, &Entry)) {
-        let entries = &self.entries;
+        let entries = &self.entries[..];
+        let n = entries.len();
         // The first entry at or after the next row's run: only moves
-        // forward, as the runs do along the sorted entries.
+        // forward, as the runs do along the sorted entries (found by a
+        // search for the first entry of `range` that has a row above).
         let mut above = None;
         for k in range {
             let e = &entries[k];
@@ -240,21 +253,28 @@ impl Grid {
             // Saturated coordinates (beyond 2³¹ cells) have no cell past
             // them: they all share the last one.
             let row_end = pack(x.saturating_add(1), y);
-            for f in entries[k + 1..].iter().take_while(|f| f.cell <= row_end) {
-                test(e, f);
+            let mut j = k + 1;
+            while j < n && entries[j].cell <= row_end {
+                test(e, &entries[j]);
+                j += 1;
             }
             if y == u32::MAX {
                 continue;
             }
             let low = pack(x.saturating_sub(1), y + 1);
             let high = pack(x.saturating_add(1), y + 1);
-            let mut at = above.unwrap_or_else(|| entries.partition_point(|f| f.cell < low));
-            while at < entries.len() && entries[at].cell < low {
+            let mut at = match above {
+                Some(at) => at,
+                None => entries.partition_point(|f| f.cell < low),
+            };
+            while at < n && entries[at].cell < low {
                 at += 1;
             }
             above = Some(at);
-            for f in entries[at..].iter().take_while(|f| f.cell <= high) {
-                test(e, f);
+            let mut j = at;
+            while j < n && entries[j].cell <= high {
+                test(e, &entries[j]);
+                j += 1;
             }
         }
     }

@@ -258,15 +258,16 @@ fn the_lean_circle_measure_is_the_general_one() {
             centre,
             radius,
             velocity: v(2.0),
-            desired: 0.3,
-            detection: 1.5,
             memory: Memory {
                 was_active: case % 2 == 0,
                 escape_side: None,
             },
             activation: 0.0,
             gap: 0.0,
-            contact: 0.0,
+        };
+        let zone = Zone {
+            desired: 0.3,
+            detection: 1.5,
         };
         let ctx = Context {
             position: p,
@@ -274,8 +275,8 @@ fn the_lean_circle_measure_is_the_general_one() {
             previous: v(3.0),
         };
         let params = Distance {
-            desired: level.desired,
-            detection: level.detection,
+            desired: zone.desired,
+            detection: zone.detection,
             gain: 10.0,
             rule: rules[case % rules.len()],
             reference: if case % 3 == 0 {
@@ -287,7 +288,7 @@ fn the_lean_circle_measure_is_the_general_one() {
         };
         let near = Shape::<f64, 2>::Circle { centre, radius }.nearest(&p);
         let general = params.measure(&near, &level.velocity, &level.memory, &ctx);
-        match measure_circle(&params, &level, &p, &ctx) {
+        match measure_circle(&params, zone, &level, &p, &ctx) {
             Some(lean) => {
                 assert_eq!(format!("{lean:?}"), format!("{general:?}"), "case {case}");
                 compared += 1;
@@ -301,4 +302,37 @@ fn the_lean_circle_measure_is_the_general_one() {
         }
     }
     assert!(compared > 600, "{compared}");
+}
+
+/// The arrival test's bound on squares gives the square root's answer,
+/// at the bound and around it and anywhere else.
+#[test]
+fn the_squared_arrival_bound_is_the_roots() {
+    let mut s = Stream(5);
+    for case in 0..2000 {
+        let t = match case {
+            0 => 0.5,
+            1 => 1e-300,
+            2 => 1e150,
+            _ => (s.next() * 40.0 - 20.0).exp2(),
+        };
+        let x = below_root(t);
+        assert!(x.sqrt() >= t && x.next_down().sqrt() < t, "t {t}");
+        let mut y = x;
+        for _ in 0..40 {
+            y = y.next_down();
+        }
+        for _ in 0..80 {
+            // A squared distance is never below zero.
+            if y >= 0.0 {
+                assert_eq!(y.sqrt() < t, y < x, "t {t}, y {y}");
+            }
+            y = y.next_up();
+        }
+        let z = s.next() * 4.0 * t * t;
+        assert_eq!(z.sqrt() < t, z < x, "t {t}, z {z}");
+    }
+    for y in [f64::NAN, f64::INFINITY, 0.0] {
+        assert_eq!(y.sqrt() < 0.5, y < below_root(0.5));
+    }
 }
