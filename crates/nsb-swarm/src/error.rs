@@ -54,6 +54,15 @@ pub enum SwarmError {
         /// The core's reason.
         error: nsb_core::Error,
     },
+    /// More robots or obstacles than the engine's 32-bit indices hold.
+    TooMany {
+        /// The argument: `starts` or `obstacles`.
+        what: &'static str,
+        /// How many were given.
+        got: usize,
+        /// The most there may be.
+        most: usize,
+    },
     /// A swarm-wide parameter is out of the range the engine needs.
     Option {
         /// The [`SwarmOptions`](crate::SwarmOptions) field.
@@ -84,6 +93,10 @@ impl fmt::Display for SwarmError {
                 write!(f, "there is no robot {index}; the swarm has {robots}")
             }
             SwarmError::Core { what, error } => write!(f, "`{what}`: {error}"),
+            SwarmError::TooMany { what, got, most } => write!(
+                f,
+                "`{what}` has {got} entries; the engine indexes at most {most}"
+            ),
             SwarmError::Option {
                 what,
                 value,
@@ -98,3 +111,23 @@ impl fmt::Display for SwarmError {
 }
 
 impl std::error::Error for SwarmError {}
+
+#[cfg(test)]
+mod tests {
+    use super::SwarmError;
+
+    /// Too many robots for the 32-bit indices cannot be built in a test
+    /// (64 GB of starts), so only the message is checked.
+    #[test]
+    fn too_many_names_the_argument_and_the_limit() {
+        let e = SwarmError::TooMany {
+            what: "starts",
+            got: 1 << 33,
+            most: u32::MAX as usize,
+        };
+        assert_eq!(
+            e.to_string(),
+            "`starts` has 8589934592 entries; the engine indexes at most 4294967295"
+        );
+    }
+}

@@ -132,6 +132,9 @@ pub struct Swarm {
     serial: bool,
 }
 
+/// The most robots (and static obstacles) a swarm holds: indices are `u32`.
+const MOST: usize = u32::MAX as usize;
+
 fn robot_err(index: usize, what: &'static str) -> impl Fn(nsb_core::Error) -> SwarmError {
     move |error| SwarmError::Robot { index, what, error }
 }
@@ -155,6 +158,17 @@ impl Swarm {
         options: SwarmOptions,
     ) -> Result<Self, SwarmError> {
         let n = starts.len();
+        // Robots and obstacles are indexed by `u32` in the neighbour index
+        // and the levels' keys: memory runs out long before, but say so.
+        for (what, got) in [("starts", n), ("obstacles", options.obstacles.len())] {
+            if got > MOST {
+                return Err(SwarmError::TooMany {
+                    what,
+                    got,
+                    most: MOST,
+                });
+            }
+        }
         if goals.len() != n {
             return Err(SwarmError::Length {
                 what: "goals",
