@@ -6,7 +6,7 @@ use nalgebra::SVector;
 use crate::coordination::{Scheme, Tuning, nsb};
 use crate::error::{Error, Param};
 use crate::limits::{check, in_range};
-use crate::linalg::{saturate, saturate_robots};
+use crate::linalg::{saturate, saturate_robots, saturate_unpredictable};
 use crate::real::Real;
 use crate::task::{Context, Task, TaskOutput};
 
@@ -63,6 +63,9 @@ pub struct Controller<T: Real, K, const N: usize, const CAP: usize> {
     speed_limit: Option<T>,
     robot_speed_limit: Option<T>,
     previous: SVector<T, N>,
+    /// Inside [`Controller::step_each`] over a memoryless controller: the
+    /// step then keeps neither the tasks' outputs nor its command.
+    batch: bool,
 }
 
 impl<T: Real, K: Clone, const N: usize, const CAP: usize> Clone for Controller<T, K, N, CAP> {
@@ -73,6 +76,7 @@ impl<T: Real, K: Clone, const N: usize, const CAP: usize> Clone for Controller<T
             speed_limit: self.speed_limit,
             robot_speed_limit: self.robot_speed_limit,
             previous: self.previous,
+            batch: false,
         }
     }
 
@@ -120,6 +124,7 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
             speed_limit: None,
             robot_speed_limit: None,
             previous: SVector::zeros(),
+            batch: false,
         }
     }
 
@@ -322,6 +327,10 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
             return self.previous;
         }
         let scheme = self.scheme;
+        // A flag read at run time, not a second copy of this body for the
+        // batch: with two callers LLVM outlined the tasks (the batch ran 10 %
+        // slower), and forcing them inline cost the single step ~4 %.
+        let keep = !self.batch || scheme == Scheme::NsbStrict;
         // `lower` is a local, not a field of one context the tasks read by
         // address: each task gets its own copy, and the combination's chain
         // stays in registers instead of a store and reload per level.
@@ -332,14 +341,20 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
                 lower,
                 previous: self.previous,
             };
-            slot.output = slot.task.evaluate(&ctx);
-            lower = scheme.combine(&slot.output, &slot.tuning, lower);
+            let output = slot.task.evaluate(&ctx);
+            lower = scheme.combine(&output, &slot.tuning, lower);
+            if keep {
+                slot.output = output;
+            }
         }
         let v = match scheme {
             Scheme::NsbStrict => nsb::strict(self.slots.iter().map(|s| &s.output)),
             _ => lower,
         };
         let v = match self.speed_limit {
+            // A batch's rows are scattered: whether a row is over the limit
+            // is a coin toss for the branch predictor.
+            Some(limit) if self.batch => saturate_unpredictable(v, limit),
             Some(limit) => saturate(v, limit),
             None => v,
         };
@@ -361,8 +376,55 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
             self.previous = SVector::zeros();
             return self.previous;
         }
-        self.previous = v;
+        if !self.batch {
+            self.previous = v;
+        }
         v
+    }
+
+    /// Steps the controller at each of `points` in turn and hands each
+    /// command to `sink`: the same commands, and the same state afterwards,
+    /// as a loop of [`Controller::step`] over the points.
+    ///
+    /// For a [memoryless](Controller::is_memoryless) controller (each
+    /// point's command its own) that is a velocity field, and it is faster
+    /// than the loop: no row but the last keeps the tasks' outputs for
+    /// [`Controller::slots`] (the last point is stepped again at the end, so
+    /// the slots and [`Controller::last_command`] are what the loop leaves).
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_core::{paper, Scheme};
+    /// use nsb_core::nalgebra::Vector2;
+    /// let mut c = paper::controller::<f64>(Scheme::Nsb);
+    /// let points = [Vector2::new(0.0, 0.0), Vector2::new(13.21289, -0.99097)];
+    /// let mut commands = Vec::new();
+    /// c.step_each(points, |v| commands.push(v));
+    /// let mut each = paper::controller::<f64>(Scheme::Nsb);
+    /// assert_eq!(commands, points.map(|p| each.step(&p)));
+    /// assert_eq!(c.last_command(), each.last_command());
+    /// ```
+    pub fn step_each(
+        &mut self,
+        points: impl IntoIterator<Item = SVector<T, N>>,
+        mut sink: impl FnMut(SVector<T, N>),
+    ) {
+        if !self.is_memoryless() {
+            for p in points {
+                sink(self.step(&p));
+            }
+            return;
+        }
+        let mut last = None;
+        self.batch = true;
+        for p in points {
+            sink(self.step(&p));
+            last = Some(p);
+        }
+        self.batch = false;
+        if let Some(p) = last {
+            self.step(&p);
+        }
     }
 }
 
@@ -415,6 +477,59 @@ mod tests {
         assert_eq!(scratch.scheme(), Scheme::Msc);
         assert_eq!(scratch.speed_limit(), None);
         assert_eq!(scratch.step(&p), one.step(&p));
+    }
+
+    /// `step_each` is a loop of `step`: the same commands bit for bit, and
+    /// the same slots and last command afterwards, with and without memory,
+    /// in every scheme, over points in and out of the zone and over the speed
+    /// limit, and with a refused point (out of range) inside the batch.
+    #[test]
+    fn step_each_is_a_loop_of_step() {
+        use crate::task::Obstacle;
+        let points: [Vector2<f64>; 7] = [
+            Vector2::new(13.21289, -0.99097),
+            Vector2::new(0.0, 0.0),
+            Vector2::new(39.0, -2.5),
+            Vector2::new(f64::NAN, 1.0),
+            Vector2::new(13.3, -0.65),
+            Vector2::new(26.0, -3.0),
+            Vector2::new(13.5, -0.35),
+        ];
+        for scheme in Scheme::ALL {
+            for rule in [Rule::Geometric, Rule::hysteresis(0.5).unwrap()] {
+                let mut template = Controller::<f64, Builtin<f64, 2>, 2, 2>::new(scheme)
+                    .with_speed_limit(5.0)
+                    .unwrap();
+                let o = Obstacle::point(Vector2::new(20.0, -5.0), 8.0, 10.0).unwrap();
+                template
+                    .push(o.with_gain(10.0).unwrap().with_rule(rule).into())
+                    .unwrap();
+                let goal = Goal::new(Vector2::new(40.0, -3.0), 1.0).unwrap();
+                template.push(goal.into()).unwrap();
+                let mut looped = template.clone();
+                let expected: Vec<_> = points.iter().map(|p| looped.step(p)).collect();
+                let mut batch = template.clone();
+                let mut got = Vec::new();
+                batch.step_each(points, |v| got.push(v));
+                let bits = |v: &[Vector2<f64>]| -> Vec<u64> {
+                    v.iter()
+                        .flat_map(|x| x.iter().map(|c| c.to_bits()))
+                        .collect()
+                };
+                assert_eq!(bits(&got), bits(&expected), "{scheme} {rule:?}");
+                assert_eq!(batch.last_command(), looped.last_command());
+                for (a, b) in batch.slots().iter().zip(looped.slots()) {
+                    assert_eq!(a.output(), b.output(), "{scheme} {rule:?}");
+                    assert_eq!(a.task, b.task, "{scheme} {rule:?}");
+                }
+            }
+        }
+        // An empty batch changes nothing.
+        let mut c = paper::controller::<f64>(Scheme::Nsb);
+        c.step(&points[0]);
+        let before = c.last_command();
+        c.step_each([], |_| unreachable!());
+        assert_eq!(c.last_command(), before);
     }
 
     #[test]

@@ -2,6 +2,7 @@
 //! what one step reports about each task (`nsb.Step`, `nsb.TaskStep`).
 
 use nsb_core::Slot;
+use nsb_core::limits::in_range;
 use nsb_core::nalgebra::Vector2;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
@@ -303,7 +304,6 @@ impl PyController {
         n.checked_mul(2)
             .and_then(|len| out.try_reserve_exact(len).ok())
             .ok_or_else(|| out_of_memory("points", n))?;
-        check_points(&view, "points")?;
         // Read NumPy's own buffer when it is contiguous (row-major), else one copy.
         let mut copied = Vec::new();
         let ps: &[f64] = match view.as_slice() {
@@ -319,7 +319,7 @@ impl PyController {
         // Work on a copy and drop the borrow before releasing the GIL, so that
         // other threads may step this controller meanwhile.
         let base = slf.try_borrow()?.inner.clone();
-        let flat = py.detach(move || {
+        let (flat, accepted) = py.detach(move || {
             // One scratch controller per run of rows. A memoryless one gives
             // every row its own command as it is; otherwise it is reset to
             // `base` before each row (`clone_from` copies only the tasks in
@@ -327,29 +327,53 @@ impl PyController {
             // independent, so runs of them on rayon's threads give the same
             // bits as one loop.
             let memoryless = base.is_memoryless();
-            let run = |rows: &[f64], into: &mut [f64]| {
+            // Whether every row is one the core accepts, tested in the rows'
+            // loop (where it costs nothing next to the step) rather than in a
+            // pass of its own; the error names the row after the loop.
+            let run = |rows: &[f64], into: &mut [f64]| -> bool {
                 let mut scratch = base.clone();
-                for (row, v_out) in rows.chunks_exact(2).zip(into.chunks_exact_mut(2)) {
-                    if !memoryless {
+                let mut accepted = true;
+                let points = rows.chunks_exact(2).map(|r| {
+                    let p = Vector2::new(r[0], r[1]);
+                    accepted &= in_range(&p);
+                    p
+                });
+                let mut outs = into.chunks_exact_mut(2);
+                if memoryless {
+                    // The core's batch loop: the tasks' outputs of each row
+                    // stay in registers (only the last row's are stored).
+                    scratch.step_each(points, |v| {
+                        if let Some(o) = outs.next() {
+                            o[0] = v.x;
+                            o[1] = v.y;
+                        }
+                    });
+                } else {
+                    for (p, o) in points.zip(outs) {
                         scratch.clone_from(&base);
+                        let v = scratch.step(&p);
+                        o[0] = v.x;
+                        o[1] = v.y;
                     }
-                    let v = scratch.step(&Vector2::new(row[0], row[1]));
-                    v_out[0] = v.x;
-                    v_out[1] = v.y;
                 }
+                accepted
             };
             // Reserved above: no reallocation.
             out.resize(2 * n, 0.0);
-            if n >= PARALLEL_ROWS && rayon::current_num_threads() > 1 {
+            let accepted = if n >= PARALLEL_ROWS && rayon::current_num_threads() > 1 {
                 use rayon::prelude::*;
                 ps.par_chunks(2 * RUN)
                     .zip(out.par_chunks_mut(2 * RUN))
-                    .for_each(|(rows, into)| run(rows, into));
+                    .map(|(rows, into)| run(rows, into))
+                    .reduce(|| true, |a, b| a & b)
             } else {
-                run(ps, &mut out);
-            }
-            out
+                run(ps, &mut out)
+            };
+            (out, accepted)
         });
+        if !accepted {
+            check_points(&view, "points")?;
+        }
         let array = Array2::from_shape_vec((n, 2), flat).map_err(|e| invalid("points", e))?;
         Ok(array.into_pyarray(py))
     }

@@ -83,6 +83,26 @@ pub fn saturate<T: Real, const N: usize>(v: SVector<T, N>, max: T) -> SVector<T,
     }
 }
 
+/// [`saturate`], bit for bit, without a branch on whether `v` is over the
+/// limit: the square root and the division are taken every time, and a `v`
+/// within the limit is multiplied by exactly 1 (which leaves every entry as
+/// it is). For batches of scattered rows (a velocity field), about a third
+/// of which are over the limit: there the branch is mispredicted often
+/// enough to cost more than the square root; for one robot stepping along
+/// its path it is predicted and [`saturate`] is faster.
+#[inline(always)]
+pub(crate) fn saturate_unpredictable<T: Real, const N: usize>(
+    v: SVector<T, N>,
+    max: T,
+) -> SVector<T, N> {
+    let n2 = v.norm_squared();
+    if max <= T::zero() || !n2.is_finite() {
+        return saturate(v, max);
+    }
+    let scale = max / sqrt(n2);
+    v * if n2 > max * max { scale } else { T::one() }
+}
+
 /// Scales the team command `v = [v₁; …; vₙ]` by one factor so that no
 /// robot's `‖vᵢ‖` exceeds `max` (see
 /// [`Controller::with_robot_speed_limit`](crate::Controller::with_robot_speed_limit)).
@@ -130,6 +150,47 @@ mod tests {
         assert_eq!(
             saturate(Vector2::new(1e100, 0.0), 1e300),
             Vector2::new(1e100, 0.0)
+        );
+    }
+
+    /// The batch's saturation is `saturate` bit for bit: below, at and above
+    /// the limit (`‖v‖² = max²` exactly, and the ulps around it), zeros of
+    /// either sign, huge and non-finite entries, a non-positive limit.
+    #[test]
+    fn saturate_unpredictable_is_saturate() {
+        let same = |v: Vector2<f64>, max: f64| {
+            let (a, b) = (saturate(v, max), saturate_unpredictable(v, max));
+            let bits = |x: Vector2<f64>| [x.x.to_bits(), x.y.to_bits()];
+            assert_eq!(bits(a), bits(b), "{v:?} {max}");
+        };
+        for k in 0..4000 {
+            let a = f64::from(k) * 0.6180339887;
+            let r = f64::from(k % 97) * 0.1;
+            same(Vector2::new(r * a.cos(), r * a.sin()), 5.0);
+            same(
+                Vector2::new(r * a.cos(), r * a.sin()) * 1e-3,
+                2e-3_f64.sqrt(),
+            );
+        }
+        let three_four = Vector2::new(3.0, 4.0);
+        for s in (5.0_f64.to_bits() - 4..=5.0_f64.to_bits() + 4).map(f64::from_bits) {
+            same(three_four, s);
+            same(three_four * (s / 5.0), 5.0);
+        }
+        for v in [
+            Vector2::new(0.0, -0.0),
+            Vector2::new(-0.0, 0.0),
+            Vector2::new(3e200, -4e200),
+            Vector2::new(f64::INFINITY, 1.0),
+            Vector2::new(f64::NAN, 1.0),
+        ] {
+            same(v, 5.0);
+            same(v, 0.0);
+            same(v, -1.0);
+        }
+        assert_eq!(
+            saturate_unpredictable(Vector2::new(3.0_f32, 4.0), 2.5),
+            Vector2::new(1.5, 2.0)
         );
     }
 
