@@ -63,8 +63,8 @@ pub struct Controller<T: Real, K, const N: usize, const CAP: usize> {
     speed_limit: Option<T>,
     robot_speed_limit: Option<T>,
     previous: SVector<T, N>,
-    /// Inside [`Controller::step_each`] over a memoryless controller: the
-    /// step then keeps neither the tasks' outputs nor its command.
+    /// Inside [`Controller::step_each`]: the step then saturates without a
+    /// branch (`linalg::saturate_unpredictable`, the same bits).
     batch: bool,
 }
 
@@ -327,10 +327,6 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
             return self.previous;
         }
         let scheme = self.scheme;
-        // A flag read at run time, not a second copy of this body for the
-        // batch: with two callers LLVM outlined the tasks (the batch ran 10 %
-        // slower), and forcing them inline cost the single step ~4 %.
-        let keep = !self.batch || scheme == Scheme::NsbStrict;
         // `lower` is a local, not a field of one context the tasks read by
         // address: each task gets its own copy, and the combination's chain
         // stays in registers instead of a store and reload per level.
@@ -341,11 +337,8 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
                 lower,
                 previous: self.previous,
             };
-            let output = slot.task.evaluate(&ctx);
-            lower = scheme.combine(&output, &slot.tuning, lower);
-            if keep {
-                slot.output = output;
-            }
+            slot.output = slot.task.evaluate(&ctx);
+            lower = scheme.combine(&slot.output, &slot.tuning, lower);
         }
         let v = match scheme {
             Scheme::NsbStrict => nsb::strict(self.slots.iter().map(|s| &s.output)),
@@ -376,21 +369,18 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
             self.previous = SVector::zeros();
             return self.previous;
         }
-        if !self.batch {
-            self.previous = v;
-        }
+        self.previous = v;
         v
     }
 
     /// Steps the controller at each of `points` in turn and hands each
-    /// command to `sink`: the same commands, and the same state afterwards,
-    /// as a loop of [`Controller::step`] over the points.
+    /// command to `sink`: the same commands bit for bit, and the same state
+    /// afterwards, as a loop of [`Controller::step`] over the points.
     ///
-    /// For a [memoryless](Controller::is_memoryless) controller (each
-    /// point's command its own) that is a velocity field, and it is faster
-    /// than the loop: no row but the last keeps the tasks' outputs for
-    /// [`Controller::slots`] (the last point is stepped again at the end, so
-    /// the slots and [`Controller::last_command`] are what the loop leaves).
+    /// Faster than that loop for points scattered over a scene (a velocity
+    /// field of a [memoryless](Controller::is_memoryless) controller): the
+    /// speed limit is then applied without a branch on whether the command
+    /// is over it, a branch such points make the processor mispredict.
     ///
     /// # Example
     /// ```
@@ -409,22 +399,14 @@ impl<T: Real, K: Task<T, N>, const N: usize, const CAP: usize> Controller<T, K, 
         points: impl IntoIterator<Item = SVector<T, N>>,
         mut sink: impl FnMut(SVector<T, N>),
     ) {
-        if !self.is_memoryless() {
-            for p in points {
-                sink(self.step(&p));
-            }
-            return;
-        }
-        let mut last = None;
+        // A flag the step reads, not a second copy of its body for the batch:
+        // with two callers LLVM outlined the tasks (the batch ran 10 % slower),
+        // and forcing them inline cost the single step 4 %.
         self.batch = true;
         for p in points {
             sink(self.step(&p));
-            last = Some(p);
         }
         self.batch = false;
-        if let Some(p) = last {
-            self.step(&p);
-        }
     }
 }
 

@@ -340,8 +340,8 @@ impl PyController {
                 });
                 let mut outs = into.chunks_exact_mut(2);
                 if memoryless {
-                    // The core's batch loop: the tasks' outputs of each row
-                    // stay in registers (only the last row's are stored).
+                    // The core's batch loop (saturation without a branch:
+                    // rows scattered over the scene; the same bits).
                     scratch.step_each(points, |v| {
                         if let Some(o) = outs.next() {
                             o[0] = v.x;
