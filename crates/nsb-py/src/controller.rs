@@ -144,6 +144,39 @@ impl PyStep {
     }
 }
 
+/// `step_many`'s rows `rows` (x, y pairs), each command handed to `write`,
+/// and whether every row is one the core accepts: tested in the rows' loop,
+/// where it costs nothing next to the step, rather than in a pass of its own
+/// (the error, naming the row, comes after). A memoryless `base` gives every
+/// row its own command as it is; otherwise a scratch copy is reset to `base`
+/// before each row (`clone_from` copies only the tasks in use, where `clone`
+/// would move all 64 slots).
+fn run_rows(
+    base: &Planar,
+    memoryless: bool,
+    rows: &[f64],
+    mut write: impl FnMut(Vector2<f64>),
+) -> bool {
+    let mut scratch = base.clone();
+    let mut accepted = true;
+    let points = rows.chunks_exact(2).map(|r| {
+        let p = Vector2::new(r[0], r[1]);
+        accepted &= in_range(&p);
+        p
+    });
+    if memoryless {
+        // The core's batch loop (saturation without a branch: rows
+        // scattered over the scene; the same bits).
+        scratch.step_each(points, write);
+    } else {
+        for p in points {
+            scratch.clone_from(base);
+            write(scratch.step(&p));
+        }
+    }
+    accepted
+}
+
 /// A behaviour-based controller: prioritised tasks combined by one scheme.
 ///
 /// Tasks are given highest priority first. Each `step` evaluates them from
@@ -320,54 +353,33 @@ impl PyController {
         // other threads may step this controller meanwhile.
         let base = slf.try_borrow()?.inner.clone();
         let (flat, accepted) = py.detach(move || {
-            // One scratch controller per run of rows. A memoryless one gives
-            // every row its own command as it is; otherwise it is reset to
-            // `base` before each row (`clone_from` copies only the tasks in
-            // use, where `clone` would move all 64 slots). Rows are
-            // independent, so runs of them on rayon's threads give the same
-            // bits as one loop.
+            // One scratch controller per run of rows (see `run_rows`). Rows
+            // are independent, so runs of them on rayon's threads give the
+            // same bits as one loop.
             let memoryless = base.is_memoryless();
-            // Whether every row is one the core accepts, tested in the rows'
-            // loop (where it costs nothing next to the step) rather than in a
-            // pass of its own; the error names the row after the loop.
-            let run = |rows: &[f64], into: &mut [f64]| -> bool {
-                let mut scratch = base.clone();
-                let mut accepted = true;
-                let points = rows.chunks_exact(2).map(|r| {
-                    let p = Vector2::new(r[0], r[1]);
-                    accepted &= in_range(&p);
-                    p
-                });
-                let mut outs = into.chunks_exact_mut(2);
-                if memoryless {
-                    // The core's batch loop (saturation without a branch:
-                    // rows scattered over the scene; the same bits).
-                    scratch.step_each(points, |v| {
-                        if let Some(o) = outs.next() {
-                            o[0] = v.x;
-                            o[1] = v.y;
-                        }
-                    });
-                } else {
-                    for (p, o) in points.zip(outs) {
-                        scratch.clone_from(&base);
-                        let v = scratch.step(&p);
-                        o[0] = v.x;
-                        o[1] = v.y;
-                    }
-                }
-                accepted
-            };
-            // Reserved above: no reallocation.
-            out.resize(2 * n, 0.0);
             let accepted = if n >= PARALLEL_ROWS && rayon::current_num_threads() > 1 {
                 use rayon::prelude::*;
+                // Reserved above: no reallocation.
+                out.resize(2 * n, 0.0);
                 ps.par_chunks(2 * RUN)
                     .zip(out.par_chunks_mut(2 * RUN))
-                    .map(|(rows, into)| run(rows, into))
+                    .map(|(rows, into)| {
+                        let mut outs = into.chunks_exact_mut(2);
+                        run_rows(&base, memoryless, rows, |v| {
+                            if let Some(o) = outs.next() {
+                                o[0] = v.x;
+                                o[1] = v.y;
+                            }
+                        })
+                    })
                     .reduce(|| true, |a, b| a & b)
             } else {
-                run(ps, &mut out)
+                // Pushed, not written over zeros: no pass to fill the
+                // result first (reserved above: no reallocation).
+                run_rows(&base, memoryless, ps, |v| {
+                    out.push(v.x);
+                    out.push(v.y);
+                })
             };
             (out, accepted)
         });
