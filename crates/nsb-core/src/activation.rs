@@ -231,7 +231,9 @@ impl<T: Real> Rule<T> {
         match *self {
             Rule::Always => T::one(),
             Rule::Inside => on(a.forbidden()),
-            Rule::Geometric => on(a.eq16() && a.forbidden()),
+            // `&`, not `&&`: pure comparisons, so the same answer, without a
+            // branch per test that rows scattered over the scene mispredict.
+            Rule::Geometric => on(a.eq16() & a.forbidden()),
             Rule::Damper => on(a.detected() && a.too_fast()),
             Rule::Hysteresis { band } => {
                 let stays = was_active && a.heading_in() && a.clearance < a.desired + band;
@@ -339,16 +341,17 @@ impl<T: Real> Approach<T> {
     /// `cos θ > cos rng` with both angles in `[0, π]`, squared with signs kept.
     /// A zero reference velocity heads nowhere, so this is `false` then.
     pub fn heading_in(&self) -> bool {
-        if self.along <= T::zero() || self.speed_squared <= T::zero() {
-            return false;
-        }
+        // Every test evaluated and combined by `&` (see `Rule::level`); a NaN
+        // fails each comparison, as it failed the early returns before.
         let cos_rng_sq = T::one() - self.tangent_ratio * self.tangent_ratio;
-        self.along * self.along > self.speed_squared * cos_rng_sq
+        (self.along > T::zero())
+            & (self.speed_squared > T::zero())
+            & (self.along * self.along > self.speed_squared * cos_rng_sq)
     }
 
     /// Eq. (16): `‖r‖ < thr ∧ θ < rng`.
     pub fn eq16(&self) -> bool {
-        self.detected() && self.heading_in()
+        self.detected() & self.heading_in()
     }
 
     /// Eq. (17): `θ = acos(r·v_d / (‖r‖‖v_d‖))`, or `None` when `v_d = 0`.
@@ -363,5 +366,34 @@ impl<T: Real> Approach<T> {
     /// Eq. (18): `rng = Re[asin(d/‖r‖)]`, which is `π/2` inside the circle of radius `d`.
     pub fn rng(&self) -> T {
         self.tangent_ratio.asin()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Approach, Rule};
+
+    /// The tests of eq. (16) hold without their early exits: a velocity
+    /// away from the obstacle, a zero one or a NaN heads nowhere, and the
+    /// geometric rule needs every part (detected, heading in, forbidden).
+    #[test]
+    fn heading_in_and_the_geometric_rule_at_their_edges() {
+        let at = |along: f64, speed2: f64| Approach::new(7.0, 0.0, 8.0, 10.0, along, speed2);
+        assert!(at(4.0, 25.0).heading_in());
+        assert!(!at(0.0, 25.0).heading_in());
+        assert!(!at(-4.0, 25.0).heading_in());
+        assert!(!at(0.0, 0.0).heading_in());
+        assert!(!at(4.0, 0.0).heading_in());
+        assert!(!at(f64::NAN, 25.0).heading_in());
+        assert!(!at(4.0, f64::NAN).heading_in());
+        // Outside the cone: at ‖r‖ = 9.5 > d, cos rng = √(1 − (8/9.5)²) ≈ 0.54.
+        let outside = |along: f64| Approach::new(9.5, 0.0, 8.0, 10.0, along, 1.0);
+        assert!(outside(0.6).heading_in() && !outside(0.5).heading_in());
+        assert_eq!(Rule::Geometric.level(&at(4.0, 25.0), false), 1.0);
+        // Heading in but not forbidden (σ = 9 ≥ d), or not detected (σ = 11).
+        let far = |distance: f64| Approach::new(distance, 0.0, 8.0, 10.0, 5.0, 25.0);
+        assert_eq!(Rule::Geometric.level(&far(9.0), false), 0.0);
+        assert_eq!(Rule::Geometric.level(&far(11.0), false), 0.0);
+        assert_eq!(Rule::Geometric.level(&at(-4.0, 25.0), false), 0.0);
     }
 }
