@@ -421,11 +421,14 @@ impl<T: Real> Distance<T> {
         // Eq. (14) with the feed-forward of eq. (4): v1 = r̂ (λ1 (d − σ1) + r̂·u).
         let rate = self.gain * (self.desired - m.approach.clearance) + m.towards;
         let (bias, side) = self.escape.bias(&m.r_hat, &m.v_ref, memory.escape_side);
-        if !m.approach.detected() {
-            memory.escape_side = None;
-        } else if memory.was_active {
-            memory.escape_side = side;
-        }
+        // Selects, not branches (the same state): whether a robot is in the
+        // detection zone is a coin toss for rows scattered over a scene.
+        let kept = if memory.was_active {
+            side
+        } else {
+            memory.escape_side
+        };
+        memory.escape_side = if m.approach.detected() { kept } else { None };
         TaskOutput {
             velocity: m.r_hat * rate + bias,
             jacobian: Jacobian::from_row(m.r_hat),
