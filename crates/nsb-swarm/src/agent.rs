@@ -172,6 +172,8 @@ pub(crate) struct Recipe {
     pub scheme: Scheme,
     pub neighbours: usize,
     pub clearance: f64,
+    /// `0.5 · clearance`, which every neighbour's level reads twice a step.
+    pub half_clearance: f64,
     pub detection: f64,
     pub look_ahead: f64,
     pub largest_radius: f64,
@@ -343,10 +345,14 @@ impl Agent {
             planes,
             outputs: heapless::Vec::new(),
         };
-        let goal = self.goal_task.evaluate(&pass.ctx);
-        pass.ctx.lower = pass
-            .scheme
-            .combine(&goal, &Tuning::default(), pass.ctx.lower);
+        // Only the strict scheme keeps the goal's output (and evaluates it
+        // again at the end: the task is memoryless); the others read its
+        // velocity alone, so the rest of the output is never built.
+        pass.ctx.lower = pass.scheme.combine(
+            &self.goal_task.evaluate(&pass.ctx),
+            &Tuning::default(),
+            pass.ctx.lower,
+        );
         for level in self.levels.iter_mut().rev() {
             // Each kind of level measured and taken apart: no shape or
             // measure of either kind to pass between them.
@@ -364,15 +370,19 @@ impl Agent {
             }
         }
         let v = if pass.scheme == Scheme::NsbStrict {
+            let goal = self.goal_task.evaluate(&pass.ctx);
             nsb_core::coordination::nsb::strict(pass.outputs.iter().rev().chain([&goal]))
         } else {
             pass.ctx.lower
         };
         let v = match self.speed_limit {
-            Some(limit) => saturate(v, limit),
+            Some(limit) => saturate_rarely(v, limit),
             None => v,
         };
-        self.previous = if v.iter().all(|x| x.is_finite()) {
+        // `0 · x` is ±0 for a finite x and NaN for ±∞ or NaN: both
+        // coordinates finite in one comparison, behind a branch (a
+        // command is almost never infinite).
+        self.previous = if v.x * 0.0 + v.y * 0.0 == 0.0 {
             v
         } else {
             Vector2::zeros()
@@ -556,6 +566,19 @@ fn below_root(t: f64) -> f64 {
         x = x.next_up();
     }
     x
+}
+
+/// nsb-core's [`saturate`] behind one comparison, the same bits: a
+/// command within the limit (the common case) is `saturate`'s own answer,
+/// without its test of ‖v‖² for overflow first; anything else (above the
+/// limit, an ∞ or NaN ‖v‖², a limit not above 0) is `saturate`'s.
+#[inline(always)]
+fn saturate_rarely(v: Vector2<f64>, limit: f64) -> Vector2<f64> {
+    if limit > 0.0 && v.norm_squared() <= limit * limit {
+        v
+    } else {
+        saturate(v, limit)
+    }
 }
 
 /// [`halfplane::into_disc`] out of line (see [`Agent::settle`]).

@@ -99,22 +99,7 @@ impl Grid {
             }
             same = count == self.entries.len();
         }
-        if same {
-            for e in &mut self.entries {
-                let i = e.index as usize;
-                if i >= positions.len() || !present(i) {
-                    same = false;
-                    break;
-                }
-                let p = positions[i];
-                e.point = p;
-                e.cell = pack(
-                    (p[0] * inv_cell + OFFSET) as u32,
-                    (p[1] * inv_cell + OFFSET) as u32,
-                );
-            }
-        }
-        if !(same && self.settle()) {
+        if !(same && self.settle(positions, &present)) {
             self.entries.clear();
             for (i, p) in positions.iter().enumerate() {
                 if present(i) {
@@ -129,20 +114,34 @@ impl Grid {
         }
     }
 
-    /// Insertion sort of nearly sorted entries; gives up (false) after
-    /// about 8 moves a robot, where a full sort costs less.
-    fn settle(&mut self) -> bool {
+    /// Re-bins each entry at its robot's new position and puts it in
+    /// place among the entries before it (an insertion sort of nearly
+    /// sorted entries, in the same pass: each entry read once); gives up
+    /// (false) at a robot no longer present or after about 8 moves a
+    /// robot, where a full sort costs less.
+    fn settle(&mut self, positions: &[[f64; 2]], present: impl Fn(usize) -> bool) -> bool {
+        let inv_cell = self.inv_cell;
         let e = &mut self.entries;
         let mut budget = 8 * e.len() + 64;
-        for k in 1..e.len() {
-            let x = e[k];
+        for k in 0..e.len() {
+            let mut x = e[k];
+            let i = x.index as usize;
+            if i >= positions.len() || !present(i) {
+                return false;
+            }
+            let p = positions[i];
+            x.point = p;
+            x.cell = pack(
+                (p[0] * inv_cell + OFFSET) as u32,
+                (p[1] * inv_cell + OFFSET) as u32,
+            );
             let mut j = k;
             while j > 0 && x.key() < e[j - 1].key() {
                 e[j] = e[j - 1];
                 j -= 1;
             }
+            e[j] = x;
             if j != k {
-                e[j] = x;
                 budget = match budget.checked_sub(k - j) {
                     Some(b) => b,
                     None => return false,
@@ -244,9 +243,17 @@ impl Grid {
         let entries = &self.entries[..];
         let n = entries.len();
         // The first entry at or after the next row's run: only moves
-        // forward, as the runs do along the sorted entries (found by a
-        // search for the first entry of `range` that has a row above).
-        let mut above = None;
+        // forward, as the runs do along the sorted entries (so it starts
+        // where the first entry of `range` finds it; a first entry in the
+        // last row has none above, nor has any entry after it).
+        let mut at = match entries.get(range.start) {
+            Some(e) if (e.cell >> 32) as u32 != u32::MAX => {
+                let (x, y) = (e.cell as u32, (e.cell >> 32) as u32);
+                let low = pack(x.saturating_sub(1), y + 1);
+                entries.partition_point(|f| f.cell < low)
+            }
+            _ => n,
+        };
         for k in range {
             let e = &entries[k];
             let (x, y) = (e.cell as u32, (e.cell >> 32) as u32);
@@ -263,14 +270,9 @@ impl Grid {
             }
             let low = pack(x.saturating_sub(1), y + 1);
             let high = pack(x.saturating_add(1), y + 1);
-            let mut at = match above {
-                Some(at) => at,
-                None => entries.partition_point(|f| f.cell < low),
-            };
             while at < n && entries[at].cell < low {
                 at += 1;
             }
-            above = Some(at);
             let mut j = at;
             while j < n && entries[j].cell <= high {
                 test(e, &entries[j]);

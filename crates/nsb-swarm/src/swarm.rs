@@ -602,6 +602,7 @@ fn resolve(
         scheme: o.scheme,
         neighbours: o.neighbours,
         clearance,
+        half_clearance: 0.5 * clearance,
         detection,
         look_ahead,
         largest_radius,

@@ -215,7 +215,7 @@ pub(super) fn follow(
     level.velocity = velocity;
     // σ' = ½ (σ + d) when shared: ½ d at contact.
     if half {
-        0.5 * world.recipe.clearance
+        world.recipe.half_clearance
     } else {
         0.0
     }
@@ -255,7 +255,7 @@ fn share(
         return (q, u, false);
     }
     let gap = distance - reach;
-    let placed = reach + 0.5 * gap + 0.5 * r.clearance;
+    let placed = reach + 0.5 * gap + r.half_clearance;
     (
         p + offset * (placed / distance),
         (own_velocity + u) * 0.5,

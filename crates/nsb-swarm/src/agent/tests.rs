@@ -40,6 +40,7 @@ fn recipe(scheme: Scheme, rule: Rule<f64>, reference: ReferenceVelocity) -> Reci
         scheme,
         neighbours: 6,
         clearance: D,
+        half_clearance: 0.5 * D,
         detection: THR,
         look_ahead: 0.0,
         largest_radius: 0.25,
