@@ -38,6 +38,7 @@ impl Key {
     }
 
     /// The key of [`Key::code`] `code`.
+    #[inline]
     fn from_code(code: u64) -> Self {
         if code >> 32 == 0 {
             Key::Robot(code as u32)
@@ -88,7 +89,9 @@ const _: () = assert!(LEVELS <= 32);
 /// with its distance task's state and latest output.
 #[derive(Clone, Copy, Debug)]
 pub struct KeepApart {
-    key: Key,
+    /// What it keeps apart from, as its [`Key::code`]: the levels are
+    /// matched to the step's candidates by code.
+    code: u64,
     /// A neighbour's circle (centre and radius `R`) as its task holds it.
     centre: Vector2<f64>,
     radius: f64,
@@ -122,10 +125,16 @@ type Planes = heapless::Vec<LevelPlanes, LEVELS>;
 impl KeepApart {
     /// What it keeps apart from: `(true, j)` for robot j, `(false, s)` for static obstacle s.
     pub fn followed(&self) -> (bool, usize) {
-        match self.key {
+        match self.key() {
             Key::Robot(j) => (true, j as usize),
             Key::Obstacle(s) => (false, s as usize),
         }
+    }
+
+    /// What it keeps apart from.
+    #[inline]
+    fn key(&self) -> Key {
+        Key::from_code(self.code)
     }
 
     /// Its activation at the latest step (0 inactive, 1 active).
@@ -313,7 +322,7 @@ impl Agent {
         if !nsb_core::limits::in_range(p) {
             // No command, but the levels follow their neighbours all the same.
             for level in self.levels.iter_mut() {
-                if let Key::Robot(j) = level.key {
+                if let Key::Robot(j) = level.key() {
                     let _ = follow(level, i, j as usize, p, &own_velocity, world);
                 }
             }
@@ -356,7 +365,7 @@ impl Agent {
         for level in self.levels.iter_mut().rev() {
             // Each kind of level measured and taken apart: no shape or
             // measure of either kind to pass between them.
-            match level.key {
+            match level.key() {
                 Key::Robot(j) => {
                     let contact = follow(level, i, j as usize, p, &own_velocity, world);
                     pass.take_neighbour(level, contact, p);
@@ -400,14 +409,16 @@ impl Agent {
             items: near,
         };
         // Every robot whose point is within the largest reach of any pair,
-        // `thr + 2 (largest radius + look-ahead)`, found by the grid's sweep.
+        // `thr + 2 (largest radius + look-ahead)`, found by the grid's sweep
+        // (pairs of two entries: a robot is never its own neighbour).
         for &j in world.neighbours.of(i) {
+            debug_assert_ne!(j as usize, i, "a robot in its own list");
             let (j, q) = (j as usize, &world.positions[j as usize]);
             let (dx, dy) = (q[0] - p.x, q[1] - p.y);
             let contact = own + world.radii[j] + r.look_ahead;
             let within = r.detection + contact;
             let d2 = dx * dx + dy * dy;
-            if d2 < within * within && j != i {
+            if d2 < within * within {
                 found.offer(Candidate {
                     gap: d2.sqrt() - contact,
                     code: Key::Robot(j as u32).code(),
@@ -441,7 +452,7 @@ impl Agent {
         let mut matched = 0u32;
         let mut kept = 0;
         for l in 0..self.levels.len() {
-            let code = self.levels[l].key.code();
+            let code = self.levels[l].code;
             if let Some(c) = near.iter().position(|c| c.code == code) {
                 matched |= 1 << c;
                 if kept != l {
@@ -537,7 +548,7 @@ impl Agent {
             }
         };
         Some(KeepApart {
-            key,
+            code: key.code(),
             centre,
             radius,
             velocity: Vector2::zeros(),

@@ -67,7 +67,7 @@ fn task_of(
     own: f64,
 ) -> Builtin<f64, 2> {
     let o = &r.prototype;
-    let task = match level.key {
+    let task = match level.key() {
         Key::Robot(_) => Obstacle::circle(level.centre, level.radius, o.desired(), o.detection())
             .unwrap()
             .with_escape(Escape::Tangential { speed: ESCAPE }),
@@ -97,7 +97,7 @@ fn mirror(
     own: f64,
 ) {
     for at in (0..keys.len()).rev() {
-        if !levels.iter().any(|l| l.key == keys[at]) {
+        if !levels.iter().any(|l| l.key() == keys[at]) {
             stack.remove(at);
             keys.remove(at);
         }
@@ -106,14 +106,14 @@ fn mirror(
         stack
             .insert(keys.len(), task_of(level, r, obstacles, own))
             .unwrap();
-        keys.push(level.key);
+        keys.push(level.key());
     }
     assert_eq!(
         keys.as_slice(),
-        levels.iter().map(|l| l.key).collect::<Vec<_>>()
+        levels.iter().map(|l| l.key()).collect::<Vec<_>>()
     );
     for (slot, level) in stack.slots_mut().iter_mut().zip(levels) {
-        if let (Builtin::Obstacle(o), Key::Robot(_)) = (&mut slot.task, level.key) {
+        if let (Builtin::Obstacle(o), Key::Robot(_)) = (&mut slot.task, level.key()) {
             o.set_shape(Shape::circle(level.centre, level.radius).unwrap());
             o.set_velocity(level.velocity).unwrap();
         }
@@ -255,7 +255,7 @@ fn the_lean_circle_measure_is_the_general_one() {
         let (centre, radius) = (v(4.0), 0.3 + (v(1.0).x + 0.5));
         let p = if case % 97 == 0 { centre } else { v(4.0) };
         let level = KeepApart {
-            key: Key::Robot(1),
+            code: Key::Robot(1).code(),
             centre,
             radius,
             velocity: v(2.0),
