@@ -99,7 +99,22 @@ impl Grid {
             }
             same = count == self.entries.len();
         }
-        if !(same && self.settle(positions, &present)) {
+        if same {
+            for e in &mut self.entries {
+                let i = e.index as usize;
+                if i >= positions.len() || !present(i) {
+                    same = false;
+                    break;
+                }
+                let p = positions[i];
+                e.point = p;
+                e.cell = pack(
+                    (p[0] * inv_cell + OFFSET) as u32,
+                    (p[1] * inv_cell + OFFSET) as u32,
+                );
+            }
+        }
+        if !(same && self.settle()) {
             self.entries.clear();
             for (i, p) in positions.iter().enumerate() {
                 if present(i) {
@@ -114,34 +129,20 @@ impl Grid {
         }
     }
 
-    /// Re-bins each entry at its robot's new position and puts it in
-    /// place among the entries before it (an insertion sort of nearly
-    /// sorted entries, in the same pass: each entry read once); gives up
-    /// (false) at a robot no longer present or after about 8 moves a
-    /// robot, where a full sort costs less.
-    fn settle(&mut self, positions: &[[f64; 2]], present: impl Fn(usize) -> bool) -> bool {
-        let inv_cell = self.inv_cell;
+    /// Insertion sort of nearly sorted entries; gives up (false) after
+    /// about 8 moves a robot, where a full sort costs less.
+    fn settle(&mut self) -> bool {
         let e = &mut self.entries;
         let mut budget = 8 * e.len() + 64;
-        for k in 0..e.len() {
-            let mut x = e[k];
-            let i = x.index as usize;
-            if i >= positions.len() || !present(i) {
-                return false;
-            }
-            let p = positions[i];
-            x.point = p;
-            x.cell = pack(
-                (p[0] * inv_cell + OFFSET) as u32,
-                (p[1] * inv_cell + OFFSET) as u32,
-            );
+        for k in 1..e.len() {
+            let x = e[k];
             let mut j = k;
             while j > 0 && x.key() < e[j - 1].key() {
                 e[j] = e[j - 1];
                 j -= 1;
             }
-            e[j] = x;
             if j != k {
+                e[j] = x;
                 budget = match budget.checked_sub(k - j) {
                     Some(b) => b,
                     None => return false,
