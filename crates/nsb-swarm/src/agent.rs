@@ -268,16 +268,6 @@ impl Agent {
         if self.outcome != Outcome::Running {
             return;
         }
-        // The per-robot arrays cut to one length, here where the step can
-        // see it: one bound check of a neighbour's index then covers all
-        // four (its point, radius, velocity and whether it runs).
-        let n = world.positions.len();
-        let world = &World {
-            radii: &world.radii[..n],
-            velocities: &world.velocities[..n],
-            running: &world.running[..n],
-            ..*world
-        };
         let r = world.recipe;
         let p = self.body.position();
         let mut near = Near::new();
