@@ -385,7 +385,7 @@ impl Agent {
             pass.ctx.lower
         };
         let v = match self.speed_limit {
-            Some(limit) => saturate_rarely(v, limit),
+            Some(limit) => saturate(v, limit),
             None => v,
         };
         // `0 · x` is ±0 for a finite x and NaN for ±∞ or NaN: both
@@ -577,19 +577,6 @@ fn below_root(t: f64) -> f64 {
         x = x.next_up();
     }
     x
-}
-
-/// nsb-core's [`saturate`] behind one comparison, the same bits: a
-/// command within the limit (the common case) is `saturate`'s own answer,
-/// without its test of ‖v‖² for overflow first; anything else (above the
-/// limit, an ∞ or NaN ‖v‖², a limit not above 0) is `saturate`'s.
-#[inline(always)]
-fn saturate_rarely(v: Vector2<f64>, limit: f64) -> Vector2<f64> {
-    if limit > 0.0 && v.norm_squared() <= limit * limit {
-        v
-    } else {
-        saturate(v, limit)
-    }
 }
 
 /// [`halfplane::into_disc`] out of line (see [`Agent::settle`]).
