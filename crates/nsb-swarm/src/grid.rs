@@ -244,9 +244,17 @@ impl Grid {
         let entries = &self.entries[..];
         let n = entries.len();
         // The first entry at or after the next row's run: only moves
-        // forward, as the runs do along the sorted entries (found by a
-        // search for the first entry of `range` that has a row above).
-        let mut above = None;
+        // forward, as the runs do along the sorted entries (so it starts
+        // where the first entry of `range` finds it; a first entry in the
+        // last row has none above, nor has any entry after it).
+        let mut at = match entries.get(range.start) {
+            Some(e) if (e.cell >> 32) as u32 != u32::MAX => {
+                let (x, y) = (e.cell as u32, (e.cell >> 32) as u32);
+                let low = pack(x.saturating_sub(1), y + 1);
+                entries.partition_point(|f| f.cell < low)
+            }
+            _ => n,
+        };
         for k in range {
             let e = &entries[k];
             let (x, y) = (e.cell as u32, (e.cell >> 32) as u32);
@@ -263,14 +271,9 @@ impl Grid {
             }
             let low = pack(x.saturating_sub(1), y + 1);
             let high = pack(x.saturating_add(1), y + 1);
-            let mut at = match above {
-                Some(at) => at,
-                None => entries.partition_point(|f| f.cell < low),
-            };
             while at < n && entries[at].cell < low {
                 at += 1;
             }
-            above = Some(at);
             let mut j = at;
             while j < n && entries[j].cell <= high {
                 test(e, &entries[j]);
