@@ -280,6 +280,7 @@ def phase_table(rows, window: int) -> None:
     over ORCA's (the sparse ring, the rings' meeting in the middle, the
     ring parting, robots parking). A run that has ended shows —."""
     by = {r["contestant"]: r for r in rows}
+    orca_name = Orca.name
     names = [k.name for k in (NsbSwarm, NsbSwarmRvo2, Orca) if k.name in by]
     if not names:
         return
@@ -288,7 +289,7 @@ def phase_table(rows, window: int) -> None:
     print()
     print(f"Median step by phase ({n} robots, windows of {window} steps), agent-steps/s:")
     print()
-    ratios = [c for c in names if c != "ORCA (pyrvo)" and "ORCA (pyrvo)" in by]
+    ratios = [c for c in names if c != orca_name and orca_name in by]
     print("| steps | " + " | ".join(names) + "".join(f" | {c} / ORCA" for c in ratios) + " |")
     print("|" + " --- |" * (1 + len(names) + len(ratios)))
     for start in range(0, longest, window):
@@ -297,7 +298,7 @@ def phase_table(rows, window: int) -> None:
             part = by[c]["seconds"][start : start + window]
             rate[c] = n / statistics.median(part) if part else None
         cells = [f"{rate[c] / 1e6:.3f} M" if rate[c] else "—" for c in names]
-        orca = rate.get("ORCA (pyrvo)")
+        orca = rate.get(orca_name)
         cells += [f"{rate[c] / orca:.2f}×" if rate[c] and orca else "—" for c in ratios]
         print(f"| {start + 1}–{min(start + window, longest)} | " + " | ".join(cells) + " |")
 
@@ -372,8 +373,8 @@ def main() -> int:
                 flush=True,
             )
         by = {r["contestant"]: r for r in rows}
-        if "ORCA (pyrvo)" in by:
-            orca = by["ORCA (pyrvo)"]
+        if Orca.name in by:
+            orca = by[Orca.name]
             for kind in (NsbSwarm, NsbSwarmRvo2):
                 nsb_r = by[kind.name]
                 span = (

@@ -342,7 +342,7 @@ impl<T: Real> Approach<T> {
     /// A zero reference velocity heads nowhere, so this is `false` then.
     pub fn heading_in(&self) -> bool {
         // Every test evaluated and combined by `&` (see `Rule::level`); a NaN
-        // fails each comparison, as it failed the early returns before.
+        // fails the comparisons here as it failed the final one before.
         let cos_rng_sq = T::one() - self.tangent_ratio * self.tangent_ratio;
         (self.along > T::zero())
             & (self.speed_squared > T::zero())

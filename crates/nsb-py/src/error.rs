@@ -192,6 +192,10 @@ pub fn swarm(err: nsb_swarm::SwarmError) -> PyErr {
             format!("there is no robot {index}; the swarm has {robots}"),
         ),
         E::Core { what, error } => invalid(&format!("Swarm: {what}"), error),
+        E::TooMany { what, got, most } => invalid(
+            &format!("Swarm: {}", swarm_argument(what)),
+            format!("has {got} entries; the engine indexes at most {most}"),
+        ),
         E::Option {
             what,
             value,

@@ -569,6 +569,8 @@ impl Agent {
 /// rounded square root never decreases, so the `y` whose root is below `t`
 /// are all the doubles below one bound.
 fn below_root(t: f64) -> f64 {
+    // The swarm's checks give `t ≥ 1e-9`; a negative `t` would walk every double down.
+    debug_assert!(t > 0.0 && t.is_finite(), "a tolerance {t}");
     let mut x = t * t;
     while x > 0.0 && x.next_down().sqrt() >= t {
         x = x.next_down();

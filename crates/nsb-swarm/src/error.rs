@@ -122,12 +122,12 @@ mod tests {
     fn too_many_names_the_argument_and_the_limit() {
         let e = SwarmError::TooMany {
             what: "starts",
-            got: 1 << 33,
-            most: u32::MAX as usize,
+            got: 70_000,
+            most: 65_535,
         };
         assert_eq!(
             e.to_string(),
-            "`starts` has 8589934592 entries; the engine indexes at most 4294967295"
+            "`starts` has 70000 entries; the engine indexes at most 65535"
         );
     }
 }
