@@ -291,18 +291,8 @@ impl Grid {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::draws::uniform;
     use proptest::prelude::*;
-
-    /// Uniform draws in [0, 1) from a 64-bit LCG (Knuth's MMIX constants):
-    /// the same points every run, without a dependency for them.
-    fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
-        move || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
 
     /// The robots `for_each_near` visits within `r` of each present robot,
     /// against a brute-force scan; each visited at most once, at its position.

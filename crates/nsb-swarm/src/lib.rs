@@ -3,6 +3,8 @@
 
 mod agent;
 pub mod contacts;
+#[cfg(test)]
+mod draws;
 pub mod error;
 mod grid;
 pub mod halfplane;

@@ -87,9 +87,10 @@ pub fn saturate<T: Real, const N: usize>(v: SVector<T, N>, max: T) -> SVector<T,
 /// limit: the square root and the division are taken every time, and a `v`
 /// within the limit is multiplied by exactly 1 (which leaves every entry as
 /// it is). For batches of scattered rows (a velocity field), about a third
-/// of which are over the limit (32 % of the paper's, BENCHMARKS.md): there the branch is mispredicted often
-/// enough to cost more than the square root; for one robot stepping along
-/// its path it is predicted and [`saturate`] is faster.
+/// of which are over the limit (32 % of the paper's, BENCHMARKS.md): there
+/// the branch is mispredicted often enough to cost more than the square
+/// root; for one robot stepping along its path it is predicted and
+/// [`saturate`] is faster.
 #[inline(always)]
 pub(crate) fn saturate_unpredictable<T: Real, const N: usize>(
     v: SVector<T, N>,

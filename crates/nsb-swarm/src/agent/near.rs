@@ -61,13 +61,8 @@ mod tests {
     /// midway (the obstacles join the K nearest neighbours) keeps up to it.
     #[test]
     fn keeps_the_nearest_in_order() {
-        let mut seed = 7u64;
-        let mut draw = move || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            seed >> 33
-        };
+        let mut next = crate::draws::lcg(7);
+        let mut draw = move || next() >> 33;
         for round in 0..300 {
             let (k, more) = (1 + round % LEVELS, (round / 7) % 9);
             // Few distinct gaps, so that ties by key are common.
