@@ -15,7 +15,7 @@ use nsb_core::task::{Distance, Escape, Memory};
 
 use crate::halfplane::{self, HalfPlane};
 use crate::neighbours::Neighbours;
-use crate::options::MAX_TASKS;
+use crate::options::{MAX_TASKS, Parked};
 
 /// What a keep-apart level keeps apart from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -194,6 +194,16 @@ pub(crate) struct Recipe {
     pub reciprocal: bool,
     pub inequalities: bool,
     pub stall_window: Option<usize>,
+    pub parked: Parked,
+}
+
+impl Recipe {
+    /// Whether a robot with this outcome steps (and reacts to its
+    /// neighbours, taking its half of each avoidance): while on its way,
+    /// and once arrived if it yields.
+    pub fn steps(&self, outcome: Outcome) -> bool {
+        outcome == Outcome::Running || (outcome == Outcome::Reached && self.parked == Parked::Yield)
+    }
 }
 
 /// One robot's private state, updated only by its own step.
@@ -265,10 +275,10 @@ impl Agent {
     /// Step k for robot `i`: neighbours and obstacles into the levels, the
     /// stack's command from the state at step k, then the motion.
     pub(crate) fn step(&mut self, i: usize, world: &World<'_>) {
-        if self.outcome != Outcome::Running {
+        let r = world.recipe;
+        if !r.steps(self.outcome) {
             return;
         }
-        let r = world.recipe;
         let p = self.body.position();
         let mut near = Near::new();
         self.gather(i, &p, world, &mut near);
@@ -293,7 +303,9 @@ impl Agent {
             // Euler step: what the neighbours will see it do.
             Body::Unicycle(_) => (moved - p) / r.dt,
         };
-        self.check_arrival();
+        if self.outcome == Outcome::Running {
+            self.check_arrival();
+        }
         let k = world.step + 1;
         if let (Outcome::Running, Some(window)) = (self.outcome, r.stall_window)
             && k.is_multiple_of(window)

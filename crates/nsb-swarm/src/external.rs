@@ -18,7 +18,7 @@ use nsb_core::prelude::*;
 use super::Swarm;
 use crate::agent::Body;
 use crate::error::SwarmError;
-use crate::options::Model;
+use crate::options::{Model, Parked};
 
 /// A robot's body at the sensed state and its sensed point velocity.
 type SensedBody = (Body, Option<Vector2<f64>>);
@@ -116,9 +116,13 @@ impl Swarm {
                 a.velocity = velocity.unwrap_or_else(Vector2::zeros);
             }
         }
+        // The host says who runs: one that does not is held (an obstacle
+        // moved by the host), whatever the swarm's own runs do on arrival.
+        let parked = std::mem::replace(&mut self.recipe.parked, Parked::Hold);
         self.publish();
         let running: Vec<bool> = self.running.clone();
         self.step();
+        self.recipe.parked = parked;
         let mut commands = vec![Command::default(); n];
         let dt = self.recipe.dt;
         for (i, c) in commands.iter_mut().enumerate() {

@@ -18,7 +18,7 @@ pub use agent::{KeepApart, Key};
 pub use contacts::{Closest, Contacts};
 pub use error::SwarmError;
 pub use nsb_core::sim::Outcome;
-pub use options::{MAX_TASKS, Model, SwarmOptions};
+pub use options::{MAX_TASKS, Model, Parked, SwarmOptions};
 pub use report::Report;
 pub use swarm::external::{Command, Sensed, unlimited_unicycle};
 pub use swarm::{PerRobot, Swarm};

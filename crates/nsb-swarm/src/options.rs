@@ -40,6 +40,54 @@ impl Model {
     }
 }
 
+/// What a robot does once it has arrived.
+///
+/// A robot that stops for good on its goal is an obstacle to everyone who
+/// still has to pass it: in random swaps (each robot to another's start)
+/// the parked robots wall in the late ones, and robots wait in a local
+/// minimum behind a cluster of them until the run times out
+/// (`benches/python/swarm_worlds.py`: with `Hold`, no random swap of 20–250
+/// robots got every robot home). A robot that keeps its stack running gives
+/// way and comes back, as ORCA's agents do.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Parked {
+    /// It keeps stepping its stack (keep-apart above its goal): it gives way
+    /// to a neighbour that presses it and returns to its goal, and it takes
+    /// its half of every avoidance as a running robot does. Its outcome
+    /// stays [`Reached`](nsb_core::sim::Outcome::Reached) (arrival is
+    /// counted once), and the run ends when no robot is still on its way.
+    #[default]
+    Yield,
+    /// It stops for good and stays where it arrived, an obstacle the others
+    /// avoid in full. A host's robot that does not run
+    /// ([`Sensed::active`](crate::Sensed)) is always held.
+    Hold,
+}
+
+impl Parked {
+    /// The name used in scenario files and Python: `"yield"` or `"hold"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Parked::Yield => "yield",
+            Parked::Hold => "hold",
+        }
+    }
+
+    /// The mode named `name` (see [`Parked::name`]).
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_swarm::options::Parked;
+    /// assert_eq!(Parked::from_name("hold"), Some(Parked::Hold));
+    /// assert_eq!(Parked::from_name("stop"), None);
+    /// ```
+    pub fn from_name(name: &str) -> Option<Self> {
+        [Parked::Yield, Parked::Hold]
+            .into_iter()
+            .find(|p| p.name() == name)
+    }
+}
+
 /// The recipe of every robot's NSB stack, and the run's bookkeeping.
 ///
 /// Each robot's controller holds, highest priority first, a keep-apart task
@@ -105,8 +153,11 @@ pub struct SwarmOptions {
     /// Λ of the goal task. `None`: `1/Δt` (a robot within one step of its
     /// goal lands on it).
     pub goal_gain: Option<f64>,
-    /// A robot within this distance of its goal has arrived: it stops and
-    /// stays as an obstacle for the others. `None`: one step of travel,
+    /// What a robot does once it has arrived: by default it yields (see
+    /// [`Parked`]).
+    pub parked: Parked,
+    /// A robot within this distance of its goal has arrived (and yields or
+    /// holds there, see `parked`). `None`: one step of travel,
     /// `V_i Δt` (at least twice a unicycle's look-ahead). Far larger, robots
     /// park off their goals and can wall in a late neighbour's goal.
     pub goal_tolerance: Option<f64>,
@@ -154,6 +205,7 @@ impl Default for SwarmOptions {
             reciprocal: true,
             inequalities: true,
             goal_gain: None,
+            parked: Parked::Yield,
             goal_tolerance: None,
             speed_limit: true,
             stall_window: None,

@@ -253,7 +253,7 @@ impl Swarm {
         };
         let step_chunk = |(c, (chunk, moved)): (usize, (&mut [Agent], &mut [Moved]))| {
             for (o, (a, m)) in chunk.iter_mut().zip(moved).enumerate() {
-                if a.outcome == Outcome::Running {
+                if world.recipe.steps(a.outcome) {
                     a.step(c * CHUNK + o, &world);
                     *m = Moved::of(a);
                 }
@@ -342,7 +342,7 @@ impl Swarm {
             }
             arrived |= m.outcome == Outcome::Reached && *outcome != Outcome::Reached;
             *outcome = m.outcome;
-            *running = m.outcome == Outcome::Running;
+            *running = self.recipe.steps(m.outcome);
         }
         if arrived {
             self.last_arrival = Some(self.steps);
@@ -612,6 +612,7 @@ fn resolve(
         reciprocal: o.reciprocal,
         inequalities: o.inequalities && o.rule == nsb_core::activation::Rule::Damper,
         stall_window: o.stall_window,
+        parked: o.parked,
     })
 }
 

@@ -55,6 +55,7 @@ fn recipe(scheme: Scheme, rule: Rule<f64>, reference: ReferenceVelocity) -> Reci
         reciprocal: true,
         inequalities: true,
         stall_window: None,
+        parked: Parked::Yield,
     }
 }
 
