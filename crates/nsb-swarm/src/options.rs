@@ -119,7 +119,12 @@ pub struct SwarmOptions {
     /// guarantee (constraints that cannot all hold, see the crate docs).
     pub clearance: Option<f64>,
     /// `thr`, the gap within which a neighbour or an obstacle gets a slot (and
-    /// the damper may act). `None`: `d + 6 V Δt`.
+    /// the damper may act). `None`: `d + 3 V Δt`: two robots close by at
+    /// most `2 V Δt` in a step, so one detected later than that can no
+    /// longer be kept outside `d`; one more step of travel is the margin.
+    /// Larger costs time (more neighbours to test and to keep levels for)
+    /// and only changes which neighbours get a level, and when
+    /// (`benches/python/swarm_worlds.py` compares `3` with `6`).
     pub detection: Option<f64>,
     /// When a keep-apart task is active. The default [`Rule::Damper`] keeps
     /// robots outside `d` (see the crate docs); `Rule::Geometric` is the paper's.
@@ -221,19 +226,19 @@ impl Default for SwarmOptions {
 impl SwarmOptions {
     /// The gaps `(d, thr)` a swarm with time step `dt` and these
     /// `max_speeds` keeps, defaults filled in: `clearance`, else `3 V Δt`;
-    /// `detection`, else `d + 6 V Δt` (`V` the largest max speed). Not
+    /// `detection`, else `d + 3 V Δt` (`V` the largest max speed). Not
     /// range-checked: [`Swarm::new`](crate::Swarm::new) refuses what is out of range.
     ///
     /// # Example
     /// ```
     /// use nsb_swarm::SwarmOptions;
     /// let (d, thr) = SwarmOptions::default().gaps(0.1, &[1.0, 2.0]);
-    /// assert!((d - 0.6).abs() < 1e-12 && (thr - 1.8).abs() < 1e-12);
+    /// assert!((d - 0.6).abs() < 1e-12 && (thr - 1.2).abs() < 1e-12);
     /// ```
     pub fn gaps(&self, dt: f64, max_speeds: &[f64]) -> (f64, f64) {
         let fastest = max_speeds.iter().copied().fold(0.0, f64::max);
         let clearance = self.clearance.unwrap_or(3.0 * fastest * dt);
-        let detection = self.detection.unwrap_or(clearance + 6.0 * fastest * dt);
+        let detection = self.detection.unwrap_or(clearance + 3.0 * fastest * dt);
         (clearance, detection)
     }
 }

@@ -2,7 +2,7 @@
 
 use nsb_core::nalgebra::Vector2;
 use nsb_core::task::Shape;
-use nsb_swarm::{Model, Outcome, Swarm, SwarmError, SwarmOptions, layout};
+use nsb_swarm::{Model, Outcome, Parked, Swarm, SwarmError, SwarmOptions, layout};
 
 fn distance(a: [f64; 2], b: [f64; 2]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
@@ -28,18 +28,64 @@ fn robots_that_start_in_contact_are_counted_and_pushed_apart() {
 }
 
 #[test]
-fn an_arrived_robot_stops_and_stays_an_obstacle() {
+fn an_arrived_robot_holds_or_gives_way_as_told() {
     // Robot 0 starts on its goal, in the middle of robot 1's straight path.
     let starts = [[0.0, 0.0], [-5.0, 0.0]];
     let goals = [[0.0, 0.0], [5.0, 0.0]];
-    let mut s = Swarm::new(&starts, &goals, 0.5, 1.0, 0.1, SwarmOptions::default()).unwrap();
-    assert_eq!(s.outcomes()[0], Outcome::Reached);
-    let report = s.run(1000);
-    assert_eq!(report.reached, 2, "{report}");
-    assert_eq!(s.positions()[0], [0.0, 0.0]);
-    assert_eq!(report.contacts.robots_touched, 0);
-    // Closest pairs are recorded once within d (0.3 here) of contact.
-    assert!(report.contacts.closest.is_none_or(|c| c.gap > 0.0));
+    for parked in [Parked::Hold, Parked::Yield] {
+        let options = SwarmOptions {
+            parked,
+            ..SwarmOptions::default()
+        };
+        let mut s = Swarm::new(&starts, &goals, 0.5, 1.0, 0.1, options).unwrap();
+        assert_eq!(s.outcomes()[0], Outcome::Reached);
+        let mut farthest = 0.0_f64;
+        while s.step() {
+            farthest = farthest.max(distance(s.positions()[0], goals[0]));
+        }
+        let report = s.report();
+        assert_eq!(report.reached, 2, "{parked:?}: {report}");
+        assert_eq!(report.contacts.robots_touched, 0, "{parked:?}: {report}");
+        // Closest pairs are recorded once within d (0.3 here) of contact.
+        assert!(report.contacts.closest.is_none_or(|c| c.gap > 0.0));
+        match parked {
+            Parked::Hold => assert_eq!(farthest, 0.0),
+            // It stepped aside for robot 1, and its goal task brought it back.
+            Parked::Yield => {
+                assert!(farthest > 0.1, "{farthest}");
+                let back = distance(s.positions()[0], goals[0]);
+                assert!(back < farthest / 2.0, "{back} of {farthest}");
+            }
+        }
+    }
+}
+
+#[test]
+fn parked_robots_that_give_way_let_a_walled_in_robot_out() {
+    // Robot 0 sets off from inside a cup of ten parked robots (on their
+    // goals, 1.1 m apart on an arc of radius 3 that opens away from its
+    // goal): a local minimum while they hold, a way out once they yield.
+    let mut starts = vec![[0.0, 0.0]];
+    let mut goals = vec![[12.0, 0.0]];
+    for k in 0..10 {
+        let a = (-90.0 + 20.0 * f64::from(k)).to_radians();
+        starts.push([3.0 * a.cos(), 3.0 * a.sin()]);
+        goals.push(starts[k as usize + 1]);
+    }
+    for parked in [Parked::Hold, Parked::Yield] {
+        let options = SwarmOptions {
+            parked,
+            ..SwarmOptions::default()
+        };
+        let mut s = Swarm::new(&starts, &goals, 0.5, 1.0, 0.1, options).unwrap();
+        let report = s.run(3000);
+        assert_eq!(report.contacts.robots_touched, 0, "{parked:?}: {report}");
+        let robot0 = s.outcomes()[0];
+        match parked {
+            Parked::Hold => assert_eq!(robot0, Outcome::TimedOut, "{report}"),
+            Parked::Yield => assert_eq!(report.reached, 11, "{report}"),
+        }
+    }
 }
 
 #[test]
@@ -293,6 +339,35 @@ fn robots_that_start_inside_the_clearance_but_apart_never_touch() {
                 report.contacts.closest.unwrap().gap > 0.0,
                 "gap {gap}: {report}"
             );
+        }
+    }
+}
+
+#[test]
+fn a_grid_of_robots_swaps_through_those_already_home() {
+    // 64 robots (radius 1.5) 6 m apart on an 8 × 8 grid, robot (i, j) to
+    // (j, i): the 8 on the diagonal start on their goals, in everyone's
+    // way, and robots arrive in the others' paths. Holding, most are walled
+    // in; yielding, every robot gets home without a contact.
+    let at = |i: usize, j: usize| [6.0 * i as f64, 6.0 * j as f64];
+    let (mut starts, mut goals) = (Vec::new(), Vec::new());
+    for i in 0..8 {
+        for j in 0..8 {
+            starts.push(at(i, j));
+            goals.push(at(j, i));
+        }
+    }
+    for parked in [Parked::Hold, Parked::Yield] {
+        let options = SwarmOptions {
+            parked,
+            ..SwarmOptions::default()
+        };
+        let mut s = Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, options).unwrap();
+        let report = s.run(1500);
+        assert_eq!(report.contacts.pair_steps, 0, "{parked:?}: {report}");
+        match parked {
+            Parked::Hold => assert!(report.not_arrived() > 20, "{report}"),
+            Parked::Yield => assert_eq!(report.reached, 64, "{report}"),
         }
     }
 }

@@ -141,7 +141,7 @@ fn a_moving_obstacle_pushes_the_robot_and_its_slot_keeps_following_it() {
     };
     let mut s = Swarm::new(&[[0.0, 0.0]], &[[0.0, 0.0001]], 0.2, 1.0, 0.1, o).unwrap();
     let mut p = vec![[0.0, 0.0]];
-    let mut x = 1.2;
+    let mut x = 1.0;
     for _ in 0..10 {
         s.move_obstacle(0, at(x)).unwrap();
         let c = s
