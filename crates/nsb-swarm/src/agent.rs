@@ -186,8 +186,9 @@ pub(crate) struct Recipe {
     pub detection: f64,
     pub look_ahead: f64,
     pub largest_radius: f64,
-    /// A keep-apart task with everything but its shape, velocity and escape.
-    pub prototype: Obstacle<f64, 2>,
+    /// A neighbour's distance task (see [`neighbour_task`]), without its
+    /// escape: a step reads it as it is, not field by field.
+    pub distance: Distance<f64>,
     pub escape: Option<f64>,
     /// The escape of the levels for static obstacles.
     pub obstacle_escape: Option<f64>,
@@ -195,6 +196,19 @@ pub(crate) struct Recipe {
     pub inequalities: bool,
     pub stall_window: Option<usize>,
     pub parked: Parked,
+}
+
+/// The distance task of a neighbour's level from a keep-apart task with
+/// everything but its shape, velocity and escape: `prototype`, with no escape (each robot's own is set where one is read).
+pub(crate) fn neighbour_task(prototype: &Obstacle<f64, 2>) -> Distance<f64> {
+    Distance {
+        desired: prototype.desired(),
+        detection: prototype.detection(),
+        gain: prototype.gain(),
+        rule: prototype.rule(),
+        reference: prototype.reference(),
+        escape: Escape::None,
+    }
 }
 
 impl Recipe {
@@ -348,28 +362,15 @@ impl Agent {
                 lower: Vector2::zeros(),
                 previous: self.previous,
             },
-            params: Distance {
-                desired: 0.0,
-                detection: 0.0,
-                gain: r.prototype.gain(),
-                rule: r.prototype.rule(),
-                reference: r.prototype.reference(),
-                escape: self.escape,
-            },
-            neighbour_zone: Zone {
-                desired: r.prototype.desired(),
-                detection: r.prototype.detection(),
-            },
-            neighbour_escape: self.escape,
-            scheme: r.scheme,
-            dt: r.dt,
+            recipe: r,
+            escape: self.escape,
             planes,
             outputs: heapless::Vec::new(),
         };
         // Only the strict scheme keeps the goal's output (and evaluates it
         // again at the end: the task is memoryless); the others read its
         // velocity alone, so the rest of the output is never built.
-        pass.ctx.lower = pass.scheme.combine(
+        pass.ctx.lower = r.scheme.combine(
             &self.goal_task.evaluate(&pass.ctx),
             &Tuning::default(),
             pass.ctx.lower,
@@ -383,14 +384,14 @@ impl Agent {
                     pass.take_neighbour(level, contact, p);
                 }
                 Key::Obstacle(o) => {
-                    pass.params.escape = self.obstacle_escape;
                     let zone = obstacle_zone(i, world);
                     let near = world.obstacles[o as usize].nearest(p);
-                    pass.take_at(level, zone, zone.desired - r.clearance, &near);
+                    let contact = zone.desired - r.clearance;
+                    pass.take_at(level, zone, self.obstacle_escape, contact, &near);
                 }
             }
         }
-        let v = if pass.scheme == Scheme::NsbStrict {
+        let v = if r.scheme == Scheme::NsbStrict {
             let goal = self.goal_task.evaluate(&pass.ctx);
             nsb_core::coordination::nsb::strict(pass.outputs.iter().rev().chain([&goal]))
         } else {

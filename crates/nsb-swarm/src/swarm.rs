@@ -606,7 +606,7 @@ fn resolve(
         detection,
         look_ahead,
         largest_radius,
-        prototype,
+        distance: crate::agent::neighbour_task(&prototype),
         escape: o.escape,
         obstacle_escape: o.obstacle_escape.or(o.escape),
         reciprocal: o.reciprocal,

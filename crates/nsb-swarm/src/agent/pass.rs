@@ -7,23 +7,18 @@ use nsb_core::prelude::*;
 use nsb_core::real::{norm, tolerance};
 use nsb_core::task::{Distance, Measured, Nearest as ShapeNearest};
 
-use super::{KeepApart, LEVELS, LevelPlanes, Planes, World};
+use super::{KeepApart, LEVELS, LevelPlanes, Planes, Recipe, World};
 use crate::halfplane::HalfPlane;
 
 /// The command's pass over the levels, from the lowest priority up: what
 /// the levels below propose (`ctx.lower`) and what each level leaves.
 pub(super) struct Pass<'a> {
     pub(super) ctx: Context<f64, 2>,
-    /// The level's distance task: its `d`, `thr` and escape are set where a
-    /// level is measured or combined by it (not by [`measure_circle`], and
-    /// an inactive level's [`Distance::forget`] reads no escape).
-    pub(super) params: Distance<f64>,
-    /// The `d` and `thr` of the levels for neighbours.
-    pub(super) neighbour_zone: Zone,
+    /// The swarm's parameters: a neighbour's distance task is
+    /// [`Recipe::distance`] with the robot's escape.
+    pub(super) recipe: &'a Recipe,
     /// The escape of the levels for neighbours.
-    pub(super) neighbour_escape: Escape<f64>,
-    pub(super) scheme: Scheme,
-    pub(super) dt: f64,
+    pub(super) escape: Escape<f64>,
     pub(super) planes: &'a mut Planes,
     /// The strict scheme's outputs, lowest priority first (NSB and the
     /// others need none: each level is combined as it comes).
@@ -41,23 +36,26 @@ pub(super) struct Zone {
 }
 
 impl Pass<'_> {
-    /// Level `level` in `zone`, whose shape is nearest at `near`, with σ
-    /// `contact` at contact, over the levels below: the general path
-    /// (obstacles, a robot at a neighbour's centre).
+    /// Level `level` in `zone` with `escape`, whose shape is nearest at
+    /// `near`, with σ `contact` at contact, over the levels below: the
+    /// general path (obstacles, a robot at a neighbour's centre).
     #[inline(never)]
     pub(super) fn take_at(
         &mut self,
         level: &mut KeepApart,
         zone: Zone,
+        escape: Escape<f64>,
         contact: f64,
         near: &ShapeNearest<f64, 2>,
     ) {
-        self.params.desired = zone.desired;
-        self.params.detection = zone.detection;
-        let m = self
-            .params
-            .measure(near, &level.velocity, &level.memory, &self.ctx);
-        self.combine(level, &m, contact);
+        let params = Distance {
+            desired: zone.desired,
+            detection: zone.detection,
+            escape,
+            ..self.recipe.distance
+        };
+        let m = params.measure(near, &level.velocity, &level.memory, &self.ctx);
+        self.combine(level, &m, contact, &params);
     }
 
     /// A neighbour's level, with σ `contact` at contact (see [`follow`]),
@@ -65,11 +63,17 @@ impl Pass<'_> {
     /// levels), the others out of line.
     #[inline(always)]
     pub(super) fn take_neighbour(&mut self, level: &mut KeepApart, contact: f64, p: &Vector2<f64>) {
-        match measure_circle(&self.params, self.neighbour_zone, level, p, &self.ctx) {
+        let params = &self.recipe.distance;
+        let zone = Zone {
+            desired: params.desired,
+            detection: params.detection,
+        };
+        match measure_circle(params, zone, level, p, &self.ctx) {
             // NSB passes an inactive level's `below` through unchanged.
-            Some(m) if self.scheme == Scheme::Nsb && m.activation <= 0.0 => {
+            Some(m) if self.recipe.scheme == Scheme::Nsb && m.activation <= 0.0 => {
                 self.record(level, &m, contact);
-                self.params.forget(&m, &mut level.memory);
+                // An inactive level's memory reads no escape.
+                params.forget(&m, &mut level.memory);
             }
             Some(m) => self.combine_neighbour(level, &m, contact),
             None => self.take_circle(level, contact, p),
@@ -81,43 +85,53 @@ impl Pass<'_> {
     /// keeps the common case's code small, this one reuses its measure.
     #[inline(never)]
     fn combine_neighbour(&mut self, level: &mut KeepApart, m: &Measured<f64, 2>, contact: f64) {
-        self.params.desired = self.neighbour_zone.desired;
-        self.params.detection = self.neighbour_zone.detection;
-        self.params.escape = self.neighbour_escape;
-        self.combine(level, m, contact);
+        let params = Distance {
+            escape: self.escape,
+            ..self.recipe.distance
+        };
+        self.combine(level, m, contact, &params);
     }
 
     /// A neighbour's level by the general path: another rule than the
     /// damper, or `p` at the circle's centre (see [`measure_circle`]).
     #[inline(never)]
     fn take_circle(&mut self, level: &mut KeepApart, contact: f64, p: &Vector2<f64>) {
-        self.params.escape = self.neighbour_escape;
         let near = Shape::<f64, 2>::Circle {
             centre: level.centre,
             radius: level.radius,
         }
         .nearest(p);
-        self.take_at(level, self.neighbour_zone, contact, &near);
+        let params = &self.recipe.distance;
+        let zone = Zone {
+            desired: params.desired,
+            detection: params.detection,
+        };
+        self.take_at(level, zone, self.escape, contact, &near);
     }
 
-    /// A level measured as `m` over the levels below.
+    /// A level measured as `m` by `params` over the levels below.
     #[inline(always)]
-    fn combine(&mut self, level: &mut KeepApart, m: &Measured<f64, 2>, contact: f64) {
+    fn combine(
+        &mut self,
+        level: &mut KeepApart,
+        m: &Measured<f64, 2>,
+        contact: f64,
+        params: &Distance<f64>,
+    ) {
         self.record(level, m, contact);
-        if self.scheme == Scheme::Nsb && m.activation <= 0.0 {
-            self.params.forget(m, &mut level.memory);
+        let scheme = self.recipe.scheme;
+        if scheme == Scheme::Nsb && m.activation <= 0.0 {
+            params.forget(m, &mut level.memory);
             return;
         }
-        let out = self.params.finish(m, &mut level.memory);
-        if self.scheme == Scheme::Nsb {
+        let out = params.finish(m, &mut level.memory);
+        if scheme == Scheme::Nsb {
             // `Scheme::combine` for NSB, with the output kept nowhere else.
             self.ctx.lower = nsb_core::coordination::nsb::nested(&out, self.ctx.lower);
             return;
         }
-        self.ctx.lower = self
-            .scheme
-            .combine(&out, &Tuning::default(), self.ctx.lower);
-        if self.scheme == Scheme::NsbStrict {
+        self.ctx.lower = scheme.combine(&out, &Tuning::default(), self.ctx.lower);
+        if scheme == Scheme::NsbStrict {
             let _ = self.outputs.push(out);
         }
     }
@@ -143,7 +157,7 @@ impl Pass<'_> {
                 // the gap close by at most half in a step, so no pair touches
                 // whatever the dampers give up.
                 guard: (a.clearance < a.desired)
-                    .then(|| -0.5 * (a.clearance - contact) / self.dt + fed),
+                    .then(|| -0.5 * (a.clearance - contact) / self.recipe.dt + fed),
             });
         }
     }

@@ -35,6 +35,25 @@ const ESCAPE: f64 = 0.25;
 const OBSTACLE_ESCAPE: f64 = 0.5;
 
 fn recipe(scheme: Scheme, rule: Rule<f64>, reference: ReferenceVelocity) -> Recipe {
+    let prototype = Obstacle::circle(Vector2::zeros(), 0.0, D, THR)
+        .unwrap()
+        .with_gain(1.0 / DT)
+        .unwrap()
+        .with_rule(rule)
+        .with_reference(reference);
+    // The task a neighbour's level steps is the prototype's, field by field.
+    let distance = neighbour_task(&prototype);
+    assert_eq!(
+        distance,
+        Distance {
+            desired: D,
+            detection: THR,
+            gain: 1.0 / DT,
+            rule,
+            reference,
+            escape: Escape::None,
+        }
+    );
     Recipe {
         dt: DT,
         scheme,
@@ -44,12 +63,7 @@ fn recipe(scheme: Scheme, rule: Rule<f64>, reference: ReferenceVelocity) -> Reci
         detection: THR,
         look_ahead: 0.0,
         largest_radius: 0.25,
-        prototype: Obstacle::circle(Vector2::zeros(), 0.0, D, THR)
-            .unwrap()
-            .with_gain(1.0 / DT)
-            .unwrap()
-            .with_rule(rule)
-            .with_reference(reference),
+        distance,
         escape: Some(ESCAPE),
         obstacle_escape: Some(OBSTACLE_ESCAPE),
         reciprocal: true,
@@ -67,9 +81,9 @@ fn task_of(
     obstacles: &[Shape<f64, 2>],
     own: f64,
 ) -> Builtin<f64, 2> {
-    let o = &r.prototype;
+    let o = &r.distance;
     let task = match level.key() {
-        Key::Robot(_) => Obstacle::circle(level.centre, level.radius, o.desired(), o.detection())
+        Key::Robot(_) => Obstacle::circle(level.centre, level.radius, o.desired, o.detection)
             .unwrap()
             .with_escape(Escape::Tangential { speed: ESCAPE }),
         Key::Obstacle(s) => Obstacle::new(obstacles[s as usize], D + own, THR + own)
@@ -78,10 +92,10 @@ fn task_of(
                 speed: OBSTACLE_ESCAPE,
             }),
     };
-    task.with_gain(o.gain())
+    task.with_gain(o.gain)
         .unwrap()
-        .with_rule(o.rule())
-        .with_reference(o.reference())
+        .with_rule(o.rule)
+        .with_reference(o.reference)
         .into()
 }
 
