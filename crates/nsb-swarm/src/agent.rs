@@ -172,6 +172,29 @@ pub(crate) struct World<'a> {
     pub recipe: &'a Recipe,
     /// The step being taken, `k`.
     pub step: usize,
+    /// Which robots' published state (point, velocity, outcome) the latest
+    /// publishing changed, if it kept track (see [`World::still`]).
+    pub changed: Option<&'a [bool]>,
+}
+
+impl World<'_> {
+    /// Whether robot i reads at this step what it read at the one before:
+    /// neither it nor any robot in its list or its levels changed at the
+    /// publishing between. A robot that joined its list changed; one that
+    /// left it changed too, and mattered only if it was a candidate, which
+    /// a level follows (every candidate robot is given one).
+    fn still(&self, i: usize, levels: &[KeepApart]) -> bool {
+        let Some(changed) = self.changed else {
+            return false;
+        };
+        let moved = |j: usize| changed.get(j).copied().unwrap_or(true);
+        !moved(i)
+            && self.neighbours.of(i).iter().all(|&j| !moved(j as usize))
+            && levels.iter().all(|l| match l.key() {
+                Key::Robot(j) => !moved(j as usize),
+                Key::Obstacle(_) => true,
+            })
+    }
 }
 
 /// The swarm-wide parameters of every robot's stack, resolved from the options.
@@ -241,6 +264,11 @@ pub(crate) struct Agent {
     arrival: f64,
     pub max_speed: f64,
     pub outcome: Outcome,
+    /// The latest step left the robot as it found it (a parked holonomic
+    /// robot at rest, see [`Rest`]): with what it read unchanged, the next
+    /// would too, so it is skipped. Cleared wherever a robot is changed
+    /// from outside a step ([`Agent::stir`]).
+    quiet: bool,
     /// The keep-apart levels, highest priority first; the goal below them.
     levels: heapless::Vec<KeepApart, LEVELS>,
     /// The escape of the levels for static obstacles (`escape` unless set).
@@ -269,6 +297,7 @@ impl Agent {
             body,
             velocity: Vector2::zeros(),
             outcome: Outcome::Running,
+            quiet: false,
             arrival: below_root(tolerance),
             max_speed,
             stall_distance: 0.0,
@@ -288,7 +317,36 @@ impl Agent {
 
     /// Step k for robot `i`: neighbours and obstacles into the levels, the
     /// stack's command from the state at step k, then the motion.
+    #[inline]
     pub(crate) fn step(&mut self, i: usize, world: &World<'_>) {
+        if self.outcome == Outcome::Reached {
+            self.park(i, world);
+        } else {
+            self.advance(i, world);
+        }
+    }
+
+    /// [`Agent::step`] for a robot that has arrived: a parked robot that
+    /// its latest step left as it was, reading what that step read, is at
+    /// a fixed point of the step (the same bits), so it is not stepped.
+    /// Out of line: the robots on their way never pay for it.
+    #[inline(never)]
+    fn park(&mut self, i: usize, world: &World<'_>) {
+        if !world.recipe.steps(self.outcome) {
+            return;
+        }
+        if self.quiet && world.still(i, &self.levels) {
+            return;
+        }
+        self.quiet = false;
+        let rest = world.changed.and_then(|_| Rest::of(self));
+        self.advance(i, world);
+        self.quiet = rest.is_some_and(|rest| rest.is(self));
+    }
+
+    /// [`Agent::step`] in full.
+    #[inline(never)]
+    fn advance(&mut self, i: usize, world: &World<'_>) {
         let r = world.recipe;
         if !r.steps(self.outcome) {
             return;
@@ -330,6 +388,18 @@ impl Agent {
             }
             self.checkpoint = moved;
         }
+    }
+
+    /// Marks the robot changed from outside a step: its next step is taken
+    /// in full (see [`Agent::quiet`](Agent)).
+    pub(crate) fn stir(&mut self) {
+        self.quiet = false;
+    }
+
+    /// Whether its next step may be skipped (see [`Agent::park`]).
+    #[cfg(test)]
+    pub(crate) fn quiet(&self) -> bool {
+        self.quiet
     }
 
     /// The stack's command at `p`, as nsb-core's `Controller::step` gives it:
@@ -574,6 +644,63 @@ impl Agent {
     /// The keep-apart levels, highest priority first.
     pub(crate) fn levels(&self) -> &[KeepApart] {
         &self.levels
+    }
+}
+
+/// What a parked holonomic robot's step may change of it: its point, its
+/// velocity, its latest command and its levels, kept to tell whether the
+/// step changed any bit of them (the rest of a parked robot's state a step
+/// only reads; a robot that diverges is no longer parked).
+struct Rest {
+    position: Vector2<f64>,
+    velocity: Vector2<f64>,
+    previous: Vector2<f64>,
+    levels: heapless::Vec<KeepApart, LEVELS>,
+}
+
+impl Rest {
+    /// `a`'s, if it is holonomic (a unicycle's heading and wheels are more).
+    fn of(a: &Agent) -> Option<Self> {
+        match a.body {
+            Body::Holonomic(h) => Some(Self {
+                position: h.position(),
+                velocity: a.velocity,
+                previous: a.previous,
+                levels: a.levels.clone(),
+            }),
+            Body::Unicycle(_) => None,
+        }
+    }
+
+    /// Whether `a` is still at rest here, parked, bit for bit.
+    fn is(&self, a: &Agent) -> bool {
+        a.outcome == Outcome::Reached
+            && same(&self.position, &a.body.position())
+            && same(&self.velocity, &a.velocity)
+            && same(&self.previous, &a.previous)
+            && self.levels.len() == a.levels.len()
+            && self.levels.iter().zip(&a.levels).all(|(x, y)| x.is(y))
+    }
+}
+
+/// Two vectors with the same bits.
+fn same(a: &Vector2<f64>, b: &Vector2<f64>) -> bool {
+    a.x.to_bits() == b.x.to_bits() && a.y.to_bits() == b.y.to_bits()
+}
+
+impl KeepApart {
+    /// Every field the same, bit for bit.
+    fn is(&self, other: &Self) -> bool {
+        let bits = |x: f64| x.to_bits();
+        let side = |m: &Memory<f64>| m.escape_side.map(bits);
+        self.code == other.code
+            && same(&self.centre, &other.centre)
+            && bits(self.radius) == bits(other.radius)
+            && same(&self.velocity, &other.velocity)
+            && self.memory.was_active == other.memory.was_active
+            && side(&self.memory) == side(&other.memory)
+            && bits(self.activation) == bits(other.activation)
+            && bits(self.gap) == bits(other.gap)
     }
 }
 

@@ -102,6 +102,7 @@ impl Swarm {
         let headings = sensed.headings.unwrap_or(&[]);
         for (i, (body, velocity)) in bodies.into_iter().enumerate() {
             let a = &mut self.agents[i];
+            a.stir();
             a.body = body;
             if let Some(v) = velocity {
                 a.velocity = v;
@@ -160,6 +161,7 @@ impl Swarm {
             };
             // What the neighbours see it do next step, unless the host says.
             self.agents[i].velocity = Vector2::from(c.velocity);
+            self.agents[i].stir();
             self.moved[i].velocity = c.velocity;
         }
         Ok(commands)
@@ -182,6 +184,10 @@ impl Swarm {
         }
         super::check_shape(&shape).map_err(|error| SwarmError::Obstacle { index, error })?;
         self.obstacles[index] = shape;
+        // Every robot may read it: none is at rest where it was.
+        for a in &mut self.agents {
+            a.stir();
+        }
         Ok(())
     }
 

@@ -24,13 +24,17 @@ use crate::contacts::{Bodies, Contacts};
 use crate::error::SwarmError;
 use crate::grid::Grid;
 use crate::neighbours::Neighbours;
-use crate::options::{MAX_TASKS, Model, SwarmOptions};
+use crate::options::{MAX_TASKS, Model, Parked, SwarmOptions};
 use crate::report::Report;
 
 // A child of this module, so that the external-simulator API reaches the
 // swarm's fields without widening them.
 #[path = "external.rs"]
 pub(crate) mod external;
+
+#[cfg(test)]
+#[path = "quiet_tests.rs"]
+mod quiet_tests;
 
 /// One value for every robot, or one each.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -130,6 +134,14 @@ pub struct Swarm {
     last_arrival: Option<usize>,
     contacts: Contacts,
     serial: bool,
+    /// Which robots' published state the latest publishing changed (see
+    /// `World::still`), valid if `tracked`.
+    changed: Vec<bool>,
+    tracked: bool,
+    /// Whether the next publishing keeps track: some robot is parked and
+    /// steps (before, no step could be skipped, and the sparse ring's
+    /// publishing is not made longer).
+    tracking: bool,
 }
 
 /// The most robots (and static obstacles) a swarm holds: indices are `u32`.
@@ -227,6 +239,9 @@ impl Swarm {
             last_arrival: None,
             contacts: Contacts::default(),
             serial: false,
+            changed: vec![true; n],
+            tracked: false,
+            tracking: false,
             moved: agents.iter().map(Moved::of).collect(),
             agents,
         };
@@ -250,6 +265,7 @@ impl Swarm {
             obstacles: &self.obstacles,
             recipe: &self.recipe,
             step: self.steps,
+            changed: self.tracked.then_some(&self.changed[..]),
         };
         let step_chunk = |(c, (chunk, moved)): (usize, (&mut [Agent], &mut [Moved]))| {
             for (o, (a, m)) in chunk.iter_mut().zip(moved).enumerate() {
@@ -315,6 +331,31 @@ impl Swarm {
     /// [`Swarm::publish`] from what the robots' steps left in `moved`
     /// (a robot that did not run left what it had).
     fn publish_moved(&mut self) {
+        self.tracked = self.tracking;
+        if self.tracked {
+            // Before the published state is overwritten: what a robot reads
+            // of each other (see `World::still`).
+            let same = |a: &[f64; 2], b: &[f64; 2]| {
+                a[0].to_bits() == b[0].to_bits() && a[1].to_bits() == b[1].to_bits()
+            };
+            let published = self
+                .positions
+                .iter()
+                .zip(&self.velocities)
+                .zip(&self.outcomes);
+            for ((m, ((position, velocity), outcome)), changed) in
+                self.moved.iter().zip(published).zip(&mut self.changed)
+            {
+                *changed = if m.outcome == Outcome::Diverged {
+                    // Its point stays published, its velocity is zeroed.
+                    *outcome != Outcome::Diverged
+                } else {
+                    m.outcome != *outcome
+                        || !same(&m.position, position)
+                        || !same(&m.velocity, velocity)
+                };
+            }
+        }
         // One walk over all the arrays together (no index to check).
         let published = self
             .positions
@@ -323,7 +364,7 @@ impl Swarm {
             .zip(&mut self.velocities)
             .zip(self.present.iter_mut().zip(&mut self.running))
             .zip(&mut self.outcomes);
-        let mut arrived = false;
+        let (mut arrived, mut parked) = (false, false);
         for (m, ((((position, centre), velocity), (present, running)), outcome)) in
             self.moved.iter().zip(published)
         {
@@ -341,12 +382,14 @@ impl Swarm {
                 *velocity = m.velocity;
             }
             arrived |= m.outcome == Outcome::Reached && *outcome != Outcome::Reached;
+            parked |= m.outcome == Outcome::Reached;
             *outcome = m.outcome;
             *running = self.recipe.steps(m.outcome);
         }
         if arrived {
             self.last_arrival = Some(self.steps);
         }
+        self.tracking = parked && self.recipe.parked == Parked::Yield;
         let r = &self.recipe;
         // Neighbours are the pairs of points within the longest gather
         // reach, `thr + 2 (largest radius + look-ahead)`; contacts need
@@ -462,6 +505,7 @@ impl Swarm {
         if a.outcome == Outcome::Reached {
             a.outcome = Outcome::Running;
         }
+        a.stir();
         self.goals[i] = goal;
         self.outcomes[i] = a.outcome;
         Ok(())

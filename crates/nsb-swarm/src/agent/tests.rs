@@ -195,6 +195,7 @@ fn swap_matches_the_controller(scheme: Scheme, rule: Rule<f64>, reference: Refer
             obstacles: &obstacles,
             recipe: &r,
             step: k,
+            changed: None,
         };
         for (i, (a, (stack, keys))) in agents.iter_mut().zip(&mut stacks).enumerate() {
             if !running[i] {
