@@ -316,14 +316,16 @@ impl Agent {
     }
 
     /// Step k for robot `i`: neighbours and obstacles into the levels, the
-    /// stack's command from the state at step k, then the motion.
+    /// stack's command from the state at step k, then the motion. Returns
+    /// whether it stepped (see [`Recipe::steps`]).
     #[inline]
-    pub(crate) fn step(&mut self, i: usize, world: &World<'_>) {
-        if self.outcome == Outcome::Reached {
-            self.park(i, world);
-        } else {
-            self.advance(i, world);
+    pub(crate) fn step(&mut self, i: usize, world: &World<'_>) -> bool {
+        match self.outcome {
+            Outcome::Running => self.advance(i, world),
+            Outcome::Reached if world.recipe.parked == Parked::Yield => self.park(i, world),
+            _ => return false,
         }
+        true
     }
 
     /// [`Agent::step`] for a robot that has arrived: a parked robot that
@@ -332,9 +334,6 @@ impl Agent {
     /// Out of line: the robots on their way never pay for it.
     #[inline(never)]
     fn park(&mut self, i: usize, world: &World<'_>) {
-        if !world.recipe.steps(self.outcome) {
-            return;
-        }
         if self.quiet && world.still(i, &self.levels) {
             return;
         }
@@ -344,13 +343,11 @@ impl Agent {
         self.quiet = rest.is_some_and(|rest| rest.is(self));
     }
 
-    /// [`Agent::step`] in full.
+    /// [`Agent::step`] in full, for a robot that steps.
     #[inline(never)]
     fn advance(&mut self, i: usize, world: &World<'_>) {
         let r = world.recipe;
-        if !r.steps(self.outcome) {
-            return;
-        }
+        debug_assert!(r.steps(self.outcome), "a robot that does not step");
         let p = self.body.position();
         let mut near = Near::new();
         self.gather(i, &p, world, &mut near);

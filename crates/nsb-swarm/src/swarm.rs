@@ -269,8 +269,7 @@ impl Swarm {
         };
         let step_chunk = |(c, (chunk, moved)): (usize, (&mut [Agent], &mut [Moved]))| {
             for (o, (a, m)) in chunk.iter_mut().zip(moved).enumerate() {
-                if world.recipe.steps(a.outcome) {
-                    a.step(c * CHUNK + o, &world);
+                if a.step(c * CHUNK + o, &world) {
                     *m = Moved::of(a);
                 }
             }
