@@ -35,7 +35,7 @@ use crate::task::TaskOutput;
 /// let v = nsb::nested(&avoid, Vector2::new(-3.0, 4.0));
 /// assert_eq!(v, Vector2::new(0.5, 4.0));
 /// ```
-#[inline]
+#[inline(always)]
 pub fn nested<T: Real, const N: usize>(
     out: &TaskOutput<T, N>,
     below: SVector<T, N>,
