@@ -411,7 +411,7 @@ impl<T: Real> Distance<T> {
 
     /// The second half of [`Distance::evaluate`]: the task's velocity (eq. 14
     /// with the feed-forward of eq. 4 and the escape bias) and its memory.
-    #[inline]
+    #[inline(always)]
     pub fn finish<const N: usize>(
         &self,
         m: &Measured<T, N>,
