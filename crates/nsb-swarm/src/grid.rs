@@ -216,6 +216,10 @@ impl Grid {
     /// and dropped again unless the test holds (both steps predictable),
     /// since whether a robot of the next cells is within `r` is a coin toss
     /// the branch predictor loses about half the time.
+    // Out of line, as the release profile compiles it: inlined into the
+    // contact count's loop (fat LTO, one codegen unit: the Python wheel)
+    // its state spills more, 1 % more instructions in the sparse ring.
+    #[inline(never)]
     pub fn collect_pairs(&self, range: std::ops::Range<usize>, r: f64, out: &mut Vec<(u32, u32)>) {
         // Into a batch on the stack first: its slot is a mask of a
         // counter kept in a register (no index check, no length to load
