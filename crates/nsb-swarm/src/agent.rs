@@ -349,11 +349,15 @@ impl Agent {
         let r = world.recipe;
         debug_assert!(r.steps(self.outcome), "a robot that does not step");
         let p = self.body.position();
+        // The goal's part of the command first: it reads nothing the levels
+        // change, and its square root and division then overlap the gather
+        // instead of holding up every level's test of it.
+        let goal = self.goal(&p, r);
         let mut near = Near::new();
         self.gather(i, &p, world, &mut near);
         self.update_levels(i, world, &near);
         let mut planes = Planes::new();
-        let v = self.command(i, &p, world, &mut planes);
+        let v = self.command(i, &p, goal, world, &mut planes);
         let v = if r.inequalities {
             self.settle(v, &planes)
         } else {
@@ -408,6 +412,7 @@ impl Agent {
         &mut self,
         i: usize,
         p: &Vector2<f64>,
+        goal: Vector2<f64>,
         world: &World<'_>,
         planes: &mut Planes,
     ) -> Vector2<f64> {
@@ -426,7 +431,7 @@ impl Agent {
         let mut pass = Pass {
             ctx: Context {
                 position: *p,
-                lower: Vector2::zeros(),
+                lower: goal,
                 previous: self.previous,
             },
             recipe: r,
@@ -434,14 +439,6 @@ impl Agent {
             planes,
             outputs: heapless::Vec::new(),
         };
-        // Only the strict scheme keeps the goal's output (and evaluates it
-        // again at the end: the task is memoryless); the others read its
-        // velocity alone, so the rest of the output is never built.
-        pass.ctx.lower = r.scheme.combine(
-            &self.goal_task.evaluate(&pass.ctx),
-            &Tuning::default(),
-            pass.ctx.lower,
-        );
         for level in self.levels.iter_mut().rev() {
             // Each kind of level measured and taken apart: no shape or
             // measure of either kind to pass between them.
@@ -477,6 +474,25 @@ impl Agent {
             Vector2::zeros()
         };
         self.previous
+    }
+
+    /// The goal's part of the stack's command at `p`: what the goal task
+    /// proposes, combined over nothing below it. Only the strict scheme
+    /// keeps the goal's output (and evaluates it again at the end: the task
+    /// is memoryless); the others read its velocity alone, so the rest of
+    /// the output is never built.
+    #[inline(always)]
+    fn goal(&mut self, p: &Vector2<f64>, r: &Recipe) -> Vector2<f64> {
+        let ctx = Context {
+            position: *p,
+            lower: Vector2::zeros(),
+            previous: self.previous,
+        };
+        r.scheme.combine(
+            &self.goal_task.evaluate(&ctx),
+            &Tuning::default(),
+            ctx.lower,
+        )
     }
 
     /// The nearest neighbours (at most K) and obstacles within the detection
