@@ -227,7 +227,7 @@ impl<T: Real, const N: usize> Jacobian<T, N> {
     /// assert_eq!(j.project_out(&Vector2::new(3.0, 4.0), 1.0), Vector2::new(0.0, 4.0));
     /// assert_eq!(j.project_out(&Vector2::new(3.0, 4.0), 0.5), Vector2::new(1.5, 4.0));
     /// ```
-    #[inline]
+    #[inline(always)]
     pub fn project_out(&self, v: &SVector<T, N>, a: T) -> SVector<T, N> {
         match self.form {
             Form::Identity => v * (T::one() - a),
