@@ -471,7 +471,7 @@ impl Agent {
         self.previous = if v.x * 0.0 + v.y * 0.0 == 0.0 {
             v
         } else {
-            Vector2::zeros()
+            not_finite()
         };
         self.previous
     }
@@ -732,6 +732,15 @@ fn below_root(t: f64) -> f64 {
         x = x.next_up();
     }
     x
+}
+
+/// The command in place of one that is not finite: zero, out of line, so
+/// that the test is a branch (inline, the compiler makes a select of it,
+/// a mask built and applied to every command).
+#[cold]
+#[inline(never)]
+fn not_finite() -> Vector2<f64> {
+    Vector2::zeros()
 }
 
 /// [`halfplane::into_disc`] out of line (see [`Agent::settle`]).
