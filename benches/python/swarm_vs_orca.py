@@ -24,7 +24,7 @@ pairs: fine for ``--quick`` only). ``make bench`` installs both.
 
 For one big crowd (``--crowd``): a single circle swap whose radius grows with
 the number of agents, so that neighbours start as far apart as in the classic.
-Two nsb settings: its default detection gap (``thr = d + 6 V Δt``, 4.5 m) and
+Two nsb settings: its default detection gap (``thr = d + 3 V Δt``, 3 m) and
 RVO2's neighbour distance (a 12 m gap). The ratio rows divide each nsb rate by
 ORCA's measured in the same process, and give nsb's makespan over ORCA's.
 
@@ -124,7 +124,7 @@ class Tally:
 
 
 class NsbSwarm:
-    """nsb with its default detection gap, thr = d + 6 V Δt (4.5 m here): the
+    """nsb with its default detection gap, thr = d + 3 V Δt (3 m here): the
     damper cannot act beyond d + 2V/λ (2.5 m), so farther neighbours only
     cost time."""
 

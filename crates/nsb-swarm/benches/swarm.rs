@@ -5,7 +5,7 @@
 //! crowd (a single circle whose radius grows with n, neighbours as far apart
 //! as in the classic one), on 1 and 2 threads.
 //!
-//! nsb runs with its default detection gap `thr = d + 6 V Δt` (4.5 m here):
+//! nsb runs with its default detection gap `thr = d + 3 V Δt` (3 m here):
 //! the damper cannot act beyond `d + 2V/λ` (2.5 m), so farther neighbours
 //! only cost time. The `rvo2-thr` group repeats the classic circle with
 //! RVO2's 15 m neighbour distance (a 12 m gap), the setting of earlier tables.

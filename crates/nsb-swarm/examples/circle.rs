@@ -18,7 +18,7 @@ fn main() {
     let max_steps: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(20_000);
     // RVO2's 10 neighbours within 15 m (centre to centre) are a detection
     // gap of 15 − 2·1.5 = 12 m here (the default, which Python's test of
-    // the same run reads); `default` is nsb's own, d + 6 V Δt (4.5 m).
+    // the same run reads); `default` is nsb's own, d + 3 V Δt (3 m).
     let detection: Option<f64> = match args.next().as_deref() {
         Some("default") => None,
         Some(x) => Some(x.parse().unwrap_or(12.0)),

@@ -146,7 +146,8 @@ pub struct SwarmOptions {
     pub obstacle_escape: Option<f64>,
     /// The reciprocal damper: two running robots each take half of their
     /// avoidance (see the crate docs), so neither overreacts to the other's
-    /// velocity of the step before; a stopped robot is avoided in full.
+    /// velocity of the step before; a robot that does not step (held,
+    /// stuck, timed out, a host's robot that does not run) is avoided in full.
     /// Off, each robot feeds its neighbours' velocities forward in full
     /// (eq. 4) and pairs oscillate.
     pub reciprocal: bool,

@@ -20,7 +20,7 @@ class Config:
     Distances and speeds are in the world's own units (nsb assumes none);
     ``None`` picks the swarm engine's default, derived from the world's step
     time Δt and the robots' max speed V, so the defaults scale with the world:
-    clearance ``3 V Δt``, detection ``clearance + 6 V Δt``, gains ``1/Δt``.
+    clearance ``3 V Δt``, detection ``clearance + 3 V Δt``, gains ``1/Δt``.
 
     Attributes:
         scheme: How each robot combines its tasks: "nsb", "nsb-strict",
