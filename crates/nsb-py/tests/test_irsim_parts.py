@@ -31,6 +31,10 @@ def test_yaml_parameters_are_read_and_checked() -> None:
     kw = c.swarm_options()
     assert kw["scheme"] == "lcs" and kw["activation"] == "geometric" and kw["clearance"] == 0.4
     assert "detection" not in kw  # left to the engine's default
+    # Given V and Δt, the simulator's wider margin: d + 6 V Δt.
+    assert c.swarm_options(2.0, 0.1)["detection"] == pytest.approx(0.4 + 6 * 2.0 * 0.1)
+    assert Config.from_yaml({}).swarm_options(1.0, 0.1)["detection"] == pytest.approx(0.3 + 0.6)
+    assert Config.from_yaml({"detection": 2.0}).swarm_options(1.0, 0.1)["detection"] == 2.0
     for bad, message in [
         ({"clearence": 0.3}, r"behavior\.clearence: unknown parameter"),
         ({"scheme": "apf"}, r"behavior\.scheme: 'apf' is not one of"),

@@ -20,7 +20,11 @@ class Config:
     Distances and speeds are in the world's own units (nsb assumes none);
     ``None`` picks the swarm engine's default, derived from the world's step
     time Δt and the robots' max speed V, so the defaults scale with the world:
-    clearance ``3 V Δt``, detection ``clearance + 3 V Δt``, gains ``1/Δt``.
+    clearance ``3 V Δt``, gains ``1/Δt``; detection ``clearance + 6 V Δt``,
+    wider than the engine's own ``d + 3 V Δt``: the simulator owns the
+    states, its robots move by its kinematics rather than exactly by their
+    commands, and the others are sensed, so a neighbour may close on a robot
+    faster than the engine's one step of margin assumes.
 
     Attributes:
         scheme: How each robot combines its tasks: "nsb", "nsb-strict",
@@ -94,9 +98,15 @@ class Config:
             values[key] = _checked(key, value)
         return cls(**values)
 
-    def swarm_options(self) -> dict[str, Any]:
-        """The keyword arguments of :class:`nsb.Swarm` this configuration sets."""
+    def swarm_options(self, fastest: Optional[float] = None, dt: Optional[float] = None) -> dict[str, Any]:
+        """The keyword arguments of :class:`nsb.Swarm` this configuration sets;
+        given the fastest robot's speed and the step time, also the detection
+        gap when it is left at ``None`` (``clearance + 6 V Δt``)."""
         kw: dict[str, Any] = {"scheme": self.scheme, "activation": self.rule}
+        if self.detection is None and fastest is not None and dt is not None:
+            step = fastest * dt
+            clearance = self.clearance if self.clearance is not None else 3.0 * step
+            kw["detection"] = clearance + 6.0 * step
         for key in (
             "clearance",
             "detection",

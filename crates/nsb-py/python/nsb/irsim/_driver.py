@@ -134,7 +134,7 @@ class Driver:
         radius = np.array([float(o.radius) for o in robots])
         speeds = [self._max_speed(m) for m in members]
         speeds += [max(float(o.max_speed), 1e-3) for o in self._passive]
-        kw = self.config.swarm_options()
+        kw = self.config.swarm_options(max(speeds), float(members[0]._world_param.step_time))
         if self.kinematics == "diff":
             top = max(speeds)
             kw.update(
@@ -243,7 +243,6 @@ class Driver:
         self._lidar = []
         k = self.config.lidar_points
         self._last = [[None] * k for _ in members]
-        kw = self.config.swarm_options()
         for i, m in enumerate(members):
             if m.lidar is None:
                 raise ValueError(
@@ -253,7 +252,7 @@ class Driver:
             own = self._goals[i]
             goal = own if own is not None else start
             speed = self._max_speed(m)
-            extra = dict(kw)
+            extra = self.config.swarm_options(speed, float(m._world_param.step_time))
             if self.kinematics == "diff":
                 extra.update(
                     model="unicycle",
