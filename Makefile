@@ -153,6 +153,7 @@ bench:
 	  'target/release/nsb run scenarios/paper.toml --scheme all'
 	.venv/bin/python benches/report.py
 	.venv/bin/python benches/python/swarm_vs_orca.py | tee target/bench/swarm.md
+	.venv/bin/python benches/python/swarm_worlds.py | tee target/bench/worlds.md
 	.venv/bin/python benches/python/irsim_vs_rvo.py --figure docs/img/irsim-circle50.png | tee target/bench/irsim.md
 
 ## Compiles every bench and runs each benchmark once, untimed, so they cannot rot.
@@ -162,9 +163,11 @@ bench-test:
 ## The NumPy comparison once, quickly: checks the baseline still agrees with
 ## nsb (same commands, same trajectories) and that the script runs; the swarm
 ## race once on small circles (ORCA skipped when pyrvo is not installed, as in
-## CI: `make bench` installs it); nsb against IR-SIM's rvo once on the
-## 12-robot circle. Needs the venv of `make python`.
+## CI: `make bench` installs it); three random worlds of the worlds bench;
+## nsb against IR-SIM's rvo once on the 12-robot circle. Needs the venv of
+## `make python`.
 bench-python-test:
 	.venv/bin/python benches/python/compare.py --quick --n 10000
 	.venv/bin/python benches/python/swarm_vs_orca.py --quick
+	.venv/bin/python benches/python/swarm_worlds.py --worlds 3
 	.venv/bin/python benches/python/irsim_vs_rvo.py --quick

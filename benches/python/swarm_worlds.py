@@ -183,7 +183,7 @@ def d_plus(k: float) -> float:
 
 CONTESTANTS: dict[str, Callable[[dict[str, Any]], dict[str, Any] | None]] = {
     "nsb": lambda w: run_nsb(w),
-    # "nsb, parked hold": lambda w: run_nsb(w, parked="hold"),
+    "nsb, parked hold": lambda w: run_nsb(w, parked="hold"),
     "nsb, thr d + 6 V Δt": lambda w: run_nsb(w, detection=d_plus(6.0)),
     "ORCA (pyrvo)": run_orca,
 }
