@@ -40,6 +40,54 @@ impl Model {
     }
 }
 
+/// What a robot does once it has arrived.
+///
+/// A robot that stops for good on its goal is an obstacle to everyone who
+/// still has to pass it: in random swaps (each robot to another's start)
+/// the parked robots wall in the late ones, and robots wait in a local
+/// minimum behind a cluster of them until the run times out
+/// (`benches/python/swarm_worlds.py`: with `Hold`, no random swap of 20–250
+/// robots got every robot home). A robot that keeps its stack running gives
+/// way and comes back, as ORCA's agents do.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Parked {
+    /// It keeps stepping its stack (keep-apart above its goal): it gives way
+    /// to a neighbour that presses it and returns to its goal, and it takes
+    /// its half of every avoidance as a running robot does. Its outcome
+    /// stays [`Reached`](nsb_core::sim::Outcome::Reached) (arrival is
+    /// counted once), and the run ends when no robot is still on its way.
+    #[default]
+    Yield,
+    /// It stops for good and stays where it arrived, an obstacle the others
+    /// avoid in full. A host's robot that does not run
+    /// ([`Sensed::active`](crate::Sensed)) is always held.
+    Hold,
+}
+
+impl Parked {
+    /// The name used in scenario files and Python: `"yield"` or `"hold"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Parked::Yield => "yield",
+            Parked::Hold => "hold",
+        }
+    }
+
+    /// The mode named `name` (see [`Parked::name`]).
+    ///
+    /// # Example
+    /// ```
+    /// use nsb_swarm::options::Parked;
+    /// assert_eq!(Parked::from_name("hold"), Some(Parked::Hold));
+    /// assert_eq!(Parked::from_name("stop"), None);
+    /// ```
+    pub fn from_name(name: &str) -> Option<Self> {
+        [Parked::Yield, Parked::Hold]
+            .into_iter()
+            .find(|p| p.name() == name)
+    }
+}
+
 /// The recipe of every robot's NSB stack, and the run's bookkeeping.
 ///
 /// Each robot's controller holds, highest priority first, a keep-apart task
@@ -71,7 +119,12 @@ pub struct SwarmOptions {
     /// guarantee (constraints that cannot all hold, see the crate docs).
     pub clearance: Option<f64>,
     /// `thr`, the gap within which a neighbour or an obstacle gets a slot (and
-    /// the damper may act). `None`: `d + 6 V Δt`.
+    /// the damper may act). `None`: `d + 3 V Δt`: two robots close by at
+    /// most `2 V Δt` in a step, so one detected later than that can no
+    /// longer be kept outside `d`; one more step of travel is the margin.
+    /// Larger costs time (more neighbours to test and to keep levels for)
+    /// and only changes which neighbours get a level, and when
+    /// (`benches/python/swarm_worlds.py` compares `3` with `6`).
     pub detection: Option<f64>,
     /// When a keep-apart task is active. The default [`Rule::Damper`] keeps
     /// robots outside `d` (see the crate docs); `Rule::Geometric` is the paper's.
@@ -93,7 +146,8 @@ pub struct SwarmOptions {
     pub obstacle_escape: Option<f64>,
     /// The reciprocal damper: two running robots each take half of their
     /// avoidance (see the crate docs), so neither overreacts to the other's
-    /// velocity of the step before; a stopped robot is avoided in full.
+    /// velocity of the step before; a robot that does not step (held,
+    /// stuck, timed out, a host's robot that does not run) is avoided in full.
     /// Off, each robot feeds its neighbours' velocities forward in full
     /// (eq. 4) and pairs oscillate.
     pub reciprocal: bool,
@@ -105,8 +159,11 @@ pub struct SwarmOptions {
     /// Λ of the goal task. `None`: `1/Δt` (a robot within one step of its
     /// goal lands on it).
     pub goal_gain: Option<f64>,
-    /// A robot within this distance of its goal has arrived: it stops and
-    /// stays as an obstacle for the others. `None`: one step of travel,
+    /// What a robot does once it has arrived: by default it yields (see
+    /// [`Parked`]).
+    pub parked: Parked,
+    /// A robot within this distance of its goal has arrived (and yields or
+    /// holds there, see `parked`). `None`: one step of travel,
     /// `V_i Δt` (at least twice a unicycle's look-ahead). Far larger, robots
     /// park off their goals and can wall in a late neighbour's goal.
     pub goal_tolerance: Option<f64>,
@@ -154,6 +211,7 @@ impl Default for SwarmOptions {
             reciprocal: true,
             inequalities: true,
             goal_gain: None,
+            parked: Parked::Yield,
             goal_tolerance: None,
             speed_limit: true,
             stall_window: None,
@@ -169,19 +227,19 @@ impl Default for SwarmOptions {
 impl SwarmOptions {
     /// The gaps `(d, thr)` a swarm with time step `dt` and these
     /// `max_speeds` keeps, defaults filled in: `clearance`, else `3 V Δt`;
-    /// `detection`, else `d + 6 V Δt` (`V` the largest max speed). Not
+    /// `detection`, else `d + 3 V Δt` (`V` the largest max speed). Not
     /// range-checked: [`Swarm::new`](crate::Swarm::new) refuses what is out of range.
     ///
     /// # Example
     /// ```
     /// use nsb_swarm::SwarmOptions;
     /// let (d, thr) = SwarmOptions::default().gaps(0.1, &[1.0, 2.0]);
-    /// assert!((d - 0.6).abs() < 1e-12 && (thr - 1.8).abs() < 1e-12);
+    /// assert!((d - 0.6).abs() < 1e-12 && (thr - 1.2).abs() < 1e-12);
     /// ```
     pub fn gaps(&self, dt: f64, max_speeds: &[f64]) -> (f64, f64) {
         let fastest = max_speeds.iter().copied().fold(0.0, f64::max);
         let clearance = self.clearance.unwrap_or(3.0 * fastest * dt);
-        let detection = self.detection.unwrap_or(clearance + 6.0 * fastest * dt);
+        let detection = self.detection.unwrap_or(clearance + 3.0 * fastest * dt);
         (clearance, detection)
     }
 }
