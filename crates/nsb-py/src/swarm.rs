@@ -3,7 +3,7 @@
 
 use std::sync::Arc;
 
-use nsb_swarm::{Model, PerRobot, Report, Swarm, SwarmOptions};
+use nsb_swarm::{Model, Parked, PerRobot, Report, Swarm, SwarmOptions};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -108,6 +108,16 @@ fn model_from(
             format!("unknown model {other:?}: expected \"holonomic\" or \"unicycle\""),
         )),
     }
+}
+
+/// The mode named `parked` ([`Parked::name`]).
+fn parked_from(parked: &str) -> PyResult<Parked> {
+    Parked::from_name(parked).ok_or_else(|| {
+        invalid(
+            "Swarm: parked",
+            format!("unknown mode {parked:?}: expected \"yield\" or \"hold\""),
+        )
+    })
 }
 
 /// The static obstacles' shapes, from a sequence of `nsb.Obstacle`; an
@@ -224,8 +234,13 @@ fn pool_for(threads: Option<i64>) -> PyResult<(Option<Arc<rayon::ThreadPool>>, O
 ///     inequalities: Whether the keep-apart level is enforced as
 ///         half-planes after the NSB step (damper only). None: True.
 ///     goal_gain: Λ of the goal task. None: 1/dt.
-///     goal_tolerance: Distance within which a robot has arrived. None: one
-///         step of travel, max_speed·dt.
+///     parked: What a robot does once it has arrived: "yield" (default: it
+///         keeps stepping its stack, gives way to a neighbour that presses
+///         it and returns to its goal; its outcome stays "reached") or
+///         "hold" (it stops for good, an obstacle the others avoid).
+///     goal_tolerance: Distance within which a robot has arrived (and
+///         yields or holds there, see parked). None: one step of travel,
+///         max_speed·dt.
 ///     speed_limit: Whether each command is saturated at the robot's max
 ///         speed. None: True.
 ///     stall_window: The stall detector's window in steps. None: no detector.
@@ -275,7 +290,7 @@ impl PySwarm {
         starts, goals, *, radius, max_speed, dt, scheme = "nsb", neighbours = None,
         clearance = None, detection = None, activation = "damper", band = None, gain = None,
         escape = None, obstacle_escape = None, reciprocal = None, inequalities = None, goal_gain = None,
-        goal_tolerance = None, speed_limit = None, stall_window = None, stall_distance = None,
+        parked = "yield", goal_tolerance = None, speed_limit = None, stall_window = None, stall_distance = None,
         jitter = None, jitter_keys = None, obstacles = None, model = "holonomic", look_ahead = None,
         wheel_base = None, max_wheel_speed = None, threads = None
     ))]
@@ -299,6 +314,7 @@ impl PySwarm {
         reciprocal: Option<bool>,
         inequalities: Option<bool>,
         #[pyo3(from_py_with = optional_real)] goal_gain: Option<f64>,
+        parked: &str,
         #[pyo3(from_py_with = optional_real)] goal_tolerance: Option<f64>,
         speed_limit: Option<bool>,
         stall_window: Option<i64>,
@@ -324,6 +340,7 @@ impl PySwarm {
             detection,
             gain,
             goal_gain,
+            parked: parked_from(parked)?,
             goal_tolerance,
             stall_distance,
             obstacles: obstacle_shapes(obstacles)?,

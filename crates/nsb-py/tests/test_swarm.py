@@ -212,6 +212,7 @@ def test_unicycle():
         ({"model": "tank"}, r"Swarm: model: unknown model"),
         ({"model": "unicycle"}, r"Swarm: look_ahead: model=\"unicycle\" needs it"),
         ({"look_ahead": 0.1}, r"Swarm: model: look_ahead"),
+        ({"parked": "stop"}, r'Swarm: parked: unknown mode "stop": expected "yield" or "hold"'),
         ({"radius": [[0.5, 0.5]]}, r"Swarm: radius: expected a float or shape \(n,\)"),
     ],
 )
@@ -234,6 +235,47 @@ def test_wrong_types():
         small(obstacles=[1, 2])
     with pytest.raises(TypeError, match="starts"):
         nsb.Swarm("abc", [[0, 0]], radius=0.5, max_speed=1.0, dt=0.1)
+    with pytest.raises(TypeError, match="parked"):
+        small(parked=1)
+
+
+def _pass_a_parked_robot(**kw) -> tuple[np.ndarray, nsb.Swarm]:
+    """Robot A parked on its goal at the origin, robot B from (-10, 0) to
+    (10, 0) straight through it: A's position at every step until no robot
+    runs, and the swarm."""
+    s = nsb.Swarm(
+        [[0.0, 0.0], [-10.0, 0.0]], [[0.0, 0.0], [10.0, 0.0]], radius=0.5, max_speed=1.0, dt=0.1, **kw
+    )
+    assert s.outcomes == ["reached", "running"]
+    a = [s.positions[0]]
+    for _ in range(1000):
+        running = s.step()
+        a.append(s.positions[0])
+        # Arrival is counted once: A stays reached while it gives way.
+        assert s.outcomes[0] == "reached"
+        if not running:
+            break
+    assert s.outcomes == ["reached", "reached"], s.outcomes
+    return np.array(a), s
+
+
+def test_a_parked_robot_yields_and_returns():
+    a, s = _pass_a_parked_robot(parked="yield")
+    off = np.linalg.norm(a, axis=1)
+    # It gives way by more than its goal tolerance (max_speed·dt = 0.1) ...
+    assert off.max() > 0.3, off.max()
+    # ... comes back within it, and the two never touch.
+    assert off[-1] <= 0.1, a[-1]
+    assert s.report["contact_pair_steps"] == 0 and s.report["robots_touched"] == 0
+    # "yield" is the default.
+    b, _ = _pass_a_parked_robot()
+    assert np.array_equal(a, b)
+
+
+def test_a_held_robot_never_moves():
+    a, s = _pass_a_parked_robot(parked="hold")
+    assert (a == 0.0).all(), a[np.abs(a).sum(axis=1).argmax()]
+    assert s.report["robots_touched"] == 0
 
 
 def _rust_circle_report() -> str:

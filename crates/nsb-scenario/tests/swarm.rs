@@ -11,6 +11,7 @@ use nsb_core::Scheme;
 use nsb_core::sim::Outcome;
 use nsb_scenario::scenario::{AnyScenario, ErrorKind, Limits};
 use nsb_scenario::swarm::{SwarmScenario, simulate};
+use nsb_swarm::Parked;
 
 fn circle_swap() -> SwarmScenario {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/circle-swap.toml");
@@ -266,6 +267,10 @@ fn refusals_name_the_key_and_place() {
         ),
         (&with("band = 0.1"), "4:8: swarm.band:"),
         (
+            &with("parked = \"stop\""),
+            "4:10: swarm.parked: unknown parked mode `stop`; expected one of yield, hold",
+        ),
+        (
             &format!("{BASE}[[tasks]]\nkind = \"goal\"\n"),
             "8:1: tasks: a swarm scenario gives no [[tasks]]",
         ),
@@ -351,6 +356,27 @@ fn a_shape_other_than_a_circle_is_inflated_by_its_radius() {
     let gap = |s: &SwarmScenario| s.obstacles()[0].shape.nearest(&p).clearance;
     assert_eq!(gap(&thin), 5.0);
     assert_eq!(gap(&thick), 3.5);
+}
+
+/// `parked` reaches the engine's options: "yield" by default, "hold" when
+/// given; every name the refusal lists is one it takes.
+#[test]
+fn parked_reaches_the_engine() {
+    let parked = |text: &str| {
+        SwarmScenario::from_toml_str(text, "p.toml")
+            .unwrap()
+            .options(Scheme::Nsb)
+            .parked
+    };
+    assert_eq!(parked(BASE), Parked::Yield);
+    assert_eq!(parked(&with("parked = \"hold\"")), Parked::Hold);
+    assert_eq!(parked(&with("parked = \"yield\"")), Parked::Yield);
+    let listed = refusal(&with("parked = \"Hold\""));
+    let names = listed.rsplit("expected one of ").next().unwrap();
+    for name in names.split(", ") {
+        assert!(Parked::from_name(name).is_some(), "{listed}");
+    }
+    assert_eq!(names.split(", ").count(), 2, "{listed}");
 }
 
 #[test]

@@ -479,6 +479,7 @@ class Swarm:
         reciprocal: bool | None = None,
         inequalities: bool | None = None,
         goal_gain: float | None = None,
+        parked: Literal["yield", "hold"] = "yield",
         goal_tolerance: float | None = None,
         speed_limit: bool | None = None,
         stall_window: int | None = None,

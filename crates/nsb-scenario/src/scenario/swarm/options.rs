@@ -7,7 +7,7 @@
 use nsb_core::Param;
 use nsb_core::activation::RuleKind;
 use nsb_core::error::UnknownName;
-use nsb_swarm::{Model, SwarmOptions};
+use nsb_swarm::{Model, Parked, SwarmOptions};
 use toml::Spanned;
 
 use super::super::error::ScenarioError;
@@ -115,6 +115,7 @@ pub(super) fn options(
         reciprocal: flag(&s.reciprocal, d.reciprocal),
         inequalities: flag(&s.inequalities, d.inequalities),
         goal_gain: opt("goal_gain", &s.goal_gain, Param::Gain)?,
+        parked: parked(src, s)?,
         goal_tolerance: opt("goal_tolerance", &s.goal_tolerance, Param::Tolerance)?,
         speed_limit: flag(&s.speed_limit, d.speed_limit),
         stall_window,
@@ -122,6 +123,24 @@ pub(super) fn options(
         model: model(src, s)?,
         jitter: plain("jitter", &s.jitter)?.unwrap_or(d.jitter),
         ..d
+    })
+}
+
+/// `parked` ([`Parked::name`]s).
+fn parked(src: &Source<'_>, s: &RawSwarm) -> Result<Parked, ScenarioError> {
+    let Some(p) = &s.parked else {
+        return Ok(Parked::default());
+    };
+    Parked::from_name(p.get_ref()).ok_or_else(|| {
+        let unknown = UnknownName {
+            what: "parked mode",
+            expected: "yield, hold",
+        };
+        src.invalid(
+            Some(p.span()),
+            "swarm.parked",
+            unknown.given(p.get_ref()).to_string(),
+        )
     })
 }
 

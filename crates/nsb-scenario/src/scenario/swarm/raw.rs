@@ -70,6 +70,8 @@ pub(crate) struct RawSwarm {
     #[serde(default)]
     pub goal_gain: Option<Spanned<f64>>,
     #[serde(default)]
+    pub parked: Option<Spanned<String>>,
+    #[serde(default)]
     pub goal_tolerance: Option<Spanned<f64>>,
     #[serde(default)]
     pub speed_limit: Option<Spanned<bool>>,
