@@ -379,6 +379,35 @@ fn parked_reaches_the_engine() {
     assert_eq!(names.split(", ").count(), 2, "{listed}");
 }
 
+/// Robot 0 parked on its goal at the origin, robot 1 driving through it:
+/// how far robot 0 gets from its goal while robot 1 passes, under the
+/// file's `parked` line.
+fn farthest_a_parked_robot_goes(parked: &str) -> f64 {
+    let text = format!(
+        "[swarm]\nradius = 0.5\nmax_speed = 1.0\n{parked}\n\n\
+         [[swarm.robots]]\nstart = [0.0, 0.0]\ngoal = [0.0, 0.0]\n\n\
+         [[swarm.robots]]\nstart = [-10.0, 0.0]\ngoal = [10.0, 0.0]\n\n\
+         [simulation]\ndt = 0.1\nduration = 60.0\n"
+    );
+    let s = SwarmScenario::from_toml_str(&text, "pass.toml").unwrap();
+    let mut swarm = s.swarm(Scheme::Nsb);
+    let mut farthest = 0.0f64;
+    while swarm.step() && swarm.steps() < s.max_steps() {
+        let [x, y] = swarm.positions()[0];
+        farthest = farthest.max(x.hypot(y));
+    }
+    assert_eq!(swarm.outcomes(), [Outcome::Reached; 2], "{parked}");
+    farthest
+}
+
+#[test]
+fn a_held_robot_stays_put_and_a_yielding_one_gives_way() {
+    assert_eq!(farthest_a_parked_robot_goes("parked = \"hold\""), 0.0);
+    // More than its goal tolerance (one step of travel, 0.1).
+    assert!(farthest_a_parked_robot_goes("parked = \"yield\"") > 0.3);
+    assert!(farthest_a_parked_robot_goes("") > 0.3);
+}
+
 #[test]
 fn unknown_keys_are_syntax_errors_at_their_line() {
     let err = SwarmScenario::from_toml_str(&with("radus = 1.0"), "s.toml").unwrap_err();
