@@ -218,7 +218,7 @@ fn pool_for(threads: Option<i64>) -> PyResult<(Option<Arc<rayon::ThreadPool>>, O
 ///         nearest by gap, at most 11). None: 10.
 ///     clearance: d, the gap kept from neighbours and obstacles. None: 3 V dt.
 ///     detection: thr, the gap within which a neighbour or an obstacle gets
-///         a task. None: d + 6 V dt.
+///         a task. None: d + 3 V dt.
 ///     activation: The keep-apart rule: "damper" (default: a robot outside
 ///         d stays outside), "geometric" (the paper's), "hysteresis", ...
 ///     band: The band of the "hysteresis" and "smooth" rules.
