@@ -104,9 +104,10 @@ class Config:
         gap when it is left at ``None`` (``clearance + 6 V Δt``)."""
         kw: dict[str, Any] = {"scheme": self.scheme, "activation": self.rule}
         if self.detection is None and fastest is not None and dt is not None:
-            step = fastest * dt
-            clearance = self.clearance if self.clearance is not None else 3.0 * step
-            kw["detection"] = clearance + 6.0 * step
+            # In the engine's order of operations (`SwarmOptions::gaps`), so
+            # the gap is the one it derived itself before its default changed.
+            clearance = self.clearance if self.clearance is not None else 3.0 * fastest * dt
+            kw["detection"] = clearance + 6.0 * fastest * dt
         for key in (
             "clearance",
             "detection",
