@@ -23,9 +23,10 @@ Worlds (RVO2's robots: radius 1.5 m, 2 m/s, Δt 0.25 s, 10 neighbours):
 - ``circle``: 20–400 robots evenly on a circle (3.5–10 m apart along it,
   start angles jittered), each to the antipodal point: the symmetric case;
 - ``swap``: 20–250 robots at random points of a square (50–200 m² each,
-  kept 4 m apart), each to another robot's start (a random permutation);
+  bodies kept 1 m apart), each to another robot's start (a random
+  permutation);
 - ``unicycle``: a ``swap`` world of differential-drive robots (look-ahead
-  0.5 m, wheel base 2 m).
+  0.5 m, wheel base 2 m; their look-ahead points' circles kept 1 m apart).
 
 ``python benches/python/swarm_worlds.py [--worlds 150] [--seed 1] [--jobs N] [--no-orca]``
 """
@@ -54,7 +55,7 @@ try:
 except ImportError:
     cKDTree = None
 
-RADIUS, SPEED, DT = 1.5, 2.0, 0.25
+RADIUS, SPEED, DT, LOOK_AHEAD = 1.5, 2.0, 0.25, 0.5
 KINDS = ("circle", "swap", "unicycle")
 
 
@@ -88,7 +89,10 @@ def world(seed: int) -> dict[str, Any]:
     else:
         n = int(rng.integers(20, 251))
         side = math.sqrt(n * rng.uniform(50.0, 200.0))
-        starts = _spread_points(rng, n, side, 2 * RADIUS + 1.0)
+        # 1 m between bodies; a unicycle's look-ahead points (which its tasks
+        # keep apart) 1 m beyond their circles of R = r_i + r_j + 2 b.
+        body = RADIUS + (LOOK_AHEAD if kind == "unicycle" else 0.0)
+        starts = _spread_points(rng, n, side, 2 * body + 1.0)
         goals = starts[rng.permutation(n)]
     return {"kind": kind, "starts": starts, "goals": goals}
 
@@ -121,7 +125,7 @@ class Tally:
 
 def run_nsb(w: dict[str, Any], **options: Any) -> dict[str, Any]:
     """One world under ``nsb.Swarm`` (one thread), counted by the engine."""
-    model = {"model": "unicycle", "look_ahead": 0.5, "wheel_base": 2.0} if w["kind"] == "unicycle" else {}
+    model = {"model": "unicycle", "look_ahead": LOOK_AHEAD, "wheel_base": 2.0} if w["kind"] == "unicycle" else {}
     swarm = nsb.Swarm(
         w["starts"], w["goals"], radius=RADIUS, max_speed=SPEED, dt=DT, neighbours=10, threads=1, **model, **options
     )
