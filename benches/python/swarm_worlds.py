@@ -12,21 +12,26 @@ thread per world and the worlds spread over this machine's cores:
   distance 15 m, 10 neighbours, horizons 10 s), holonomic worlds only.
 
 Per contestant and kind of world it reports the worlds where every robot
-arrived, the robots that never did, the collision pair-steps (centres
-closer than the sum of radii, counted by this script the same way for all),
-the closest pair, the makespan and the stepping time. Arrival: nsb's own
-outcome (within one step of travel); ORCA within its radius at the end, as
-RVO2's example.
+was home at the end, the robots that were not, the collision pair-steps
+(centres closer than the sum of radii: the engine's count for nsb, this
+script's for ORCA, the same test), the closest pair, the makespan and the
+stepping time. Home at the end: nsb's outcome ``reached`` (within one step
+of travel, 0.5 m, at the end: a parked robot pushed farther is on its way
+again); ORCA within its radius (1.5 m) at the end, as RVO2's example.
 
 Worlds (RVO2's robots: radius 1.5 m, 2 m/s, Δt 0.25 s, 10 neighbours):
 
-- ``circle``: 20–400 robots evenly on a circle (3.5–10 m apart along it,
+- ``circle``: 20–400 robots evenly on a circle (5–12 m apart along it,
   start angles jittered), each to the antipodal point: the symmetric case;
-- ``swap``: 20–250 robots at random points of a square (50–200 m² each,
-  bodies kept 1 m apart), each to another robot's start (a random
-  permutation);
+- ``swap``: 20–250 robots at random points of a square (50–200 m² each),
+  each to another robot's start (a random permutation);
 - ``unicycle``: a ``swap`` world of differential-drive robots (look-ahead
-  0.5 m, wheel base 2 m; their look-ahead points' circles kept 1 m apart).
+  0.5 m, wheel base 2 m).
+
+Every world can be finished: starts (so goals) are at least ``2 r + d +
+0.5`` m apart (5 m; a unicycle's ``r`` grown by its look-ahead, which its
+tasks keep apart: 6 m), since nsb keeps ``d`` (1.5 m) between bodies and
+two robots whose goals are closer than ``2 r + d`` cannot both stay home.
 
 ``python benches/python/swarm_worlds.py [--worlds 150] [--seed 1] [--jobs N] [--no-orca]``
 """
@@ -56,6 +61,7 @@ except ImportError:
     cKDTree = None
 
 RADIUS, SPEED, DT, LOOK_AHEAD = 1.5, 2.0, 0.25, 0.5
+CLEARANCE = 3 * SPEED * DT  # nsb's default d
 KINDS = ("circle", "swap", "unicycle")
 
 
@@ -82,17 +88,15 @@ def world(seed: int) -> dict[str, Any]:
     kind = KINDS[seed % 3]
     if kind == "circle":
         n = int(rng.integers(20, 401))
-        radius = n * rng.uniform(3.5, 10.0) / math.tau
+        radius = n * rng.uniform(5.0, 12.0) / math.tau
         angles = np.arange(n) * math.tau / n + rng.normal(0.0, 0.1 / n, n)
         starts = radius * np.column_stack([np.cos(angles), np.sin(angles)])
         goals = -starts
     else:
         n = int(rng.integers(20, 251))
         side = math.sqrt(n * rng.uniform(50.0, 200.0))
-        # 1 m between bodies; a unicycle's look-ahead points (which its tasks
-        # keep apart) 1 m beyond their circles of R = r_i + r_j + 2 b.
         body = RADIUS + (LOOK_AHEAD if kind == "unicycle" else 0.0)
-        starts = _spread_points(rng, n, side, 2 * body + 1.0)
+        starts = _spread_points(rng, n, side, 2 * body + CLEARANCE + 0.5)
         goals = starts[rng.permutation(n)]
     return {"kind": kind, "starts": starts, "goals": goals}
 
@@ -182,7 +186,7 @@ def run_orca(w: dict[str, Any]) -> dict[str, Any] | None:
 
 def d_plus(k: float) -> float:
     """The gap ``d + k V Δt`` with nsb's default ``d = 3 V Δt``."""
-    return (3.0 + k) * SPEED * DT
+    return CLEARANCE + k * SPEED * DT
 
 
 CONTESTANTS: dict[str, Callable[[dict[str, Any]], dict[str, Any] | None]] = {
@@ -219,8 +223,8 @@ def main() -> None:
         f"pyrvo {'present' if pyrvo else 'missing'}; one thread a world, {args.jobs} at once\n"
     )
     print(
-        "| kind | contestant | worlds | every robot arrived | robots never arriving | collision pair-steps "
-        "| closest pair (m) | makespan, median of the worlds all arrived in | stepping time, s |"
+        "| kind | contestant | worlds | every robot home at the end | robots not home | collision pair-steps "
+        "| closest pair (m) | makespan, median of the worlds all came home in | stepping time, s |"
     )
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for kind in (*KINDS, "all"):

@@ -3,6 +3,7 @@
 
 use std::sync::Arc;
 
+use nsb_core::error::UnknownName;
 use nsb_swarm::{Model, Parked, PerRobot, Report, Swarm, SwarmOptions};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
@@ -112,12 +113,9 @@ fn model_from(
 
 /// The mode named `parked` ([`Parked::name`]).
 fn parked_from(parked: &str) -> PyResult<Parked> {
-    Parked::from_name(parked).ok_or_else(|| {
-        invalid(
-            "Swarm: parked",
-            format!("unknown mode {parked:?}: expected \"yield\" or \"hold\""),
-        )
-    })
+    parked
+        .parse()
+        .map_err(|e: UnknownName| invalid("Swarm: parked", e.given(parked)))
 }
 
 /// The static obstacles' shapes, from a sequence of `nsb.Obstacle`; an
@@ -236,8 +234,10 @@ fn pool_for(threads: Option<i64>) -> PyResult<(Option<Arc<rayon::ThreadPool>>, O
 ///     goal_gain: Λ of the goal task. None: 1/dt.
 ///     parked: What a robot does once it has arrived: "yield" (default: it
 ///         keeps stepping its stack, gives way to a neighbour that presses
-///         it and returns to its goal; its outcome stays "reached") or
-///         "hold" (it stops for good, an obstacle the others avoid).
+///         it and returns to its goal; pushed out of its goal tolerance it
+///         is "running" again until it is back) or "hold" (it stops for
+///         good, an obstacle the others avoid). `command` (a simulator
+///         driving the swarm) always holds the robots it says do not run.
 ///     goal_tolerance: Distance within which a robot has arrived (and
 ///         yields or holds there, see parked). None: one step of travel,
 ///         max_speed·dt.
@@ -387,11 +387,12 @@ impl PySwarm {
         })
     }
 
-    /// One step for every running robot, with the GIL released: each
-    /// computes its command from the state at step k, then all move.
+    /// One step for every robot on its way and every parked one that yields,
+    /// with the GIL released: each computes its command from the state at
+    /// step k, then all move.
     ///
     /// Returns:
-    ///     Whether any robot was still running (False: nothing moved).
+    ///     Whether any robot was still on its way (False: nothing moved).
     fn step(&mut self, py: Python<'_>) -> bool {
         py.detach(|| self.step_inner())
     }

@@ -10,6 +10,7 @@ from typing import Any
 os.environ.setdefault("MPLBACKEND", "Agg")
 
 import irsim  # type: ignore[import-untyped]  # noqa: E402
+import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 import yaml  # noqa: E402
 
@@ -159,3 +160,25 @@ def test_irsim_default_robots_need_no_tuning(kinematics: str, tmp_path: Path) ->
     path.write_text(yaml.safe_dump(world))
     env, taken = run(str(path), 1000)
     assert outcome(env) == (10, 10, 0), taken
+
+
+@pytest.mark.parametrize("name", ["circle_10.yaml", "lidar.yaml"])
+def test_the_driver_keeps_the_wider_detection_gap(name: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    # The engine's own default is d + 3 V Δt; in a simulator the driver
+    # passes d + 6 V Δt (both sensing modes), unless the world sets one.
+    import nsb.irsim._driver as driver
+
+    seen: list[dict[str, Any]] = []
+    original = driver.Swarm
+
+    def recording(*args: Any, **kw: Any) -> Any:
+        seen.append({**kw, "max_speed": float(np.max(kw["max_speed"]))})
+        return original(*args, **kw)
+
+    recording.pieces = original.pieces  # type: ignore[attr-defined]
+    monkeypatch.setattr(driver, "Swarm", recording)
+    run(nsb.irsim.world(name), 1)
+    assert seen
+    for kw in seen:
+        v_dt = kw["max_speed"] * kw["dt"]
+        assert kw["detection"] == pytest.approx(3.0 * v_dt + 6.0 * v_dt), kw

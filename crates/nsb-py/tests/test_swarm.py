@@ -212,7 +212,7 @@ def test_unicycle():
         ({"model": "tank"}, r"Swarm: model: unknown model"),
         ({"model": "unicycle"}, r"Swarm: look_ahead: model=\"unicycle\" needs it"),
         ({"look_ahead": 0.1}, r"Swarm: model: look_ahead"),
-        ({"parked": "stop"}, r'Swarm: parked: unknown mode "stop": expected "yield" or "hold"'),
+        ({"parked": "stop"}, r"Swarm: parked: unknown parked mode `stop`; expected one of yield, hold"),
         ({"radius": [[0.5, 0.5]]}, r"Swarm: radius: expected a float or shape \(n,\)"),
     ],
 )
@@ -241,8 +241,8 @@ def test_wrong_types():
 
 def _pass_a_parked_robot(**kw) -> tuple[np.ndarray, nsb.Swarm]:
     """Robot A parked on its goal at the origin, robot B from (-10, 0) to
-    (10, 0) straight through it: A's position at every step until no robot
-    runs, and the swarm."""
+    (10, 0) straight through it: A's position at every step until both are
+    home, and the swarm."""
     s = nsb.Swarm(
         [[0.0, 0.0], [-10.0, 0.0]], [[0.0, 0.0], [10.0, 0.0]], radius=0.5, max_speed=1.0, dt=0.1, **kw
     )
@@ -251,8 +251,10 @@ def _pass_a_parked_robot(**kw) -> tuple[np.ndarray, nsb.Swarm]:
     for _ in range(1000):
         running = s.step()
         a.append(s.positions[0])
-        # Arrival is counted once: A stays reached while it gives way.
-        assert s.outcomes[0] == "reached"
+        # "reached" says where A is: pushed out of its goal tolerance
+        # (max_speed·dt = 0.1) it is on its way again until it is back.
+        home = np.linalg.norm(s.positions[0]) < 0.1
+        assert s.outcomes[0] == ("reached" if home else "running"), (s.positions[0], s.outcomes)
         if not running:
             break
     assert s.outcomes == ["reached", "reached"], s.outcomes

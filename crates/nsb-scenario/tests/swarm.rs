@@ -374,7 +374,7 @@ fn parked_reaches_the_engine() {
     let listed = refusal(&with("parked = \"Hold\""));
     let names = listed.rsplit("expected one of ").next().unwrap();
     for name in names.split(", ") {
-        assert!(Parked::from_name(name).is_some(), "{listed}");
+        assert!(name.parse::<Parked>().is_ok(), "{listed}");
     }
     assert_eq!(names.split(", ").count(), 2, "{listed}");
 }

@@ -263,10 +263,14 @@ impl Agent {
         agent
     }
 
+    /// `‖p − g‖ < tolerance`, bit for bit, without the square root that the
+    /// step's end would wait on.
+    fn home(&self) -> bool {
+        (self.body.position() - self.goal_task.target()).norm_squared() < self.arrival
+    }
+
     fn check_arrival(&mut self) {
-        // `‖p − g‖ < tolerance`, bit for bit, without the square root
-        // that the step's end would wait on.
-        if (self.body.position() - self.goal_task.target()).norm_squared() < self.arrival {
+        if self.home() {
             self.outcome = Outcome::Reached;
             self.velocity = Vector2::zeros();
         }
@@ -305,6 +309,11 @@ impl Agent {
         };
         if self.outcome == Outcome::Running {
             self.check_arrival();
+        } else if !self.home() {
+            // A parked robot pushed out of its tolerance is on its way again
+            // until it is back: `Reached` says where a robot is, so a run
+            // ends only once every robot is home at the same time.
+            self.outcome = Outcome::Running;
         }
         let k = world.step + 1;
         if let (Outcome::Running, Some(window)) = (self.outcome, r.stall_window)

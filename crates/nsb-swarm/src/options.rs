@@ -53,9 +53,10 @@ impl Model {
 pub enum Parked {
     /// It keeps stepping its stack (keep-apart above its goal): it gives way
     /// to a neighbour that presses it and returns to its goal, and it takes
-    /// its half of every avoidance as a running robot does. Its outcome
-    /// stays [`Reached`](nsb_core::sim::Outcome::Reached) (arrival is
-    /// counted once), and the run ends when no robot is still on its way.
+    /// its half of every avoidance as a running robot does. Pushed out of
+    /// its goal tolerance it is [`Running`](nsb_core::sim::Outcome::Running)
+    /// again until it is back, so a run ends only once every robot is home
+    /// at the same time, and the makespan is that step.
     #[default]
     Yield,
     /// It stops for good and stays where it arrived, an obstacle the others
@@ -72,19 +73,31 @@ impl Parked {
             Parked::Hold => "hold",
         }
     }
+}
 
-    /// The mode named `name` (see [`Parked::name`]).
-    ///
-    /// # Example
-    /// ```
-    /// use nsb_swarm::options::Parked;
-    /// assert_eq!(Parked::from_name("hold"), Some(Parked::Hold));
-    /// assert_eq!(Parked::from_name("stop"), None);
-    /// ```
-    pub fn from_name(name: &str) -> Option<Self> {
+/// The mode of a [`Parked::name`], or the names there are.
+///
+/// # Example
+/// ```
+/// use nsb_swarm::Parked;
+/// assert_eq!("hold".parse(), Ok(Parked::Hold));
+/// let err = "stop".parse::<Parked>().unwrap_err();
+/// assert_eq!(
+///     err.given("stop").to_string(),
+///     "unknown parked mode `stop`; expected one of yield, hold"
+/// );
+/// ```
+impl core::str::FromStr for Parked {
+    type Err = nsb_core::error::UnknownName;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
         [Parked::Yield, Parked::Hold]
             .into_iter()
-            .find(|p| p.name() == name)
+            .find(|p| p.name() == s)
+            .ok_or(nsb_core::error::UnknownName {
+                what: "parked mode",
+                expected: "yield, hold",
+            })
     }
 }
 

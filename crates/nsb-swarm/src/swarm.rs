@@ -234,9 +234,11 @@ impl Swarm {
         Ok(swarm)
     }
 
-    /// One step for every running robot: each computes its command from the
+    /// One step for every robot on its way and every parked one that yields
+    /// ([`Parked`](crate::Parked)): each computes its command from the
     /// state at step k (no robot sees another's step k + 1), then all move.
-    /// Returns whether any robot was still running.
+    /// Returns whether any robot was still on its way (a yielding robot
+    /// pushed out of its goal tolerance is on its way again).
     pub fn step(&mut self) -> bool {
         if !self.outcomes.contains(&Outcome::Running) {
             return false;

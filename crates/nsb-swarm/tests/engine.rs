@@ -63,13 +63,15 @@ fn an_arrived_robot_holds_or_gives_way_as_told() {
 #[test]
 fn parked_robots_that_give_way_let_a_walled_in_robot_out() {
     // Robot 0 sets off from inside a cup of ten parked robots (on their
-    // goals, 1.1 m apart on an arc of radius 3 that opens away from its
-    // goal): a local minimum while they hold, a way out once they yield.
+    // goals, 1.39 m apart on an arc of radius 4 that opens away from its
+    // goal: gaps of 0.39 between bodies of 0.5, outside the clearance of
+    // 0.3 but too narrow to pass): a local minimum while they hold, a way
+    // out once they yield.
     let mut starts = vec![[0.0, 0.0]];
     let mut goals = vec![[12.0, 0.0]];
     for k in 0..10 {
         let a = (-90.0 + 20.0 * f64::from(k)).to_radians();
-        starts.push([3.0 * a.cos(), 3.0 * a.sin()]);
+        starts.push([4.0 * a.cos(), 4.0 * a.sin()]);
         goals.push(starts[k as usize + 1]);
     }
     for parked in [Parked::Hold, Parked::Yield] {
@@ -83,6 +85,7 @@ fn parked_robots_that_give_way_let_a_walled_in_robot_out() {
         let robot0 = s.outcomes()[0];
         match parked {
             Parked::Hold => assert_eq!(robot0, Outcome::TimedOut, "{report}"),
+            // And the cup closes again behind it: all home at the end.
             Parked::Yield => assert_eq!(report.reached, 11, "{report}"),
         }
     }
@@ -367,7 +370,15 @@ fn a_grid_of_robots_swaps_through_those_already_home() {
         assert_eq!(report.contacts.pair_steps, 0, "{parked:?}: {report}");
         match parked {
             Parked::Hold => assert!(report.not_arrived() > 20, "{report}"),
-            Parked::Yield => assert_eq!(report.reached, 64, "{report}"),
+            // All home at the end, not only arrived once: the robots that
+            // gave way came back (the tolerance is one step of travel).
+            Parked::Yield => {
+                assert_eq!(report.reached, 64, "{report}");
+                let farthest = (0..64)
+                    .map(|r| distance(s.positions()[r], goals[r]))
+                    .fold(0.0, f64::max);
+                assert!(farthest < 2.0 * 0.25, "{farthest}");
+            }
         }
     }
 }

@@ -2,8 +2,8 @@
 
 use nsb_swarm::{Model, Swarm, SwarmOptions, layout};
 
-/// Everything a run publishes, bit for bit.
-fn fingerprint(options: SwarmOptions, threads: usize) -> (Vec<u64>, String) {
+/// Everything a run of `steps` publishes, bit for bit.
+fn fingerprint(options: SwarmOptions, threads: usize, steps: usize) -> (Vec<u64>, String) {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -12,7 +12,7 @@ fn fingerprint(options: SwarmOptions, threads: usize) -> (Vec<u64>, String) {
         // Two circles of 40 (80 robots: two work chunks per step).
         let (starts, goals) = layout::tiled_circles(2, 40, 8.0, 20.0);
         let mut s = Swarm::new(&starts, &goals, 0.4, 1.0, 0.1, options).unwrap();
-        let report = s.run(200);
+        let report = s.run(steps);
         let mut bits: Vec<u64> = s.positions_flat().iter().map(|x| x.to_bits()).collect();
         bits.extend(s.velocities_flat().iter().map(|x| x.to_bits()));
         (bits, format!("{report:?} {:?}", s.outcomes()))
@@ -30,11 +30,21 @@ fn one_and_two_threads_agree_bit_for_bit() {
         ..SwarmOptions::default()
     };
     for options in [SwarmOptions::default(), unicycle] {
-        let one = fingerprint(options.clone(), 1);
-        let two = fingerprint(options, 2);
+        let one = fingerprint(options.clone(), 1, 200);
+        let two = fingerprint(options, 2, 200);
         assert!(one.0 == two.0, "positions or velocities differ");
         assert_eq!(one.1, two.1);
         // Not vacuous: the robots moved and met.
         assert!(one.1.contains("closest: Some"), "{}", one.1);
     }
+}
+
+#[test]
+fn robots_that_arrive_and_give_way_agree_bit_for_bit_too() {
+    // To the end of the swap, where arrived robots yield to late ones.
+    let one = fingerprint(SwarmOptions::default(), 1, 3000);
+    let two = fingerprint(SwarmOptions::default(), 2, 3000);
+    assert!(one.0 == two.0, "positions or velocities differ");
+    assert_eq!(one.1, two.1);
+    assert!(one.1.contains("reached: 80"), "{}", one.1);
 }

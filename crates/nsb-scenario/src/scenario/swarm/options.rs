@@ -131,11 +131,7 @@ fn parked(src: &Source<'_>, s: &RawSwarm) -> Result<Parked, ScenarioError> {
     let Some(p) = &s.parked else {
         return Ok(Parked::default());
     };
-    Parked::from_name(p.get_ref()).ok_or_else(|| {
-        let unknown = UnknownName {
-            what: "parked mode",
-            expected: "yield, hold",
-        };
+    p.get_ref().parse().map_err(|unknown: UnknownName| {
         src.invalid(
             Some(p.span()),
             "swarm.parked",
