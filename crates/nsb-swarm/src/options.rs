@@ -46,9 +46,9 @@ impl Model {
 /// still has to pass it: in random swaps (each robot to another's start)
 /// the parked robots wall in the late ones, and robots wait in a local
 /// minimum behind a cluster of them until the run times out
-/// (`benches/python/swarm_worlds.py`: with `Hold`, no random swap of 20–250
-/// robots got every robot home). A robot that keeps its stack running gives
-/// way and comes back, as ORCA's agents do.
+/// (`benches/python/swarm_worlds.py`: with `Hold`, 1 random swap of 50, of
+/// 20–250 robots, got every robot home; yielding, all 50). A robot that
+/// keeps its stack running gives way and comes back, as ORCA's agents do.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Parked {
     /// It keeps stepping its stack (keep-apart above its goal): it gives way
@@ -132,12 +132,14 @@ pub struct SwarmOptions {
     /// guarantee (constraints that cannot all hold, see the crate docs).
     pub clearance: Option<f64>,
     /// `thr`, the gap within which a neighbour or an obstacle gets a slot (and
-    /// the damper may act). `None`: `d + 3 V Δt`: two robots close by at
-    /// most `2 V Δt` in a step, so one detected later than that can no
-    /// longer be kept outside `d`; one more step of travel is the margin.
-    /// Larger costs time (more neighbours to test and to keep levels for)
-    /// and only changes which neighbours get a level, and when
-    /// (`benches/python/swarm_worlds.py` compares `3` with `6`).
+    /// the damper may act). `None`: `d + 3 V Δt`. With `speed_limit`, two
+    /// robots close by at most `2 V Δt` in a step, and a level acts in the
+    /// step its neighbour is first within `thr`: one outside `thr` is more
+    /// than `thr − 2 V Δt` away a step later, so `thr ≥ d + 2 V Δt` keeps
+    /// it outside `d`, and the third `V Δt` is margin. Larger costs time
+    /// (more neighbours to test and to keep levels for) and changes which
+    /// neighbours get a level, and when (`benches/python/swarm_worlds.py`
+    /// compares `3` with `6`).
     pub detection: Option<f64>,
     /// When a keep-apart task is active. The default [`Rule::Damper`] keeps
     /// robots outside `d` (see the crate docs); `Rule::Geometric` is the paper's.

@@ -8,6 +8,22 @@ fn distance(a: [f64; 2], b: [f64; 2]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
 }
 
+/// A swarm with the default options but what arrived robots do.
+fn parked_swarm(
+    parked: Parked,
+    starts: &[[f64; 2]],
+    goals: &[[f64; 2]],
+    radius: f64,
+    max_speed: f64,
+    dt: f64,
+) -> Swarm {
+    let options = SwarmOptions {
+        parked,
+        ..SwarmOptions::default()
+    };
+    Swarm::new(starts, goals, radius, max_speed, dt, options).unwrap()
+}
+
 #[test]
 fn robots_that_start_in_contact_are_counted_and_pushed_apart() {
     // Centres 0.6 apart, radii 0.5: overlapping by 0.4 from the start.
@@ -33,11 +49,7 @@ fn an_arrived_robot_holds_or_gives_way_as_told() {
     let starts = [[0.0, 0.0], [-5.0, 0.0]];
     let goals = [[0.0, 0.0], [5.0, 0.0]];
     for parked in [Parked::Hold, Parked::Yield] {
-        let options = SwarmOptions {
-            parked,
-            ..SwarmOptions::default()
-        };
-        let mut s = Swarm::new(&starts, &goals, 0.5, 1.0, 0.1, options).unwrap();
+        let mut s = parked_swarm(parked, &starts, &goals, 0.5, 1.0, 0.1);
         assert_eq!(s.outcomes()[0], Outcome::Reached);
         let mut farthest = 0.0_f64;
         while s.step() {
@@ -75,11 +87,7 @@ fn parked_robots_that_give_way_let_a_walled_in_robot_out() {
         goals.push(starts[k as usize + 1]);
     }
     for parked in [Parked::Hold, Parked::Yield] {
-        let options = SwarmOptions {
-            parked,
-            ..SwarmOptions::default()
-        };
-        let mut s = Swarm::new(&starts, &goals, 0.5, 1.0, 0.1, options).unwrap();
+        let mut s = parked_swarm(parked, &starts, &goals, 0.5, 1.0, 0.1);
         let report = s.run(3000);
         assert_eq!(report.contacts.robots_touched, 0, "{parked:?}: {report}");
         let robot0 = s.outcomes()[0];
@@ -361,11 +369,7 @@ fn a_grid_of_robots_swaps_through_those_already_home() {
         }
     }
     for parked in [Parked::Hold, Parked::Yield] {
-        let options = SwarmOptions {
-            parked,
-            ..SwarmOptions::default()
-        };
-        let mut s = Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, options).unwrap();
+        let mut s = parked_swarm(parked, &starts, &goals, 1.5, 2.0, 0.25);
         let report = s.run(1500);
         assert_eq!(report.contacts.pair_steps, 0, "{parked:?}: {report}");
         match parked {
