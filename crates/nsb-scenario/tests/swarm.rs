@@ -11,6 +11,7 @@ use nsb_core::Scheme;
 use nsb_core::sim::Outcome;
 use nsb_scenario::scenario::{AnyScenario, ErrorKind, Limits};
 use nsb_scenario::swarm::{SwarmScenario, simulate};
+use nsb_swarm::Parked;
 
 fn circle_swap() -> SwarmScenario {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/circle-swap.toml");
@@ -266,6 +267,10 @@ fn refusals_name_the_key_and_place() {
         ),
         (&with("band = 0.1"), "4:8: swarm.band:"),
         (
+            &with("parked = \"stop\""),
+            "4:10: swarm.parked: unknown parked mode `stop`; expected one of yield, hold",
+        ),
+        (
             &format!("{BASE}[[tasks]]\nkind = \"goal\"\n"),
             "8:1: tasks: a swarm scenario gives no [[tasks]]",
         ),
@@ -351,6 +356,56 @@ fn a_shape_other_than_a_circle_is_inflated_by_its_radius() {
     let gap = |s: &SwarmScenario| s.obstacles()[0].shape.nearest(&p).clearance;
     assert_eq!(gap(&thin), 5.0);
     assert_eq!(gap(&thick), 3.5);
+}
+
+/// `parked` reaches the engine's options: "yield" by default, "hold" when
+/// given; every name the refusal lists is one it takes.
+#[test]
+fn parked_reaches_the_engine() {
+    let parked = |text: &str| {
+        SwarmScenario::from_toml_str(text, "p.toml")
+            .unwrap()
+            .options(Scheme::Nsb)
+            .parked
+    };
+    assert_eq!(parked(BASE), Parked::Yield);
+    assert_eq!(parked(&with("parked = \"hold\"")), Parked::Hold);
+    assert_eq!(parked(&with("parked = \"yield\"")), Parked::Yield);
+    let listed = refusal(&with("parked = \"Hold\""));
+    let names = listed.rsplit("expected one of ").next().unwrap();
+    for name in names.split(", ") {
+        assert!(name.parse::<Parked>().is_ok(), "{listed}");
+    }
+    assert_eq!(names.split(", ").count(), 2, "{listed}");
+}
+
+/// Robot 0 parked on its goal at the origin, robot 1 driving through it:
+/// how far robot 0 gets from its goal while robot 1 passes, under the
+/// file's `parked` line.
+fn farthest_a_parked_robot_goes(parked: &str) -> f64 {
+    let text = format!(
+        "[swarm]\nradius = 0.5\nmax_speed = 1.0\n{parked}\n\n\
+         [[swarm.robots]]\nstart = [0.0, 0.0]\ngoal = [0.0, 0.0]\n\n\
+         [[swarm.robots]]\nstart = [-10.0, 0.0]\ngoal = [10.0, 0.0]\n\n\
+         [simulation]\ndt = 0.1\nduration = 60.0\n"
+    );
+    let s = SwarmScenario::from_toml_str(&text, "pass.toml").unwrap();
+    let mut swarm = s.swarm(Scheme::Nsb);
+    let mut farthest = 0.0f64;
+    while swarm.step() && swarm.steps() < s.max_steps() {
+        let [x, y] = swarm.positions()[0];
+        farthest = farthest.max(x.hypot(y));
+    }
+    assert_eq!(swarm.outcomes(), [Outcome::Reached; 2], "{parked}");
+    farthest
+}
+
+#[test]
+fn a_held_robot_stays_put_and_a_yielding_one_gives_way() {
+    assert_eq!(farthest_a_parked_robot_goes("parked = \"hold\""), 0.0);
+    // More than its goal tolerance (one step of travel, 0.1).
+    assert!(farthest_a_parked_robot_goes("parked = \"yield\"") > 0.3);
+    assert!(farthest_a_parked_robot_goes("") > 0.3);
 }
 
 #[test]

@@ -46,16 +46,17 @@ impl Model {
 /// still has to pass it: in random swaps (each robot to another's start)
 /// the parked robots wall in the late ones, and robots wait in a local
 /// minimum behind a cluster of them until the run times out
-/// (`benches/python/swarm_worlds.py`: with `Hold`, no random swap of 20–250
-/// robots got every robot home). A robot that keeps its stack running gives
-/// way and comes back, as ORCA's agents do.
+/// (`benches/python/swarm_worlds.py`: with `Hold`, 1 random swap of 50, of
+/// 20–250 robots, got every robot home; yielding, all 50). A robot that
+/// keeps its stack running gives way and comes back, as ORCA's agents do.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Parked {
     /// It keeps stepping its stack (keep-apart above its goal): it gives way
     /// to a neighbour that presses it and returns to its goal, and it takes
-    /// its half of every avoidance as a running robot does. Its outcome
-    /// stays [`Reached`](nsb_core::sim::Outcome::Reached) (arrival is
-    /// counted once), and the run ends when no robot is still on its way.
+    /// its half of every avoidance as a running robot does. Pushed out of
+    /// its goal tolerance it is [`Running`](nsb_core::sim::Outcome::Running)
+    /// again until it is back, so a run ends only once every robot is home
+    /// at the same time, and the makespan is that step.
     #[default]
     Yield,
     /// It stops for good and stays where it arrived, an obstacle the others
@@ -72,19 +73,31 @@ impl Parked {
             Parked::Hold => "hold",
         }
     }
+}
 
-    /// The mode named `name` (see [`Parked::name`]).
-    ///
-    /// # Example
-    /// ```
-    /// use nsb_swarm::options::Parked;
-    /// assert_eq!(Parked::from_name("hold"), Some(Parked::Hold));
-    /// assert_eq!(Parked::from_name("stop"), None);
-    /// ```
-    pub fn from_name(name: &str) -> Option<Self> {
+/// The mode of a [`Parked::name`], or the names there are.
+///
+/// # Example
+/// ```
+/// use nsb_swarm::Parked;
+/// assert_eq!("hold".parse(), Ok(Parked::Hold));
+/// let err = "stop".parse::<Parked>().unwrap_err();
+/// assert_eq!(
+///     err.given("stop").to_string(),
+///     "unknown parked mode `stop`; expected one of yield, hold"
+/// );
+/// ```
+impl core::str::FromStr for Parked {
+    type Err = nsb_core::error::UnknownName;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
         [Parked::Yield, Parked::Hold]
             .into_iter()
-            .find(|p| p.name() == name)
+            .find(|p| p.name() == s)
+            .ok_or(nsb_core::error::UnknownName {
+                what: "parked mode",
+                expected: "yield, hold",
+            })
     }
 }
 
@@ -119,12 +132,14 @@ pub struct SwarmOptions {
     /// guarantee (constraints that cannot all hold, see the crate docs).
     pub clearance: Option<f64>,
     /// `thr`, the gap within which a neighbour or an obstacle gets a slot (and
-    /// the damper may act). `None`: `d + 3 V Δt`: two robots close by at
-    /// most `2 V Δt` in a step, so one detected later than that can no
-    /// longer be kept outside `d`; one more step of travel is the margin.
-    /// Larger costs time (more neighbours to test and to keep levels for)
-    /// and only changes which neighbours get a level, and when
-    /// (`benches/python/swarm_worlds.py` compares `3` with `6`).
+    /// the damper may act). `None`: `d + 3 V Δt`. With `speed_limit`, two
+    /// robots close by at most `2 V Δt` in a step, and a level acts in the
+    /// step its neighbour is first within `thr`: one outside `thr` is more
+    /// than `thr − 2 V Δt` away a step later, so `thr ≥ d + 2 V Δt` keeps
+    /// it outside `d`, and the third `V Δt` is margin. Larger costs time
+    /// (more neighbours to test and to keep levels for) and changes which
+    /// neighbours get a level, and when (`benches/python/swarm_worlds.py`
+    /// compares `3` with `6`).
     pub detection: Option<f64>,
     /// When a keep-apart task is active. The default [`Rule::Damper`] keeps
     /// robots outside `d` (see the crate docs); `Rule::Geometric` is the paper's.
@@ -146,7 +161,8 @@ pub struct SwarmOptions {
     pub obstacle_escape: Option<f64>,
     /// The reciprocal damper: two running robots each take half of their
     /// avoidance (see the crate docs), so neither overreacts to the other's
-    /// velocity of the step before; a stopped robot is avoided in full.
+    /// velocity of the step before; a robot that does not step (held,
+    /// stuck, timed out, a host's robot that does not run) is avoided in full.
     /// Off, each robot feeds its neighbours' velocities forward in full
     /// (eq. 4) and pairs oscillate.
     pub reciprocal: bool,
