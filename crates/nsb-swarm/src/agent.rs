@@ -172,6 +172,29 @@ pub(crate) struct World<'a> {
     pub recipe: &'a Recipe,
     /// The step being taken, `k`.
     pub step: usize,
+    /// Which robots' published state (point, velocity, outcome) the latest
+    /// publishing changed, if it kept track (see [`World::still`]).
+    pub changed: Option<&'a [bool]>,
+}
+
+impl World<'_> {
+    /// Whether robot i reads at this step what it read at the one before:
+    /// neither it nor any robot in its list or its levels changed at the
+    /// publishing between. A robot that joined its list changed; one that
+    /// left it changed too, and mattered only if it was a candidate, which
+    /// a level follows (every candidate robot is given one).
+    fn still(&self, i: usize, levels: &[KeepApart]) -> bool {
+        let Some(changed) = self.changed else {
+            return false;
+        };
+        let moved = |j: usize| changed.get(j).copied().unwrap_or(true);
+        !moved(i)
+            && self.neighbours.of(i).iter().all(|&j| !moved(j as usize))
+            && levels.iter().all(|l| match l.key() {
+                Key::Robot(j) => !moved(j as usize),
+                Key::Obstacle(_) => true,
+            })
+    }
 }
 
 /// The swarm-wide parameters of every robot's stack, resolved from the options.
@@ -186,8 +209,9 @@ pub(crate) struct Recipe {
     pub detection: f64,
     pub look_ahead: f64,
     pub largest_radius: f64,
-    /// A keep-apart task with everything but its shape, velocity and escape.
-    pub prototype: Obstacle<f64, 2>,
+    /// A neighbour's distance task (see [`neighbour_task`]), without its
+    /// escape: a step reads it as it is, not field by field.
+    pub distance: Distance<f64>,
     pub escape: Option<f64>,
     /// The escape of the levels for static obstacles.
     pub obstacle_escape: Option<f64>,
@@ -195,6 +219,19 @@ pub(crate) struct Recipe {
     pub inequalities: bool,
     pub stall_window: Option<usize>,
     pub parked: Parked,
+}
+
+/// The distance task of a neighbour's level from a keep-apart task with
+/// everything but its shape, velocity and escape: `prototype`, with no escape (each robot's own is set where one is read).
+pub(crate) fn neighbour_task(prototype: &Obstacle<f64, 2>) -> Distance<f64> {
+    Distance {
+        desired: prototype.desired(),
+        detection: prototype.detection(),
+        gain: prototype.gain(),
+        rule: prototype.rule(),
+        reference: prototype.reference(),
+        escape: Escape::None,
+    }
 }
 
 impl Recipe {
@@ -227,6 +264,11 @@ pub(crate) struct Agent {
     arrival: f64,
     pub max_speed: f64,
     pub outcome: Outcome,
+    /// The latest step left the robot as it found it (a parked holonomic
+    /// robot at rest, see [`Rest`]): with what it read unchanged, the next
+    /// would too, so it is skipped. Cleared wherever a robot is changed
+    /// from outside a step ([`Agent::stir`]).
+    quiet: bool,
     /// The keep-apart levels, highest priority first; the goal below them.
     levels: heapless::Vec<KeepApart, LEVELS>,
     /// The escape of the levels for static obstacles (`escape` unless set).
@@ -255,6 +297,7 @@ impl Agent {
             body,
             velocity: Vector2::zeros(),
             outcome: Outcome::Running,
+            quiet: false,
             arrival: below_root(tolerance),
             max_speed,
             stall_distance: 0.0,
@@ -277,18 +320,48 @@ impl Agent {
     }
 
     /// Step k for robot `i`: neighbours and obstacles into the levels, the
-    /// stack's command from the state at step k, then the motion.
-    pub(crate) fn step(&mut self, i: usize, world: &World<'_>) {
-        let r = world.recipe;
-        if !r.steps(self.outcome) {
+    /// stack's command from the state at step k, then the motion. Returns
+    /// whether it stepped (see [`Recipe::steps`]).
+    #[inline]
+    pub(crate) fn step(&mut self, i: usize, world: &World<'_>) -> bool {
+        match self.outcome {
+            Outcome::Running => self.advance(i, world),
+            Outcome::Reached if world.recipe.parked == Parked::Yield => self.park(i, world),
+            _ => return false,
+        }
+        true
+    }
+
+    /// [`Agent::step`] for a robot that has arrived: a parked robot that
+    /// its latest step left as it was, reading what that step read, is at
+    /// a fixed point of the step (the same bits), so it is not stepped.
+    /// Out of line: the robots on their way never pay for it.
+    #[inline(never)]
+    fn park(&mut self, i: usize, world: &World<'_>) {
+        if self.quiet && world.still(i, &self.levels) {
             return;
         }
+        self.quiet = false;
+        let rest = world.changed.and_then(|_| Rest::of(self));
+        self.advance(i, world);
+        self.quiet = rest.is_some_and(|rest| rest.is(self));
+    }
+
+    /// [`Agent::step`] in full, for a robot that steps.
+    #[inline(never)]
+    fn advance(&mut self, i: usize, world: &World<'_>) {
+        let r = world.recipe;
+        debug_assert!(r.steps(self.outcome), "a robot that does not step");
         let p = self.body.position();
+        // The goal's part of the command first: it reads nothing the levels
+        // change, and its square root and division then overlap the gather
+        // instead of holding up every level's test of it.
+        let goal = self.goal(&p, r);
         let mut near = Near::new();
         self.gather(i, &p, world, &mut near);
         self.update_levels(i, world, &near);
         let mut planes = Planes::new();
-        let v = self.command(i, &p, world, &mut planes);
+        let v = self.command(i, &p, goal, world, &mut planes);
         let v = if r.inequalities {
             self.settle(v, &planes)
         } else {
@@ -327,6 +400,18 @@ impl Agent {
         }
     }
 
+    /// Marks the robot changed from outside a step: its next step is taken
+    /// in full (see [`Agent::quiet`](Agent)).
+    pub(crate) fn stir(&mut self) {
+        self.quiet = false;
+    }
+
+    /// Whether its next step may be skipped (see [`Agent::park`]).
+    #[cfg(test)]
+    pub(crate) fn quiet(&self) -> bool {
+        self.quiet
+    }
+
     /// The stack's command at `p`, as nsb-core's `Controller::step` gives it:
     /// the goal, then each keep-apart level from the lowest priority up, each
     /// seeing what the levels below it propose; saturated at the speed limit;
@@ -336,6 +421,7 @@ impl Agent {
         &mut self,
         i: usize,
         p: &Vector2<f64>,
+        goal: Vector2<f64>,
         world: &World<'_>,
         planes: &mut Planes,
     ) -> Vector2<f64> {
@@ -354,35 +440,14 @@ impl Agent {
         let mut pass = Pass {
             ctx: Context {
                 position: *p,
-                lower: Vector2::zeros(),
+                lower: goal,
                 previous: self.previous,
             },
-            params: Distance {
-                desired: 0.0,
-                detection: 0.0,
-                gain: r.prototype.gain(),
-                rule: r.prototype.rule(),
-                reference: r.prototype.reference(),
-                escape: self.escape,
-            },
-            neighbour_zone: Zone {
-                desired: r.prototype.desired(),
-                detection: r.prototype.detection(),
-            },
-            neighbour_escape: self.escape,
-            scheme: r.scheme,
-            dt: r.dt,
+            recipe: r,
+            escape: self.escape,
             planes,
             outputs: heapless::Vec::new(),
         };
-        // Only the strict scheme keeps the goal's output (and evaluates it
-        // again at the end: the task is memoryless); the others read its
-        // velocity alone, so the rest of the output is never built.
-        pass.ctx.lower = pass.scheme.combine(
-            &self.goal_task.evaluate(&pass.ctx),
-            &Tuning::default(),
-            pass.ctx.lower,
-        );
         for level in self.levels.iter_mut().rev() {
             // Each kind of level measured and taken apart: no shape or
             // measure of either kind to pass between them.
@@ -392,14 +457,14 @@ impl Agent {
                     pass.take_neighbour(level, contact, p);
                 }
                 Key::Obstacle(o) => {
-                    pass.params.escape = self.obstacle_escape;
                     let zone = obstacle_zone(i, world);
                     let near = world.obstacles[o as usize].nearest(p);
-                    pass.take_at(level, zone, zone.desired - r.clearance, &near);
+                    let contact = zone.desired - r.clearance;
+                    pass.take_at(level, zone, self.obstacle_escape, contact, &near);
                 }
             }
         }
-        let v = if pass.scheme == Scheme::NsbStrict {
+        let v = if r.scheme == Scheme::NsbStrict {
             let goal = self.goal_task.evaluate(&pass.ctx);
             nsb_core::coordination::nsb::strict(pass.outputs.iter().rev().chain([&goal]))
         } else {
@@ -415,9 +480,28 @@ impl Agent {
         self.previous = if v.x * 0.0 + v.y * 0.0 == 0.0 {
             v
         } else {
-            Vector2::zeros()
+            not_finite()
         };
         self.previous
+    }
+
+    /// The goal's part of the stack's command at `p`: what the goal task
+    /// proposes, combined over nothing below it. Only the strict scheme
+    /// keeps the goal's output (and evaluates it again at the end: the task
+    /// is memoryless); the others read its velocity alone, so the rest of
+    /// the output is never built.
+    #[inline(always)]
+    fn goal(&mut self, p: &Vector2<f64>, r: &Recipe) -> Vector2<f64> {
+        let ctx = Context {
+            position: *p,
+            lower: Vector2::zeros(),
+            previous: self.previous,
+        };
+        r.scheme.combine(
+            &self.goal_task.evaluate(&ctx),
+            &Tuning::default(),
+            ctx.lower,
+        )
     }
 
     /// The nearest neighbours (at most K) and obstacles within the detection
@@ -585,6 +669,63 @@ impl Agent {
     }
 }
 
+/// What a parked holonomic robot's step may change of it: its point, its
+/// velocity, its latest command and its levels, kept to tell whether the
+/// step changed any bit of them (the rest of a parked robot's state a step
+/// only reads; a robot that diverges is no longer parked).
+struct Rest {
+    position: Vector2<f64>,
+    velocity: Vector2<f64>,
+    previous: Vector2<f64>,
+    levels: heapless::Vec<KeepApart, LEVELS>,
+}
+
+impl Rest {
+    /// `a`'s, if it is holonomic (a unicycle's heading and wheels are more).
+    fn of(a: &Agent) -> Option<Self> {
+        match a.body {
+            Body::Holonomic(h) => Some(Self {
+                position: h.position(),
+                velocity: a.velocity,
+                previous: a.previous,
+                levels: a.levels.clone(),
+            }),
+            Body::Unicycle(_) => None,
+        }
+    }
+
+    /// Whether `a` is still at rest here, parked, bit for bit.
+    fn is(&self, a: &Agent) -> bool {
+        a.outcome == Outcome::Reached
+            && same(&self.position, &a.body.position())
+            && same(&self.velocity, &a.velocity)
+            && same(&self.previous, &a.previous)
+            && self.levels.len() == a.levels.len()
+            && self.levels.iter().zip(&a.levels).all(|(x, y)| x.is(y))
+    }
+}
+
+/// Two vectors with the same bits.
+fn same(a: &Vector2<f64>, b: &Vector2<f64>) -> bool {
+    a.x.to_bits() == b.x.to_bits() && a.y.to_bits() == b.y.to_bits()
+}
+
+impl KeepApart {
+    /// Every field the same, bit for bit.
+    fn is(&self, other: &Self) -> bool {
+        let bits = |x: f64| x.to_bits();
+        let side = |m: &Memory<f64>| m.escape_side.map(bits);
+        self.code == other.code
+            && same(&self.centre, &other.centre)
+            && bits(self.radius) == bits(other.radius)
+            && same(&self.velocity, &other.velocity)
+            && self.memory.was_active == other.memory.was_active
+            && side(&self.memory) == side(&other.memory)
+            && bits(self.activation) == bits(other.activation)
+            && bits(self.gap) == bits(other.gap)
+    }
+}
+
 /// The least `x` with `sqrt(x) ≥ t` (for a finite `t > 0`), so that
 /// `sqrt(y) < t ⇔ y < x` for every `y ≥ 0` (NaN and ∞ too): the correctly
 /// rounded square root never decreases, so the `y` whose root is below `t`
@@ -600,6 +741,15 @@ fn below_root(t: f64) -> f64 {
         x = x.next_up();
     }
     x
+}
+
+/// The command in place of one that is not finite: zero, out of line, so
+/// that the test is a branch (inline, the compiler makes a select of it,
+/// a mask built and applied to every command).
+#[cold]
+#[inline(never)]
+fn not_finite() -> Vector2<f64> {
+    Vector2::zeros()
 }
 
 /// [`halfplane::into_disc`] out of line (see [`Agent::settle`]).
