@@ -16,8 +16,8 @@ was home at the end, the robots that were not, the collision pair-steps
 (centres closer than the sum of radii: the engine's count for nsb, this
 script's for ORCA, the same test), the closest pair, the makespan and the
 stepping time. Home at the end: nsb's outcome ``reached`` (within one step
-of travel, 0.5 m, at the end: a parked robot pushed farther is on its way
-again); ORCA within its radius (1.5 m) at the end, as RVO2's example.
+of travel, 0.5 m, or twice the look-ahead, 1 m, for the unicycles, at the
+end: a parked robot pushed farther is on its way again); ORCA within its radius (1.5 m) at the end, as RVO2's example.
 
 Worlds (RVO2's robots: radius 1.5 m, 2 m/s, Δt 0.25 s, 10 neighbours):
 

@@ -240,10 +240,13 @@ fn pool_for(threads: Option<i64>) -> PyResult<(Option<Arc<rayon::ThreadPool>>, O
 ///         driving the swarm) always holds the robots it says do not run.
 ///     goal_tolerance: Distance within which a robot has arrived (and
 ///         yields or holds there, see parked). None: one step of travel,
-///         max_speed·dt.
+///         max_speed·dt (at least twice a unicycle's look-ahead).
 ///     speed_limit: Whether each command is saturated at the robot's max
 ///         speed. None: True.
-///     stall_window: The stall detector's window in steps. None: no detector.
+///     stall_window: The stall detector's window in steps: a robot on its
+///         way that moves less than stall_distance over it, farther than
+///         stall_distance from its goal at its end, is "stuck" and stops.
+///         None: no detector.
 ///     stall_distance: Movement below which a robot is stuck over the
 ///         window. None: its radius.
 ///     jitter: Deterministic spread of cruising speeds in [0, 1] (breaks the

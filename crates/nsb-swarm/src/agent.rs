@@ -274,7 +274,13 @@ pub(crate) struct Agent {
     /// The escape of the levels for static obstacles (`escape` unless set).
     pub obstacle_escape: Escape<f64>,
     pub stall_distance: f64,
-    checkpoint: Vector2<f64>,
+    /// Where the stall window began; `None`: a window begins at the next
+    /// boundary, untested (the robot has just set off again, see
+    /// [`Agent::depart`]).
+    checkpoint: Option<Vector2<f64>>,
+    /// The steps skipped at rest, for the tests that they are taken.
+    #[cfg(test)]
+    pub(crate) skipped: usize,
 }
 
 impl Agent {
@@ -293,7 +299,9 @@ impl Agent {
             obstacle_escape: escape,
             speed_limit,
             previous: Vector2::zeros(),
-            checkpoint: body.position(),
+            checkpoint: Some(body.position()),
+            #[cfg(test)]
+            skipped: 0,
             body,
             velocity: Vector2::zeros(),
             outcome: Outcome::Running,
@@ -339,6 +347,10 @@ impl Agent {
     #[inline(never)]
     fn park(&mut self, i: usize, world: &World<'_>) {
         if self.quiet && world.still(i, &self.levels) {
+            #[cfg(test)]
+            {
+                self.skipped += 1;
+            }
             return;
         }
         self.quiet = false;
@@ -386,18 +398,33 @@ impl Agent {
             // A parked robot pushed out of its tolerance is on its way again
             // until it is back: `Reached` says where a robot is, so a run
             // ends only once every robot is home at the same time.
-            self.outcome = Outcome::Running;
+            self.depart();
         }
         let k = world.step + 1;
         if let (Outcome::Running, Some(window)) = (self.outcome, r.stall_window)
             && k.is_multiple_of(window)
         {
-            if (moved - self.checkpoint).norm() < self.stall_distance {
+            // Nearer its goal than the progress a window asks for, a robot
+            // cannot make that progress: held there (pushed off its goal by
+            // a passing neighbour, say), it is not in a local minimum.
+            if let Some(from) = self.checkpoint
+                && (moved - from).norm() < self.stall_distance
+                && (moved - self.goal_task.target()).norm() >= self.stall_distance
+            {
                 self.outcome = Outcome::Stuck;
                 self.velocity = Vector2::zeros();
             }
-            self.checkpoint = moved;
+            self.checkpoint = Some(moved);
         }
+    }
+
+    /// An arrived robot on its way again (pushed out of its goal tolerance,
+    /// or given a new goal). Its stall window restarts: measured from where
+    /// it stood before it arrived, a robot pushed a little off its goal
+    /// would be stuck at the next window's end, having travelled nothing.
+    pub(crate) fn depart(&mut self) {
+        self.outcome = Outcome::Running;
+        self.checkpoint = None;
     }
 
     /// Marks the robot changed from outside a step: its next step is taken

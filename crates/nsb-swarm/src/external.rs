@@ -124,6 +124,13 @@ impl Swarm {
         let running: Vec<bool> = self.running.clone();
         self.step();
         self.recipe.parked = parked;
+        // Who runs, as the swarm's own steps will read it (the step above
+        // published it under `Hold`); that publishing tracked nothing, so
+        // the next step skips no robot and these flags need no tracking.
+        let recipe = &self.recipe;
+        for (running, outcome) in self.running.iter_mut().zip(&self.outcomes) {
+            *running = recipe.steps(*outcome);
+        }
         let mut commands = vec![Command::default(); n];
         let dt = self.recipe.dt;
         for (i, c) in commands.iter_mut().enumerate() {

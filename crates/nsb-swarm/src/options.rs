@@ -134,7 +134,8 @@ pub struct SwarmOptions {
     /// `thr`, the gap within which a neighbour or an obstacle gets a slot (and
     /// the damper may act). `None`: `d + 3 V Δt`. With `speed_limit`, two
     /// robots close by at most `2 V Δt` in a step, and a level acts in the
-    /// step its neighbour is first within `thr`: one outside `thr` is more
+    /// step its neighbour is first within `thr` (if it is among the `K`
+    /// nearest, see `neighbours`): one outside `thr` is more
     /// than `thr − 2 V Δt` away a step later, so `thr ≥ d + 2 V Δt` keeps
     /// it outside `d`, and the third `V Δt` is margin. Larger costs time
     /// (more neighbours to test and to keep levels for) and changes which
@@ -185,9 +186,11 @@ pub struct SwarmOptions {
     /// Saturates each robot's command at its max speed (the goal task always
     /// is). Off, keep-apart tasks may push a robot faster than that.
     pub speed_limit: bool,
-    /// The stall detector's window in steps: a robot that moves less than
-    /// `stall_distance` over that many steps is stuck, stops and stays as an
-    /// obstacle. `None` (the default): no detector, since a robot waiting
+    /// The stall detector's window in steps: a robot on its way that moves
+    /// less than `stall_distance` over that many steps, and is not within
+    /// `stall_distance` of its goal at the window's end, is stuck, stops
+    /// and stays as an obstacle (a window restarts when an arrived robot
+    /// sets off again). `None` (the default): no detector, since a robot waiting
     /// its turn in a crowd is not in a local minimum, and stopping it for
     /// good makes it an obstacle that blocks the others.
     pub stall_window: Option<usize>,

@@ -40,12 +40,11 @@ fn a_skipped_step_is_the_step() {
     };
     let mut skipping = Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, options.clone()).unwrap();
     let mut full = Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, options).unwrap();
-    let (mut skipped, mut parked) = (0, 0);
+    let mut parked = 0;
     for k in 0..2000 {
         for a in &mut full.agents {
             a.stir();
         }
-        let quiet = skipping.agents.iter().filter(|a| a.quiet()).count();
         parked += skipping
             .outcomes()
             .iter()
@@ -53,16 +52,16 @@ fn a_skipped_step_is_the_step() {
             .count();
         let (a, b) = (skipping.step(), full.step());
         assert_eq!(a, b, "step {k}");
-        // Robots quiet before the step and still so after it were skipped
-        // (or stepped to where they were).
-        skipped += quiet.min(skipping.agents.iter().filter(|a| a.quiet()).count());
         assert!(state(&skipping) == state(&full), "step {k}");
         if !a {
             break;
         }
     }
     assert!(skipping.outcomes().iter().all(|o| *o == Outcome::Reached));
-    // The test is not vacuous: most parked robot-steps were skipped.
+    // The test is not vacuous: most parked robot-steps were skipped, and
+    // the swarm stepping in full skipped none.
+    let skipped: usize = skipping.agents.iter().map(|a| a.skipped).sum();
+    assert_eq!(full.agents.iter().map(|a| a.skipped).sum::<usize>(), 0);
     assert!(
         skipped * 2 > parked && parked > 1000,
         "{skipped} of {parked}"
@@ -108,6 +107,7 @@ fn a_robot_changed_from_outside_steps_again() {
     }
     let quiet: Vec<usize> = (0..40).filter(|&i| skipping.agents[i].quiet()).collect();
     assert!(quiet.len() > 10, "{quiet:?}");
+    assert!(skipping.agents.iter().any(|a| a.skipped > 0));
     let (parked, beside) = (quiet[0], quiet[quiet.len() / 2]);
     // A parked robot sent elsewhere and an obstacle moved into the ring.
     for s in [&mut skipping, &mut full] {
@@ -125,5 +125,42 @@ fn a_robot_changed_from_outside_steps_again() {
     }
     for _ in 0..200 {
         step(&mut skipping, &mut full);
+    }
+}
+
+/// Robots that `run` times out stop outside a step's publishing: their
+/// parked neighbours, which shared the gap with them while they ran, must
+/// see them stop (the next step skips no robot).
+#[test]
+fn robots_timed_out_by_run_are_seen_to_stop() {
+    // Robots 0 and 1 parked 0.45 apart (within the detection gap, sharing
+    // it), robot 2 on a long way far from them (the swarm steps while they
+    // come to rest), robot 3 parked far away.
+    let starts = [[0.0, 0.0], [1.45, 0.0], [50.0, 0.0], [-50.0, 0.0]];
+    let mut goals = starts;
+    goals[2] = [50.0, 100.0];
+    let options = SwarmOptions::default();
+    let mut skipping = Swarm::new(&starts, &goals, 0.5, 1.0, 0.1, options.clone()).unwrap();
+    let mut full = Swarm::new(&starts, &goals, 0.5, 1.0, 0.1, options).unwrap();
+    let mut k = 0;
+    while !(skipping.agents[0].quiet() && skipping.agents[1].quiet()) {
+        assert!(skipping.step() && full.step() && k < 100);
+        k += 1;
+    }
+    // Robot 1 sets off and is timed out at once (robot 2 with it); robot 3
+    // sets off so that the swarm steps again.
+    for s in [&mut skipping, &mut full] {
+        s.set_goal(1, [1.45, 30.0]).unwrap();
+        s.run(0);
+        s.set_goal(3, [-50.0, 30.0]).unwrap();
+    }
+    assert_eq!(skipping.outcomes()[1], Outcome::TimedOut);
+    assert_eq!(skipping.velocities()[1], [0.0, 0.0]);
+    for k in 0..3 {
+        for a in &mut full.agents {
+            a.stir();
+        }
+        assert_eq!(skipping.step(), full.step(), "step {k}");
+        assert!(state(&skipping) == state(&full), "step {k}");
     }
 }

@@ -303,18 +303,30 @@ impl Swarm {
                 break;
             }
         }
-        for ((a, o), m) in self
-            .agents
+        let published = self
+            .outcomes
             .iter_mut()
-            .zip(&mut self.outcomes)
-            .zip(&mut self.moved)
+            .zip(&mut self.velocities)
+            .zip(&mut self.running);
+        let mut stopped = false;
+        for ((a, m), ((o, v), running)) in
+            self.agents.iter_mut().zip(&mut self.moved).zip(published)
         {
             if a.outcome == Outcome::Running {
                 a.outcome = Outcome::TimedOut;
                 a.velocity = Vector2::zeros();
                 *o = Outcome::TimedOut;
+                *v = [0.0; 2];
+                *running = false;
                 *m = Moved::of(a);
+                stopped = true;
             }
+        }
+        if stopped {
+            // Published here, not by a publishing: `changed` cannot tell the
+            // neighbours of these robots that they stopped (and stopped
+            // sharing their gaps), so the next step skips no robot.
+            self.tracked = false;
         }
         self.report()
     }
@@ -504,7 +516,7 @@ impl Swarm {
             .set_target(target)
             .map_err(robot_err(i, "goals"))?;
         if a.outcome == Outcome::Reached {
-            a.outcome = Outcome::Running;
+            a.depart();
         }
         a.stir();
         self.goals[i] = goal;

@@ -179,6 +179,33 @@ fn static_obstacles_are_kept_clear_of_with_the_body() {
     assert!(closest > 0.5, "{closest}");
 }
 
+/// A parked robot pushed off its goal sets off again with a fresh stall
+/// window: measured from where it stood before it arrived (here its start,
+/// its goal), the few centimetres it was pushed would read as a stall.
+#[test]
+fn a_robot_pushed_off_its_goal_is_not_stuck() {
+    let starts = [[0.0, 0.0], [-10.0, 0.0]];
+    let goals = [[0.0, 0.0], [10.0, 0.0]];
+    // (outcomes at the end, steps, whether robot 0 was ever on its way)
+    let run = |stall_window| {
+        let options = SwarmOptions {
+            stall_window,
+            ..SwarmOptions::default()
+        };
+        let mut s = Swarm::new(&starts, &goals, 0.5, 1.0, 0.1, options).unwrap();
+        let mut left = false;
+        while s.step() && s.steps() < 2000 {
+            left |= s.outcomes()[0] == Outcome::Running;
+        }
+        (s.outcomes().to_vec(), s.steps(), left)
+    };
+    let (outcomes, steps, left) = run(Some(20));
+    assert!(left, "robot 0 was never pushed off its goal");
+    assert_eq!(outcomes, [Outcome::Reached; 2], "step {steps}");
+    // The detector judged nothing else: the run without it is the same.
+    assert_eq!(run(None), (outcomes, steps, left));
+}
+
 #[test]
 fn the_stall_detector_stops_a_robot_in_a_local_minimum() {
     // Goal straight behind a long wall, no escape: NSB alone stalls (the paper's

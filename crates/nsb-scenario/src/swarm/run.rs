@@ -72,8 +72,12 @@ pub fn simulate(scenario: &SwarmScenario, scheme: Scheme) -> SwarmTrace {
             let (dx, dy) = (now[i][0] - previous[i][0], now[i][1] - previous[i][1]);
             path[i] += dx.hypot(dy);
         }
+        // The step from which a robot stayed home: a parked robot that
+        // yields may be pushed out of its tolerance and arrive again.
         for (a, o) in arrival.iter_mut().zip(swarm.outcomes()) {
-            if a.is_none() && *o == Outcome::Reached {
+            if *o != Outcome::Reached {
+                *a = None;
+            } else if a.is_none() {
                 *a = Some(taken);
             }
         }
