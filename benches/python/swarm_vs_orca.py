@@ -11,7 +11,12 @@ Timed: only the stepping calls (agent-steps per second over the first 500
 steps, when no robot has arrived yet, and over the whole run, in which nsb's
 parked robots cost almost nothing while ORCA's still compute) (``Swarm.step``, ``RVOSimulator.do_step``,
 the NumPy controller's step); pyrvo's per-agent Python calls (preferred
-velocities in, positions out) are not charged to it. Counted by this script
+velocities in, positions out) are not charged to it. Each contestant runs
+twice from the same start: once counted, once timed with nothing of this
+script's between the steps (the count's k-d tree over every state would
+evict the caches between two steps; the last column is the median rate of
+the counted run, for comparison), and both runs must end in the same state.
+Counted by this script
 in the same way for every contestant, at every state: collisions (pairs
 closer than the sum of radii, 3 m: pair-steps and robots ever touched), the
 closest pair, steps until all arrived (nsb: its own goal tolerance, one step
@@ -237,20 +242,31 @@ def crowd(n: int, per_circle: int, circle: float):
 
 
 def race(kind, layout, max_steps: int, threads):
+    """Two runs of the same contestant from the same start: a counted run
+    (collisions, closest pair and arrivals at every state, which sets the
+    number of steps) and a timed run of that many steps with nothing of this
+    script's between them. Both trajectories must end in the same state."""
     starts, goals, keys = layout
     n = len(starts)
     c = kind(starts, goals, threads, keys)
     tally = Tally(n)
     tally.record(c.positions())
-    seconds, steps, makespan = [], 0, None
+    counted, steps, makespan = [], 0, None
     for k in range(1, max_steps + 1):
-        seconds.append(c.step())
+        counted.append(c.step())
         steps = k
-        p = c.positions()
-        tally.record(p)
+        tally.record(c.positions())
         if c.arrived().all():
             makespan = k
             break
+    # Timed apart: the count's k-d tree over every state evicts the caches
+    # between two steps, which ORCA's own per-agent calls do anyway but
+    # nsb's step does not need (at 16 000 agents it halved nsb's median
+    # rate and left ORCA's as it was: the "with the count" column).
+    timed = kind(starts, goals, threads, keys)
+    seconds = [timed.step() for _ in range(steps)]
+    if not np.array_equal(timed.positions(), c.positions()):
+        raise SystemExit(f"{c.name}: the timed run did not end where the counted one did")
     total = sum(seconds)
     # While every robot is still running (none can arrive before step 800 on
     # the 200 m circle): the cost of a step with no parked robots in it.
@@ -264,6 +280,7 @@ def race(kind, layout, max_steps: int, threads):
         # The median step while all run: what a step costs when this process
         # has the core (a loaded machine preempts it; means absorb that).
         "busy_median_rate": n / statistics.median(busy),
+        "counted_median_rate": n / statistics.median(counted[:BUSY_STEPS]),
         "steps": steps,
         "makespan": makespan,
         "never": int((~c.arrived()).sum()),
@@ -346,10 +363,11 @@ def main() -> int:
         f"| robots | contestant | agent-steps/s, median step of the first {BUSY_STEPS} "
         f"| agent-steps/s, first {BUSY_STEPS} steps | agent-steps/s, whole run "
         "| median step | all arrived at | never arrived "
-        "| collision pair-steps | robots touched | closest pair |"
+        "| collision pair-steps | robots touched | closest pair "
+        f"| agent-steps/s, median step of the first {BUSY_STEPS}, with the count between steps |"
     )
     print(header)
-    print("|" + " --- |" * 11)
+    print("|" + " --- |" * 12)
     layouts = [(f"{k * per_circle}", tiled_circles(k, per_circle, circle, SPACING), max_steps) for k in copies]
     layouts += [
         (f"{k * per_circle} (first {args.capped_steps} steps)", tiled_circles(k, per_circle, circle, SPACING), args.capped_steps)
@@ -369,7 +387,8 @@ def main() -> int:
                 f"| {label} | {r['contestant']} | {r['busy_median_rate'] / 1e6:.3f} M "
                 f"| {r['busy_rate'] / 1e6:.3f} M | {r['rate'] / 1e6:.3f} M | "
                 f"{r['median_step_us']:.0f} µs | {r['makespan'] or '—'} | {r['never'] if cap == max_steps else '—'} | "
-                f"{r['pair_steps']} | {r['touched']} | {r['closest']:.4f} m |",
+                f"{r['pair_steps']} | {r['touched']} | {r['closest']:.4f} m "
+                f"| {r['counted_median_rate'] / 1e6:.3f} M |",
                 flush=True,
             )
         by = {r["contestant"]: r for r in rows}
@@ -385,7 +404,8 @@ def main() -> int:
                 print(
                     f"|   | {kind.name} / ORCA | {nsb_r['busy_median_rate'] / orca['busy_median_rate']:.2f}× "
                     f"| {nsb_r['busy_rate'] / orca['busy_rate']:.2f}× "
-                    f"| {nsb_r['rate'] / orca['rate']:.2f}× | | {span} | | | | |",
+                    f"| {nsb_r['rate'] / orca['rate']:.2f}× | | {span} | | | | "
+                    f"| {nsb_r['counted_median_rate'] / orca['counted_median_rate']:.2f}× |",
                     flush=True,
                 )
     if args.phases > 0 and first_rows:

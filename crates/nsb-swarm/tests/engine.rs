@@ -179,9 +179,11 @@ fn static_obstacles_are_kept_clear_of_with_the_body() {
     assert!(closest > 0.5, "{closest}");
 }
 
-/// A parked robot pushed off its goal sets off again with a fresh stall
-/// window: measured from where it stood before it arrived (here its start,
-/// its goal), the few centimetres it was pushed would read as a stall.
+/// A parked robot pushed off its goal by a passing neighbour is not stuck:
+/// within `stall_distance` of its goal it is never judged, and its window
+/// restarts when it sets off (measured from where it stood before it
+/// arrived, here its start and goal, the few centimetres it was pushed
+/// read as a stall).
 #[test]
 fn a_robot_pushed_off_its_goal_is_not_stuck() {
     let starts = [[0.0, 0.0], [-10.0, 0.0]];
