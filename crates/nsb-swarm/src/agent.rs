@@ -724,17 +724,18 @@ impl Rest {
     /// Whether `a` is still at rest here, parked, bit for bit.
     fn is(&self, a: &Agent) -> bool {
         a.outcome == Outcome::Reached
-            && same(&self.position, &a.body.position())
-            && same(&self.velocity, &a.velocity)
-            && same(&self.previous, &a.previous)
+            && same(self.position, a.body.position())
+            && same(self.velocity, a.velocity)
+            && same(self.previous, a.previous)
             && self.levels.len() == a.levels.len()
             && self.levels.iter().zip(&a.levels).all(|(x, y)| x.is(y))
     }
 }
 
-/// Two vectors with the same bits.
-fn same(a: &Vector2<f64>, b: &Vector2<f64>) -> bool {
-    a.x.to_bits() == b.x.to_bits() && a.y.to_bits() == b.y.to_bits()
+/// Two planar vectors (nalgebra's or published `[x, y]`) with the same bits.
+pub(crate) fn same(a: impl Into<[f64; 2]>, b: impl Into<[f64; 2]>) -> bool {
+    let (a, b) = (a.into(), b.into());
+    a[0].to_bits() == b[0].to_bits() && a[1].to_bits() == b[1].to_bits()
 }
 
 impl KeepApart {
@@ -743,9 +744,9 @@ impl KeepApart {
         let bits = |x: f64| x.to_bits();
         let side = |m: &Memory<f64>| m.escape_side.map(bits);
         self.code == other.code
-            && same(&self.centre, &other.centre)
+            && same(self.centre, other.centre)
             && bits(self.radius) == bits(other.radius)
-            && same(&self.velocity, &other.velocity)
+            && same(self.velocity, other.velocity)
             && self.memory.was_active == other.memory.was_active
             && side(&self.memory) == side(&other.memory)
             && bits(self.activation) == bits(other.activation)

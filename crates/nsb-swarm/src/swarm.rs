@@ -348,9 +348,7 @@ impl Swarm {
         if self.tracked {
             // Before the published state is overwritten: what a robot reads
             // of each other (see `World::still`).
-            let same = |a: &[f64; 2], b: &[f64; 2]| {
-                a[0].to_bits() == b[0].to_bits() && a[1].to_bits() == b[1].to_bits()
-            };
+            use crate::agent::same;
             let published = self
                 .positions
                 .iter()
@@ -364,8 +362,8 @@ impl Swarm {
                     *outcome != Outcome::Diverged
                 } else {
                     m.outcome != *outcome
-                        || !same(&m.position, position)
-                        || !same(&m.velocity, velocity)
+                        || !same(m.position, *position)
+                        || !same(m.velocity, *velocity)
                 };
             }
         }
