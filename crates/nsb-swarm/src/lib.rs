@@ -11,6 +11,7 @@ pub mod halfplane;
 pub mod layout;
 mod neighbours;
 pub mod options;
+mod pages;
 pub mod report;
 mod swarm;
 

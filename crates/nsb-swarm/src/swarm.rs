@@ -207,6 +207,8 @@ impl Swarm {
             });
         }
         let mut agents = Vec::with_capacity(n);
+        // Before the robots are written: the pages are huge from the start.
+        crate::pages::advise_huge(&agents);
         for i in 0..n {
             let start = Vector2::from(starts[i]);
             let goal = Vector2::from(goals[i]);
