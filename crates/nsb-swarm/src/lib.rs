@@ -12,6 +12,7 @@ pub mod layout;
 mod neighbours;
 pub mod options;
 mod pages;
+mod prefetch;
 pub mod report;
 mod swarm;
 

@@ -25,6 +25,7 @@ use crate::error::SwarmError;
 use crate::grid::Grid;
 use crate::neighbours::Neighbours;
 use crate::options::{MAX_TASKS, Model, Parked, SwarmOptions};
+use crate::prefetch;
 use crate::report::Report;
 
 // A child of this module, so that the external-simulator API reaches the
@@ -272,7 +273,12 @@ impl Swarm {
             changed: self.tracked.then_some(&self.changed[..]),
         };
         let step_chunk = |(c, (chunk, moved)): (usize, (&mut [Agent], &mut [Moved]))| {
+            // Robots are contiguous across chunks: the address `AHEAD`
+            // robots on may be the next chunk's (or past the last robot:
+            // a prefetch never faults).
+            let ahead = chunk.as_ptr().wrapping_add(prefetch::AHEAD);
             for (o, (a, m)) in chunk.iter_mut().zip(moved).enumerate() {
+                prefetch::ask(ahead.wrapping_add(o).cast());
                 if a.step(c * CHUNK + o, &world) {
                     *m = Moved::of(a);
                 }
