@@ -71,9 +71,17 @@ impl Body {
         }
     }
 
-    fn apply(&mut self, v: &Vector2<f64>, dt: f64) {
+    /// Moves the controlled point by `v dt`; with `exact`, a unicycle's
+    /// wheels are set for that displacement over its Euler step (see
+    /// [`Drive::command`]), else by the look-ahead model's continuous-time
+    /// inverse.
+    fn apply(&mut self, v: &Vector2<f64>, dt: f64, exact: bool) {
         match self {
             Body::Holonomic(r) => r.apply(v, dt),
+            Body::Unicycle(r) if exact => {
+                let command = Drive::command(r, *v, dt);
+                r.apply(&command, dt);
+            }
             Body::Unicycle(r) => r.apply(v, dt),
         }
     }
@@ -219,6 +227,12 @@ pub(crate) struct Recipe {
     pub inequalities: bool,
     pub stall_window: Option<usize>,
     pub parked: Parked,
+    /// The swarm moves its robots itself (its own steps), by nsb-core's
+    /// Euler step: a unicycle's command is then sought within its wheels'
+    /// reach and realised exactly over the step (see `drive`). Off while a
+    /// host's [`Swarm::command`](crate::Swarm::command) steps it: the host
+    /// moves the robots by its own model and limits.
+    pub own_motion: bool,
 }
 
 /// The distance task of a neighbour's level from a keep-apart task with
@@ -375,11 +389,11 @@ impl Agent {
         let mut planes = Planes::new();
         let v = self.command(i, &p, goal, world, &mut planes);
         let v = if r.inequalities {
-            self.settle(v, &planes)
+            self.settle(v, &planes, r)
         } else {
             v
         };
-        self.body.apply(&v, r.dt);
+        self.body.apply(&v, r.dt, r.own_motion);
         let moved = self.body.position();
         if !nsb_core::limits::in_range(&moved) {
             self.outcome = Outcome::Diverged;
@@ -608,7 +622,8 @@ impl Agent {
     /// The keep-apart level enforced as inequalities over the stack's command
     /// `v` (see [`crate::halfplane`]): every detected neighbour's and
     /// obstacle's damper constraint `r̂·v ≥ λ (d − σ) + r̂·u`, nearest first.
-    fn settle(&self, v: Vector2<f64>, planes: &Planes) -> Vector2<f64> {
+    fn settle(&self, v: Vector2<f64>, planes: &Planes, r: &Recipe) -> Vector2<f64> {
+        let (dt, own_motion) = (r.dt, r.own_motion);
         let max_speed = self.max_speed.min(1e9);
         // A branch, not the select the compiler makes of `into_disc`
         // inline: a sparse swarm's command is rarely clipped, and the
@@ -618,6 +633,12 @@ impl Agent {
         } else {
             v
         };
+        // A unicycle's command is also what its wheels can do (see `drive`).
+        let drive = match &self.body {
+            Body::Unicycle(u) if own_motion => Drive::of(u, dt),
+            _ => None,
+        };
+        let clipped = drive.map_or(clipped, |d| d.clip(clipped));
         // Where no plane binds the command (most robots of a sparse swarm),
         // the pass keeps it as it is: no order to build.
         let binds = planes.iter().any(|l| {
@@ -645,8 +666,12 @@ impl Agent {
             }
             order[at] = k;
         }
-        // The contact guards first, then the dampers, each nearest first.
+        // A unicycle's reach first (what no damper may ask beyond), then
+        // the contact guards, then the dampers, each nearest first.
         let mut sorted = heapless::Vec::<HalfPlane, { halfplane::MAX_PLANES }>::new();
+        for plane in drive.iter().flat_map(Drive::planes) {
+            let _ = sorted.push(plane);
+        }
         for &k in &order {
             if let Some(bound) = planes[k].guard {
                 let _ = sorted.push(HalfPlane {
@@ -798,9 +823,11 @@ fn obstacle_zone(i: usize, world: &World<'_>) -> Zone {
     }
 }
 
+mod drive;
 mod near;
 mod pass;
 
+use drive::Drive;
 use near::{Candidate, Near, Nearest};
 use pass::{Pass, Zone, follow};
 

@@ -120,10 +120,15 @@ impl Swarm {
         // The host says who runs: one that does not is held (an obstacle
         // moved by the host), whatever the swarm's own runs do on arrival.
         let parked = std::mem::replace(&mut self.recipe.parked, Parked::Hold);
+        // The host moves the robots, by its own model and limits: the
+        // commands are the look-ahead model's, not set for the swarm's
+        // own Euler step and wheel limit.
+        self.recipe.own_motion = false;
         self.publish();
         let running: Vec<bool> = self.running.clone();
         self.step();
         self.recipe.parked = parked;
+        self.recipe.own_motion = true;
         // Who runs, as the swarm's own steps will read it (the step above
         // published it under `Hold`); that publishing tracked nothing, so
         // the next step skips no robot and these flags need no tracking.

@@ -34,8 +34,9 @@ impl HalfPlane {
 const EPS: f64 = 1e-12;
 
 /// The most half-planes [`solve`] takes (two per keep-apart level: the
-/// contact guard and the damper); any beyond are left out.
-pub(crate) const MAX_PLANES: usize = 2 * crate::options::MAX_TASKS;
+/// contact guard and the damper; four sides of a unicycle's wheel reach);
+/// any beyond are left out.
+pub(crate) const MAX_PLANES: usize = 2 * crate::options::MAX_TASKS + 4;
 
 /// `preferred` clipped to the speed disc `|v| ≤ max_speed`: where [`solve`] starts.
 #[inline]

@@ -18,7 +18,11 @@ pub enum Model {
     /// A differential-drive robot (nsb-core's [`Unicycle`](nsb_core::robot::Unicycle)),
     /// driven through the point `b = look_ahead` ahead of its axle. Its body
     /// is the disc of its radius around the axle; starts and goals are the
-    /// look-ahead point's, and the robot starts facing its goal.
+    /// look-ahead point's, and the robot starts facing its goal. Stepped by
+    /// the swarm, the point moves by exactly the command times Δt: the
+    /// wheels are set for that displacement over nsb-core's Euler step, and
+    /// the command is sought among those the wheels make within
+    /// `max_wheel_speed` (see the crate docs, "Unicycles move as planned").
     Unicycle {
         /// `b > 0`: keep it below the goal tolerance, so that the point can
         /// reach the goal while the body turns.

@@ -668,6 +668,7 @@ fn resolve(
         inequalities: o.inequalities && o.rule == nsb_core::activation::Rule::Damper,
         stall_window: o.stall_window,
         parked: o.parked,
+        own_motion: true,
     })
 }
 

@@ -70,6 +70,7 @@ fn recipe(scheme: Scheme, rule: Rule<f64>, reference: ReferenceVelocity) -> Reci
         inequalities: true,
         stall_window: None,
         parked: Parked::Yield,
+        own_motion: true,
     }
 }
 

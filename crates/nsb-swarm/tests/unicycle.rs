@@ -1,0 +1,93 @@
+//! Unicycles whose look-ahead point moves as the command says: the wheels
+//! set for the step's displacement and the command sought within their
+//! reach (see `src/agent/drive.rs`).
+
+use nsb_swarm::{Model, Outcome, Swarm, SwarmOptions};
+
+/// The unicycles of `benches/python/swarm_worlds.py`: look-ahead 0.5 m,
+/// wheel base 2 m, each wheel at most the robot's max speed.
+fn unicycles() -> SwarmOptions {
+    SwarmOptions {
+        neighbours: 10,
+        model: Model::Unicycle {
+            look_ahead: 0.5,
+            wheel_base: 2.0,
+            max_wheel_speed: None,
+        },
+        ..SwarmOptions::default()
+    }
+}
+
+/// A robot facing east whose goal is due north turns towards it, and its
+/// point goes straight there while it turns: before, the Euler step of a
+/// turn of up to 0.5 rad took the point back along the heading by
+/// `b (1 − cos φ)` (6 cm a step) and the wheel limit halved the sideways
+/// speed, so the point bent off the line and a neighbour saw it do
+/// something other than what its damper had planned.
+#[test]
+fn a_turning_unicycle_moves_its_point_along_the_command() {
+    let (start, goal) = ([0.0, 0.0], [0.0, 20.0]);
+    let o = unicycles();
+    // A robot starts facing its goal: east, then given the one due north.
+    let mut s = Swarm::new(&[start], &[[20.0, 0.0]], 1.5, 2.0, 0.25, o).unwrap();
+    s.set_goal(0, goal).unwrap();
+    let x = start[0];
+    for k in 0..12 {
+        s.step();
+        let p = s.positions()[0];
+        assert!(
+            (p[0] - x).abs() < 1e-9,
+            "step {k}: the point left x = {x}: {p:?}"
+        );
+    }
+    assert!(s.positions()[0][1] > 1.0, "{:?}", s.positions()[0]);
+}
+
+/// A dense random swap of 20 unicycles (45 m² each, starts 6 m apart, each
+/// to another's start): every robot home within 600 steps, no contact.
+/// Before, robots giving way in the crowd did not do what they planned
+/// (the step above), pairs chattered at the clearance, and the last robot
+/// came home at step 2 529.
+#[test]
+fn a_dense_unicycle_swap_gets_home() {
+    let (starts, goals) = swap(20, 45.0, 11);
+    let mut s = Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, unicycles()).unwrap();
+    let report = s.run(600);
+    assert!(
+        s.outcomes().iter().all(|o| *o == Outcome::Reached),
+        "{report}"
+    );
+    assert_eq!(report.contacts.pair_steps, 0, "{report}");
+}
+
+/// `n` starts uniform in a square of `n · area`, pairwise 6 m apart
+/// (rejection sampling, SplitMix64 from `seed`), and a random permutation
+/// of them as the goals.
+fn swap(n: usize, area: f64, seed: u64) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
+    let mut state = seed;
+    let mut next = move || {
+        state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let side = (n as f64 * area).sqrt();
+    let mut starts: Vec<[f64; 2]> = Vec::new();
+    while starts.len() < n {
+        let q = [next() * side, next() * side];
+        if starts
+            .iter()
+            .all(|p| (p[0] - q[0]).hypot(p[1] - q[1]) >= 6.0)
+        {
+            starts.push(q);
+        }
+    }
+    let mut order: Vec<usize> = (0..n).collect();
+    for i in (1..n).rev() {
+        let j = (next() * (i + 1) as f64) as usize;
+        order.swap(i, j);
+    }
+    let goals = order.iter().map(|&j| starts[j]).collect();
+    (starts, goals)
+}
