@@ -463,7 +463,7 @@ impl PySwarm {
     ///
     /// Returns:
     ///     A float64 array of shape (n, 2): each holonomic robot's world
-    ///     velocity; each unicycle's (v, ω), the look-ahead model's exact
+    ///     velocity; each unicycle's (v, ω), the look-ahead model's continuous-time
     ///     inverse (within the wheel limit; apply your own limits to v and
     ///     ω apart: scaling both at the turn limit stalls sideways motion).
     #[pyo3(signature = (positions, headings = None, velocities = None, active = None))]

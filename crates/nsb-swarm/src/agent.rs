@@ -71,18 +71,23 @@ impl Body {
         }
     }
 
-    /// Moves the controlled point by `v dt`; with `exact`, a unicycle's
-    /// wheels are set for that displacement over its Euler step (see
-    /// [`Drive::command`]), else by the look-ahead model's continuous-time
-    /// inverse.
-    fn apply(&mut self, v: &Vector2<f64>, dt: f64, exact: bool) {
+    /// Moves the controlled point by `v dt`: a unicycle with a `drive` by
+    /// the wheels set for that displacement over its Euler step (see
+    /// [`Drive::command`]), one without (moved by a host) by the look-ahead
+    /// model's continuous-time inverse.
+    fn apply(&mut self, v: &Vector2<f64>, dt: f64, drive: Option<&Drive>) {
         match self {
             Body::Holonomic(r) => r.apply(v, dt),
-            Body::Unicycle(r) if exact => {
-                let command = Drive::command(r, *v, dt);
-                r.apply(&command, dt);
-            }
-            Body::Unicycle(r) => r.apply(v, dt),
+            Body::Unicycle(r) => r.apply(&drive.map_or(*v, |d| d.command(*v)), dt),
+        }
+    }
+
+    /// A unicycle's drive for this step, when the swarm moves it itself
+    /// ([`Recipe::own_motion`]).
+    fn drive(&self, r: &Recipe) -> Option<Drive> {
+        match self {
+            Body::Unicycle(u) if r.own_motion => Some(Drive::of(u, r.dt)),
+            _ => None,
         }
     }
 }
@@ -92,6 +97,9 @@ const LEVELS: usize = MAX_TASKS - 1;
 
 // A step marks its matched candidates in one `u32` (see `update_levels`).
 const _: () = assert!(LEVELS <= 32);
+// The inequality pass holds every level's guard and damper and a
+// unicycle's four sides of its reach: none is ever dropped.
+const _: () = assert!(2 * LEVELS + 4 <= halfplane::MAX_PLANES);
 
 /// One keep-apart level of a robot's stack: a neighbour or a static obstacle,
 /// with its distance task's state and latest output.
@@ -388,12 +396,14 @@ impl Agent {
         self.update_levels(i, world, &near);
         let mut planes = Planes::new();
         let v = self.command(i, &p, goal, world, &mut planes);
+        let drive = self.body.drive(r);
         let v = if r.inequalities {
-            self.settle(v, &planes, r)
+            self.settle(v, &planes, drive.as_ref())
         } else {
-            v
+            // Within the wheels' reach, where the step moves the point exactly.
+            drive.map_or(v, |d| d.clip(v))
         };
-        self.body.apply(&v, r.dt, r.own_motion);
+        self.body.apply(&v, r.dt, drive.as_ref());
         let moved = self.body.position();
         if !nsb_core::limits::in_range(&moved) {
             self.outcome = Outcome::Diverged;
@@ -622,8 +632,7 @@ impl Agent {
     /// The keep-apart level enforced as inequalities over the stack's command
     /// `v` (see [`crate::halfplane`]): every detected neighbour's and
     /// obstacle's damper constraint `r̂·v ≥ λ (d − σ) + r̂·u`, nearest first.
-    fn settle(&self, v: Vector2<f64>, planes: &Planes, r: &Recipe) -> Vector2<f64> {
-        let (dt, own_motion) = (r.dt, r.own_motion);
+    fn settle(&self, v: Vector2<f64>, planes: &Planes, drive: Option<&Drive>) -> Vector2<f64> {
         let max_speed = self.max_speed.min(1e9);
         // A branch, not the select the compiler makes of `into_disc`
         // inline: a sparse swarm's command is rarely clipped, and the
@@ -634,10 +643,6 @@ impl Agent {
             v
         };
         // A unicycle's command is also what its wheels can do (see `drive`).
-        let drive = match &self.body {
-            Body::Unicycle(u) if own_motion => Drive::of(u, dt),
-            _ => None,
-        };
         let clipped = drive.map_or(clipped, |d| d.clip(clipped));
         // Where no plane binds the command (most robots of a sparse swarm),
         // the pass keeps it as it is: no order to build.
@@ -669,7 +674,7 @@ impl Agent {
         // A unicycle's reach first (what no damper may ask beyond), then
         // the contact guards, then the dampers, each nearest first.
         let mut sorted = heapless::Vec::<HalfPlane, { halfplane::MAX_PLANES }>::new();
-        for plane in drive.iter().flat_map(Drive::planes) {
+        for plane in drive.into_iter().flat_map(Drive::planes) {
             let _ = sorted.push(plane);
         }
         for &k in &order {
@@ -683,7 +688,11 @@ impl Agent {
         for &k in &order {
             let _ = sorted.push(planes[k].damper);
         }
-        halfplane::solve(v, &mut sorted, max_speed)
+        // From the command as the wheels would clip it, so that a plane
+        // that starts to bind moves a unicycle's command continuously (a
+        // holonomic robot's is clipped to the disc within `solve`).
+        let preferred = if drive.is_some() { clipped } else { v };
+        halfplane::solve(preferred, &mut sorted, max_speed)
     }
 
     /// A fresh keep-apart level for `key`, seen from robot `i`.

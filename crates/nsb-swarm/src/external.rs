@@ -57,8 +57,9 @@ pub struct Command {
     /// The world velocity of the controlled point, after the keep-apart
     /// half-planes and the speed limit.
     pub velocity: [f64; 2],
-    /// A unicycle's forward speed `v` for that velocity (the exact inverse
-    /// of the look-ahead model, no wheel limit); a holonomic robot's speed.
+    /// A unicycle's forward speed `v` for that velocity (the look-ahead
+    /// model's continuous-time inverse, scaled by the robots' wheel limit
+    /// if they have one: see [`unlimited_unicycle`]); a holonomic robot's speed.
     pub forward: f64,
     /// A unicycle's turn rate `ω`; 0 for a holonomic robot.
     pub turn_rate: f64,
@@ -120,9 +121,10 @@ impl Swarm {
         // The host says who runs: one that does not is held (an obstacle
         // moved by the host), whatever the swarm's own runs do on arrival.
         let parked = std::mem::replace(&mut self.recipe.parked, Parked::Hold);
-        // The host moves the robots, by its own model and limits: the
-        // commands are the look-ahead model's, not set for the swarm's
-        // own Euler step and wheel limit.
+        // The host moves the robots by a model of its own (forward Euler
+        // or not): the commands are the look-ahead model's continuous-time
+        // `(v, ω)` at the sensed heading, without the swarm's discrete
+        // inverse or its wheels' reach (any wheel limit still scales them).
         self.recipe.own_motion = false;
         self.publish();
         let running: Vec<bool> = self.running.clone();
@@ -197,7 +199,7 @@ impl Swarm {
         super::check_shape(&shape).map_err(|error| SwarmError::Obstacle { index, error })?;
         self.obstacles[index] = shape;
         // Every robot may read it: none is at rest where it was.
-        for a in &mut self.agents {
+        for a in self.agents.iter_mut() {
             a.stir();
         }
         Ok(())
@@ -283,7 +285,7 @@ impl Swarm {
 }
 
 /// The unicycle model an external host should build the swarm with so that
-/// [`Swarm::command`] returns the look-ahead model's exact `(v, ω)` (no wheel
+/// [`Swarm::command`] returns the look-ahead model's continuous-time `(v, ω)` (no wheel
 /// limit binds; the host applies its own limits, see [`Command::clipped`]):
 /// the wheel limit is set above anything a command within `max_speed` needs.
 pub fn unlimited_unicycle(look_ahead: f64, wheel_base: f64, max_speed: f64) -> Model {

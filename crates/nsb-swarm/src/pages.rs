@@ -14,6 +14,70 @@
 //! pages are `madvise` or `always`, the distributions' defaults); a no-op
 //! elsewhere and whenever the kernel declines. Results never depend on it.
 
+/// A buffer of fixed length on huge pages where the kernel allows: the
+/// robots' array. It never grows (a reallocation would lose the advice),
+/// and a clone is advised too (a derived `Clone` of a `Vec` would not be).
+#[derive(Debug)]
+pub(crate) struct Huge<T>(Vec<T>);
+
+impl<T> Huge<T> {
+    /// `n` elements `make(0), make(1), …`, or the first error.
+    pub(crate) fn try_from_fn<E>(
+        n: usize,
+        mut make: impl FnMut(usize) -> Result<T, E>,
+    ) -> Result<Self, E> {
+        let mut v = Vec::with_capacity(n);
+        advise_huge(&v);
+        for i in 0..n {
+            v.push(make(i)?);
+        }
+        Ok(Self(v))
+    }
+
+    /// The elements held room for.
+    pub(crate) fn capacity(&self) -> usize {
+        self.0.capacity()
+    }
+}
+
+impl<T: Clone> Clone for Huge<T> {
+    fn clone(&self) -> Self {
+        let mut v = Vec::with_capacity(self.0.len());
+        advise_huge(&v);
+        v.extend_from_slice(&self.0);
+        Self(v)
+    }
+}
+
+impl<T> std::ops::Deref for Huge<T> {
+    type Target = [T];
+    fn deref(&self) -> &[T] {
+        &self.0
+    }
+}
+
+impl<T> std::ops::DerefMut for Huge<T> {
+    fn deref_mut(&mut self) -> &mut [T] {
+        &mut self.0
+    }
+}
+
+impl<'a, T> IntoIterator for &'a Huge<T> {
+    type Item = &'a T;
+    type IntoIter = std::slice::Iter<'a, T>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.0.iter()
+    }
+}
+
+impl<'a, T> IntoIterator for &'a mut Huge<T> {
+    type Item = &'a mut T;
+    type IntoIter = std::slice::IterMut<'a, T>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.0.iter_mut()
+    }
+}
+
 /// A huge page: 2 MiB on x86-64 and on arm64 with 4 KiB base pages.
 const HUGE: usize = 2 << 20;
 
@@ -23,7 +87,7 @@ const AT_LEAST: usize = 4 << 20;
 /// Asks the kernel to back the whole huge pages inside `v`'s buffer (its
 /// capacity, used or not) with huge pages. Call it before the buffer is
 /// filled: pages already touched are only merged later, in the background.
-pub(crate) fn advise_huge<T>(v: &Vec<T>) {
+fn advise_huge<T>(v: &Vec<T>) {
     let bytes = v.capacity() * size_of::<T>();
     if let Some((addr, len)) = whole_pages(v.as_ptr() as usize, bytes) {
         madvise_huge(addr, len);

@@ -25,6 +25,7 @@ use crate::error::SwarmError;
 use crate::grid::Grid;
 use crate::neighbours::Neighbours;
 use crate::options::{MAX_TASKS, Model, Parked, SwarmOptions};
+use crate::pages::Huge;
 use crate::prefetch;
 use crate::report::Report;
 
@@ -114,7 +115,8 @@ impl Moved {
 /// ```
 #[derive(Clone, Debug)]
 pub struct Swarm {
-    agents: Vec<Agent>,
+    /// On huge pages where the kernel allows ([`crate::pages`]).
+    agents: Huge<Agent>,
     /// Each robot's state as its latest step (or [`Swarm::publish`]) left it.
     moved: Vec<Moved>,
     positions: Vec<[f64; 2]>,
@@ -207,22 +209,10 @@ impl Swarm {
                 got: keys.len(),
             });
         }
-        let mut agents = Vec::with_capacity(n);
-        // Before the robots are written: the pages are huge from the start.
-        crate::pages::advise_huge(&agents);
-        for i in 0..n {
-            let start = Vector2::from(starts[i]);
-            let goal = Vector2::from(goals[i]);
-            agents.push(agent(
-                i,
-                start,
-                goal,
-                radii[i],
-                max_speeds[i],
-                &options,
-                &recipe,
-            )?);
-        }
+        let agents = Huge::try_from_fn(n, |i| {
+            let (start, goal) = (Vector2::from(starts[i]), Vector2::from(goals[i]));
+            agent(i, start, goal, radii[i], max_speeds[i], &options, &recipe)
+        })?;
         let mut swarm = Self {
             positions: vec![[0.0; 2]; n],
             velocities: vec![[0.0; 2]; n],
@@ -343,7 +333,7 @@ impl Swarm {
     /// re-indexes them and counts contacts at the new state (after the
     /// robots' states were changed from outside a step).
     fn publish(&mut self) {
-        for (m, a) in self.moved.iter_mut().zip(&self.agents) {
+        for (m, a) in self.moved.iter_mut().zip(self.agents.iter()) {
             *m = Moved::of(a);
         }
         self.publish_moved();

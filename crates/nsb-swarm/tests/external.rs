@@ -180,8 +180,12 @@ fn a_unicycle_command_is_the_look_ahead_models_inverse() {
     let (v, w) = (c.velocity[0], c.velocity[1]);
     assert!(v.abs() < 0.05 && w > 0.5, "{c:?}");
     assert!(c.forward.abs() < 0.05, "{c:?}");
-    // ω = u_y / b, unscaled by any wheel limit.
-    assert!((c.turn_rate - w / 0.05).abs() < 1e-9, "{c:?}");
+    // ω = u_y / b and v = u_x with u towards the goal, (−0.05, 5) from the
+    // point: (v, b ω) is parallel to it, whatever the speed.
+    assert!(
+        (0.05 * c.turn_rate / c.forward - 5.0 / -0.05).abs() < 1e-6,
+        "{c:?}"
+    );
     // Clipped apart: the turn saturates, the forward speed is kept.
     let (fv, fw) = Command {
         velocity: [0.6, 0.8],

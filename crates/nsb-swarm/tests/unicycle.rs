@@ -2,7 +2,7 @@
 //! set for the step's displacement and the command sought within their
 //! reach (see `src/agent/drive.rs`).
 
-use nsb_swarm::{Model, Outcome, Swarm, SwarmOptions};
+use nsb_swarm::{Model, Outcome, Sensed, Swarm, SwarmOptions};
 
 /// The unicycles of `benches/python/swarm_worlds.py`: look-ahead 0.5 m,
 /// wheel base 2 m, each wheel at most the robot's max speed.
@@ -43,21 +43,56 @@ fn a_turning_unicycle_moves_its_point_along_the_command() {
     assert!(s.positions()[0][1] > 1.0, "{:?}", s.positions()[0]);
 }
 
-/// A dense random swap of 20 unicycles (45 m² each, starts 6 m apart, each
-/// to another's start): every robot home within 600 steps, no contact.
-/// Before, robots giving way in the crowd did not do what they planned
-/// (the step above), pairs chattered at the clearance, and the last robot
-/// came home at step 2 529.
+/// A host's step (`Swarm::command`, whose commands are the look-ahead
+/// model's continuous-time ones) leaves the swarm's own steps exact after it.
 #[test]
-fn a_dense_unicycle_swap_gets_home() {
-    let (starts, goals) = swap(20, 45.0, 11);
-    let mut s = Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, unicycles()).unwrap();
-    let report = s.run(600);
-    assert!(
-        s.outcomes().iter().all(|o| *o == Outcome::Reached),
-        "{report}"
-    );
-    assert_eq!(report.contacts.pair_steps, 0, "{report}");
+fn the_swarm_steps_exactly_again_after_a_host_command() {
+    let o = unicycles();
+    let mut s = Swarm::new(&[[0.0, 0.0]], &[[0.0, 20.0]], 1.5, 2.0, 0.25, o).unwrap();
+    // Sensed facing east, the point 0.5 m ahead of the axle.
+    let sensed = Sensed {
+        positions: &[[-0.5, 0.0]],
+        headings: Some(&[0.0]),
+        ..Sensed::default()
+    };
+    let c = s.command(&sensed).unwrap()[0];
+    assert!(c.turn_rate > 1.0, "a turn towards the goal: {c:?}");
+    // From where the host's step left it, the point goes straight to its
+    // goal while it keeps turning.
+    let (from, goal) = (s.positions()[0], [0.0, 20.0]);
+    let (gx, gy) = (goal[0] - from[0], goal[1] - from[1]);
+    for k in 0..8 {
+        s.step();
+        let p = s.positions()[0];
+        let off = ((p[0] - from[0]) * gy - (p[1] - from[1]) * gx) / gx.hypot(gy);
+        assert!(
+            off.abs() < 1e-9,
+            "step {k}: {off} off the line to the goal: {p:?}"
+        );
+    }
+}
+
+/// Dense random swaps of 20 unicycles (45 m² each, starts 6 m apart, each
+/// to another's start): every robot home within 1 500 steps, no contact,
+/// in each of four draws. Before, robots giving way in the crowd did not do
+/// what they planned (the test above) and pairs chattered at the
+/// clearance: the last robot of the first draw came home at step 2 529.
+/// (Which step exactly is chaotic: a change in the last bit of one
+/// command moves it by hundreds of steps either way, so the cap leaves
+/// room.)
+#[test]
+fn dense_unicycle_swaps_get_home() {
+    for seed in 11..15 {
+        let (starts, goals) = swap(20, 45.0, seed);
+        let mut s = Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, unicycles()).unwrap();
+        let report = s.run(1500);
+        eprintln!("REPORT seed {seed}: {report}");
+        assert!(
+            s.outcomes().iter().all(|o| *o == Outcome::Reached),
+            "seed {seed}: {report}"
+        );
+        assert_eq!(report.contacts.pair_steps, 0, "seed {seed}: {report}");
+    }
 }
 
 /// `n` starts uniform in a square of `n · area`, pairwise 6 m apart

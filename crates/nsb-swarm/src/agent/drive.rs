@@ -34,14 +34,24 @@ use nsb_core::robot::Unicycle;
 
 use crate::halfplane::HalfPlane;
 
-/// The wheels' reach at one heading, as half-planes in the point's
-/// velocity: `|f·u| + k |n·u| ≤ W`.
+/// A unicycle at one heading, for one step: the discrete inverse of its
+/// motion and, with a wheel limit, the wheels' reach as half-planes in the
+/// point's velocity, `|f·u| + k |n·u| ≤ W`.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Drive {
     /// The heading `f` and its left normal `n`.
     forward: Vector2<f64>,
     left: Vector2<f64>,
-    /// The weight `k = W Δt / y` of the sideways speed, `y` the widest
+    /// The look-ahead `b`.
+    look_ahead: f64,
+    dt: f64,
+    reach: Option<Reach>,
+}
+
+/// The wheels' reach: `|f·u| + weight |n·u| ≤ limit`.
+#[derive(Clone, Copy, Debug)]
+struct Reach {
+    /// The weight `k = W Δt / y_m` of the sideways speed, `y_m` the widest
     /// sideways step the wheels make exactly (see [`Drive::of`]).
     weight: f64,
     /// The wheels' ground speed limit `W`.
@@ -49,8 +59,9 @@ pub(super) struct Drive {
 }
 
 impl Drive {
-    /// The reach of unicycle `u` over a step `dt`; `None` without a wheel
-    /// limit (the speed disc alone bounds the command then).
+    /// Unicycle `u` over a step `dt`; without a wheel limit (or with one
+    /// too small for a finite weight) it has no reach, and the speed disc
+    /// alone bounds the command.
     ///
     /// The discrete inverse of a displacement `(x, y)` (along `f`, along
     /// `n`) turns by `φ = asin(y / b)` and drives `s = x + b (1 − cos φ)`;
@@ -61,60 +72,69 @@ impl Drive {
     /// `g(0) = 0`, so below its chord: `|x| + g(y_m) |y| / y_m ≤ W Δt`
     /// holds for every displacement of the diamond `|x| + W Δt |y| / y_m ≤
     /// W Δt` if `g(y_m) ≤ W Δt`. `y_m = b sin φ_m`, with `φ_m` the root of
-    /// `φ L/2 + b φ² / 2 = W Δt` (`1 − cos φ ≤ φ² / 2`), at most 1.5 rad.
-    pub(super) fn of(u: &Unicycle<f64>, dt: f64) -> Option<Self> {
-        let limit = u.max_wheel_speed()?;
-        let (b, half) = (u.look_ahead(), 0.5 * u.wheel_base());
-        let reach = limit * dt;
-        let turn = ((half * half + 2.0 * b * reach).sqrt() - half) / b;
-        let widest = b * turn.min(1.5).sin();
+    /// `φ L/2 + b φ² / 2 = W Δt` (`1 − cos φ ≤ φ² / 2`), at most 1.5 rad
+    /// (below π/2, so that `y_m < b` and the inverse exists).
+    pub(super) fn of(u: &Unicycle<f64>, dt: f64) -> Self {
         let (s, c) = u.heading().sin_cos();
-        Some(Self {
+        let b = u.look_ahead();
+        let reach = u.max_wheel_speed().and_then(|limit| {
+            let (half, step) = (0.5 * u.wheel_base(), limit * dt);
+            // The root without the cancellation of `(√(h² + 2 b s) − h) / b`
+            // (a tiny look-ahead would make it 0).
+            let turn = 2.0 * step / (half + (half * half + 2.0 * b * step).sqrt());
+            let weight = step / (b * turn.min(1.5).sin());
+            weight.is_finite().then_some(Reach { weight, limit })
+        });
+        Self {
             forward: Vector2::new(c, s),
             left: Vector2::new(-s, c),
-            weight: reach / widest,
-            limit,
-        })
+            look_ahead: b,
+            dt,
+            reach,
+        }
     }
 
     /// `v` scaled into the wheels' reach (direction kept, as the wheel limit
     /// scales a command).
     pub(super) fn clip(&self, v: Vector2<f64>) -> Vector2<f64> {
-        let need = self.forward.dot(&v).abs() + self.weight * self.left.dot(&v).abs();
-        if need > self.limit {
-            v * (self.limit / need)
-        } else {
-            v
-        }
+        let Some(Reach { weight, limit }) = self.reach else {
+            return v;
+        };
+        let need = self.forward.dot(&v).abs() + weight * self.left.dot(&v).abs();
+        if need > limit { v * (limit / need) } else { v }
     }
 
-    /// The four sides of the reach, `n_j · u ≥ b_j`: taken before every
-    /// damper, so that the pass meets the dampers with what the wheels do.
-    pub(super) fn planes(&self) -> [HalfPlane; 4] {
-        let norm = (1.0 + self.weight * self.weight).sqrt();
-        [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)].map(|(a, s)| HalfPlane {
-            normal: -(self.forward * a + self.left * (s * self.weight)) / norm,
-            bound: -self.limit / norm,
-        })
+    /// The four sides of the reach, `n_j · u ≥ b_j` (none without one):
+    /// taken before every damper, so that the pass meets the dampers with
+    /// what the wheels do.
+    pub(super) fn planes(&self) -> impl Iterator<Item = HalfPlane> + '_ {
+        self.reach
+            .into_iter()
+            .flat_map(move |Reach { weight, limit }| {
+                let norm = (1.0 + weight * weight).sqrt();
+                [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)].map(move |(a, s)| HalfPlane {
+                    normal: -(self.forward * a + self.left * (s * weight)) / norm,
+                    bound: -limit / norm,
+                })
+            })
     }
 
-    /// The command whose forward-Euler step moves `u`'s look-ahead point by
+    /// The command whose forward-Euler step moves the look-ahead point by
     /// exactly `v dt`: `ω Δt = φ = asin(y / b)` and `v Δt = x + b (1 − cos φ)`
     /// for the displacement `(x, y) = (f·v, n·v) Δt`, given as the point
-    /// velocity nsb-core's [`Unicycle`] maps to that `(v, ω)`. A sideways
-    /// step of `b` or more has no inverse; `v` is given as it is then
-    /// (only without a wheel limit: the reach keeps `|y| < b`).
-    pub(super) fn command(u: &Unicycle<f64>, v: Vector2<f64>, dt: f64) -> Vector2<f64> {
-        let b = u.look_ahead();
-        let (s, c) = u.heading().sin_cos();
-        let (forward, left) = (Vector2::new(c, s), Vector2::new(-s, c));
-        let (x, y) = (forward.dot(&v) * dt, left.dot(&v) * dt);
+    /// velocity nsb-core's [`Unicycle`] maps to that `(v, ω)`. Within the
+    /// reach the wheels need no scaling. A sideways step of `b` or more
+    /// has no inverse (only without a reach: the reach keeps `|y| < b`);
+    /// `v` is given as it is then.
+    pub(super) fn command(&self, v: Vector2<f64>) -> Vector2<f64> {
+        let (b, dt) = (self.look_ahead, self.dt);
+        let (x, y) = (self.forward.dot(&v) * dt, self.left.dot(&v) * dt);
         if y.abs() >= b {
             return v;
         }
         let turn = (y / b).asin();
         let drive = x + b * (1.0 - turn.cos());
-        forward * (drive / dt) + left * (b * turn / dt)
+        self.forward * (drive / dt) + self.left * (b * turn / dt)
     }
 }
 
@@ -141,13 +161,13 @@ mod tests {
                 let angle = std::f64::consts::TAU * f64::from(a) / 48.0;
                 for scale in [0.3, 1.0, 3.0] {
                     let mut r = robot(heading);
-                    let drive = Drive::of(&r, dt).unwrap();
+                    let drive = Drive::of(&r, dt);
                     let v = drive.clip(Vector2::new(angle.cos(), angle.sin()) * scale);
                     for plane in drive.planes() {
                         assert!(!plane.violated(&v), "{v} outside the reach");
                     }
                     let from = r.position();
-                    r.apply(&Drive::command(&r, v, dt), dt);
+                    r.apply(&drive.command(v), dt);
                     let moved = (r.position() - from) / dt;
                     assert!((moved - v).norm() < 1e-12, "{moved} for {v}");
                     let w = r.wheels();
@@ -166,13 +186,38 @@ mod tests {
     fn the_reach_is_the_wheels() {
         let dt = 0.25;
         let r = robot(0.0);
-        let drive = Drive::of(&r, dt).unwrap();
+        let drive = Drive::of(&r, dt);
         assert!((drive.clip(Vector2::new(5.0, 0.0)) - Vector2::new(2.0, 0.0)).norm() < 1e-12);
         let side = drive.clip(Vector2::new(0.0, 5.0));
         let mut moved = r;
-        moved.apply(&Drive::command(&r, side, dt), dt);
+        moved.apply(&drive.command(side), dt);
         let w = moved.wheels();
         // Within 2 % of the limit: the chord of a nearly straight `g`.
         assert!(w.right > 1.96 && w.right <= 2.0, "{w:?}");
+    }
+
+    /// A tiny look-ahead on a long axle keeps a finite reach: the root's
+    /// textbook form `(√(h² + 2 b s) − h) / b` cancels to 0 there, which
+    /// made the weight infinite and the planes' normals NaN.
+    #[test]
+    fn a_tiny_look_ahead_keeps_a_finite_reach() {
+        let r = Unicycle::with_point_at(Vector2::zeros(), 0.3, 1e-9, 20.0)
+            .unwrap()
+            .with_max_wheel_speed(4e-6)
+            .unwrap();
+        let drive = Drive::of(&r, 0.25);
+        assert!(drive.reach.is_some());
+        for plane in drive.planes() {
+            assert!(
+                plane
+                    .normal
+                    .iter()
+                    .chain([&plane.bound])
+                    .all(|x| x.is_finite()),
+                "{plane:?}"
+            );
+        }
+        let v = drive.clip(Vector2::new(1.0, 1.0));
+        assert!(v.iter().all(|x| x.is_finite()) && v.norm() > 0.0, "{v}");
     }
 }
