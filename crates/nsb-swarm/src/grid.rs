@@ -29,6 +29,8 @@
 //! that the square `[p − r, p + r]²` touches: a superset of the robots
 //! within `r` of `p`, for any cell size.
 
+use rayon::prelude::*;
+
 /// One indexed robot.
 #[derive(Clone, Copy, Debug, Default)]
 struct Entry {
@@ -76,35 +78,80 @@ fn d2(e: &Entry, f: &Entry) -> f64 {
     dx * dx + dy * dy
 }
 
+/// Entries a block of the parallel re-binning and sort holds.
+const BLOCK: usize = 4096;
+
+/// Insertion sort of `e`, whose first `from` entries are sorted, in moves
+/// of at most `budget` places in all: the places moved, or `None` past the
+/// budget. With `run_sorted`, the entries from `from` on are sorted too, so
+/// the first that needs no move ends it (it and all after it are at least
+/// the largest before it).
+fn insertion_sort(e: &mut [Entry], from: usize, budget: usize, run_sorted: bool) -> Option<usize> {
+    let mut moved = 0usize;
+    for k in from.max(1)..e.len() {
+        let x = e[k];
+        let mut j = k;
+        while j > 0 && x.key() < e[j - 1].key() {
+            e[j] = e[j - 1];
+            j -= 1;
+        }
+        if j == k {
+            if run_sorted {
+                break;
+            }
+            continue;
+        }
+        e[j] = x;
+        moved += k - j;
+        if moved > budget {
+            return None;
+        }
+    }
+    Some(moved)
+}
+
 impl Grid {
     /// Bins `positions[i]` for every `i` with `present(i)` in cells of side
     /// `cell > 0`.
     #[cfg(test)]
-    pub fn build(positions: &[[f64; 2]], cell: f64, present: impl Fn(usize) -> bool) -> Self {
+    pub fn build(
+        positions: &[[f64; 2]],
+        cell: f64,
+        present: impl Fn(usize) -> bool + Sync,
+    ) -> Self {
         let mut grid = Self::default();
-        grid.rebuild(positions, cell, present);
+        grid.rebuild(positions, cell, present, false);
         grid
     }
 
     /// Re-bins `positions[i]` for every `i` with `present(i)` in cells of
-    /// side `cell > 0`, from the order of the previous build.
-    pub fn rebuild(&mut self, positions: &[[f64; 2]], cell: f64, present: impl Fn(usize) -> bool) {
+    /// side `cell > 0`, from the order of the previous build. With
+    /// `parallel`, in blocks on rayon's threads: each block re-binned and
+    /// sorted by insertion on its own (one pass over its entries while they
+    /// are in cache), then the few entries out of order across the blocks'
+    /// ends inserted. The entries end sorted by their unique keys
+    /// `(cell, index)` either way: the same order.
+    pub fn rebuild(
+        &mut self,
+        positions: &[[f64; 2]],
+        cell: f64,
+        present: impl Fn(usize) -> bool + Sync,
+        parallel: bool,
+    ) {
         let inv_cell = 1.0 / cell;
-        let mut same = inv_cell.to_bits() == self.inv_cell.to_bits();
+        let same = inv_cell.to_bits() == self.inv_cell.to_bits()
+            && (0..positions.len()).filter(|&i| present(i)).count() == self.entries.len();
         self.inv_cell = inv_cell;
-        let mut count = 0;
-        if same {
-            for i in 0..positions.len() {
-                count += usize::from(present(i));
-            }
-            same = count == self.entries.len();
-        }
-        if same {
-            for e in &mut self.entries {
+        // An insertion sort gives up after about 8 moves a robot, where a
+        // full sort costs less.
+        let budget = 8 * self.entries.len() + 64;
+        // A block's robots, all still present, at their new points, sorted:
+        // the moves it took, or `None` (then the whole index is built anew).
+        let settle = |block: &mut [Entry]| -> Option<usize> {
+            for e in block.iter_mut() {
                 let i = e.index as usize;
                 if i >= positions.len() || !present(i) {
-                    same = false;
-                    break;
+                    return None;
                 }
                 let p = positions[i];
                 e.point = p;
@@ -113,8 +160,26 @@ impl Grid {
                     (p[1] * inv_cell + OFFSET) as u32,
                 );
             }
-        }
-        if !(same && self.settle()) {
+            insertion_sort(block, 1, budget, false)
+        };
+        let settled = same
+            && if parallel {
+                let e = &mut self.entries;
+                let used = e
+                    .par_chunks_mut(BLOCK)
+                    .map(settle)
+                    .try_reduce(|| 0, |a, b| a.checked_add(b));
+                let mut left = used.and_then(|used| budget.checked_sub(used));
+                for start in (BLOCK..e.len()).step_by(BLOCK) {
+                    let run = (start + BLOCK).min(e.len());
+                    left =
+                        left.and_then(|l| Some(l - insertion_sort(&mut e[..run], start, l, true)?));
+                }
+                left.is_some()
+            } else {
+                settle(&mut self.entries).is_some()
+            };
+        if !settled {
             self.entries.clear();
             for (i, p) in positions.iter().enumerate() {
                 if present(i) {
@@ -127,29 +192,6 @@ impl Grid {
             }
             self.entries.sort_unstable_by_key(Entry::key);
         }
-    }
-
-    /// Insertion sort of nearly sorted entries; gives up (false) after
-    /// about 8 moves a robot, where a full sort costs less.
-    fn settle(&mut self) -> bool {
-        let e = &mut self.entries;
-        let mut budget = 8 * e.len() + 64;
-        for k in 1..e.len() {
-            let x = e[k];
-            let mut j = k;
-            while j > 0 && x.key() < e[j - 1].key() {
-                e[j] = e[j - 1];
-                j -= 1;
-            }
-            if j != k {
-                e[j] = x;
-                budget = match budget.checked_sub(k - j) {
-                    Some(b) => b,
-                    None => return false,
-                };
-            }
-        }
-        true
     }
 
     #[inline]
@@ -300,7 +342,7 @@ mod tests {
 
     /// The robots `for_each_near` visits within `r` of each present robot,
     /// against a brute-force scan; each visited at most once, at its position.
-    fn check(p: &[[f64; 2]], cell: f64, r: f64, present: impl Fn(usize) -> bool + Copy) {
+    fn check(p: &[[f64; 2]], cell: f64, r: f64, present: impl Fn(usize) -> bool + Copy + Sync) {
         let grid = Grid::build(p, cell, present);
         let mut seen = vec![usize::MAX; p.len()];
         for (i, a) in p.iter().enumerate() {
@@ -367,7 +409,12 @@ mod tests {
     }
 
     /// Every pair closer than `r` ≤ 0.999 cell, once, against brute force.
-    fn check_pairs(p: &[[f64; 2]], cell: f64, r: f64, present: impl Fn(usize) -> bool + Copy) {
+    fn check_pairs(
+        p: &[[f64; 2]],
+        cell: f64,
+        r: f64,
+        present: impl Fn(usize) -> bool + Copy + Sync,
+    ) {
         let grid = Grid::build(p, cell, present);
         let mut found = Vec::new();
         let (mut visited, mut collected) = (Vec::new(), vec![(7, 7)]);
@@ -420,16 +467,21 @@ mod tests {
     /// moved far (the full sort).
     #[test]
     fn a_rebuild_from_an_old_order_is_a_fresh_build() {
+        // Blocks of the parallel sort, and entries that cross their ends.
+        let n = 3 * BLOCK + 17;
+        let side = (n as f64).sqrt() * 2.0;
         let mut next = uniform(7);
-        let mut p: Vec<[f64; 2]> = (0..500).map(|_| [next() * 60.0, next() * 60.0]).collect();
-        let mut grid = Grid::build(&p, 2.0, |_| true);
-        for (round, jump) in [(0, 0.3), (1, 0.3), (2, 50.0), (3, 0.3)] {
+        let mut p: Vec<[f64; 2]> = (0..n).map(|_| [next() * side, next() * side]).collect();
+        let mut serial = Grid::build(&p, 2.0, |_| true);
+        let mut parallel = serial.clone();
+        for (round, jump) in [(0, 0.3), (1, 0.3), (2, 50.0), (3, 0.3), (4, 1.5)] {
             for q in &mut p {
                 q[0] += (next() - 0.5) * jump;
                 q[1] += (next() - 0.5) * jump;
             }
             let present = |i: usize| round != 1 || i % 9 != 4;
-            grid.rebuild(&p, 2.0, present);
+            serial.rebuild(&p, 2.0, present, false);
+            parallel.rebuild(&p, 2.0, present, true);
             let fresh = Grid::build(&p, 2.0, present);
             let keys = |g: &Grid| -> Vec<(u64, u32, [u64; 2])> {
                 g.entries
@@ -437,8 +489,41 @@ mod tests {
                     .map(|e| (e.cell, e.index, e.point.map(f64::to_bits)))
                     .collect()
             };
-            assert_eq!(keys(&grid), keys(&fresh), "round {round}");
+            assert_eq!(keys(&serial), keys(&fresh), "round {round}");
+            assert_eq!(keys(&parallel), keys(&fresh), "round {round}, in parallel");
         }
+    }
+
+    /// The blocks' insertion sorts and the fix-up across their ends sort
+    /// any order the budget allows, and give up past it.
+    #[test]
+    fn insertion_sort_sorts_within_its_budget() {
+        let entry = |cell: u64, index: u32| Entry {
+            cell,
+            index,
+            point: [0.0; 2],
+        };
+        let mut e: Vec<Entry> = [5, 1, 4, 2, 3]
+            .iter()
+            .map(|&c| entry(c, c as u32))
+            .collect();
+        assert_eq!(
+            insertion_sort(&mut e, 1, 100, false),
+            Some(6),
+            "one move an inversion"
+        );
+        assert!(e.windows(2).all(|w| w[0].key() < w[1].key()));
+        let mut e: Vec<Entry> = [5, 1, 4, 2, 3].iter().map(|&c| entry(c, 0)).collect();
+        assert_eq!(
+            insertion_sort(&mut e, 1, 5, false),
+            None,
+            "6 moves past a budget of 5"
+        );
+        // Two sorted runs: the second's first two entries go back.
+        let mut e: Vec<Entry> = [1, 4, 6, 2, 3, 7, 8].iter().map(|&c| entry(c, 0)).collect();
+        assert_eq!(insertion_sort(&mut e, 3, 100, true), Some(4));
+        let cells: Vec<u64> = e.iter().map(|e| e.cell).collect();
+        assert_eq!(cells, [1, 2, 3, 4, 6, 7, 8]);
     }
 
     proptest! {

@@ -13,6 +13,7 @@ mod neighbours;
 pub mod options;
 mod pages;
 mod prefetch;
+mod publish;
 pub mod report;
 mod swarm;
 
@@ -28,6 +29,12 @@ pub use swarm::{PerRobot, Swarm};
 /// Robots per parallel work item: fixed, so that the work split (and any
 /// reduction over it) does not depend on the number of threads.
 const CHUNK: usize = 64;
+
+/// Robots from which a publishing (the published arrays and the index) is
+/// split over rayon's threads too, as the steps and the pair sweep always
+/// are: below, its fork-joins cost more than they share (two threads at
+/// 250–4 000 robots lost 10–30 % with it, and gained from 64 000 robots).
+const PUBLISH_IN_PARALLEL: usize = 16_384;
 
 /// Whether to split a step's work over rayon's threads. On one thread the
 /// same chunks run in a plain loop, in the same order and with the same bits,

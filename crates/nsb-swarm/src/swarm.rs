@@ -27,6 +27,7 @@ use crate::neighbours::Neighbours;
 use crate::options::{MAX_TASKS, Model, Parked, SwarmOptions};
 use crate::pages::Huge;
 use crate::prefetch;
+use crate::publish::{Moved, Published};
 use crate::report::Report;
 
 // A child of this module, so that the external-simulator API reaches the
@@ -75,27 +76,6 @@ impl PerRobot<'_> {
                 expected: n,
                 got: v.len(),
             }),
-        }
-    }
-}
-
-/// What a robot's step leaves for the swarm to publish, written by the step
-/// itself while the robot's state is still in cache.
-#[derive(Clone, Copy, Debug)]
-struct Moved {
-    position: [f64; 2],
-    centre: [f64; 2],
-    velocity: [f64; 2],
-    outcome: Outcome,
-}
-
-impl Moved {
-    fn of(a: &Agent) -> Self {
-        Self {
-            position: a.body.position().into(),
-            centre: a.body.centre().into(),
-            velocity: a.velocity.into(),
-            outcome: a.outcome,
         }
     }
 }
@@ -343,58 +323,20 @@ impl Swarm {
     /// (a robot that did not run left what it had).
     fn publish_moved(&mut self) {
         self.tracked = self.tracking;
-        if self.tracked {
-            // Before the published state is overwritten: what a robot reads
-            // of each other (see `World::still`).
-            use crate::agent::same;
-            let published = self
-                .positions
-                .iter()
-                .zip(&self.velocities)
-                .zip(&self.outcomes);
-            for ((m, ((position, velocity), outcome)), changed) in
-                self.moved.iter().zip(published).zip(&mut self.changed)
-            {
-                *changed = if m.outcome == Outcome::Diverged {
-                    // Its point stays published, its velocity is zeroed.
-                    *outcome != Outcome::Diverged
-                } else {
-                    m.outcome != *outcome
-                        || !same(m.position, *position)
-                        || !same(m.velocity, *velocity)
-                };
-            }
+        let parallel = !self.serial && crate::parallel();
+        let spread = parallel && self.moved.len() >= crate::PUBLISH_IN_PARALLEL;
+        let (tracked, recipe) = (self.tracked, &self.recipe);
+        let (arrived, parked) = Published {
+            moved: &self.moved,
+            positions: &mut self.positions,
+            centres: &mut self.centres,
+            velocities: &mut self.velocities,
+            present: &mut self.present,
+            running: &mut self.running,
+            outcomes: &mut self.outcomes,
+            changed: &mut self.changed,
         }
-        // One walk over all the arrays together (no index to check).
-        let published = self
-            .positions
-            .iter_mut()
-            .zip(&mut self.centres)
-            .zip(&mut self.velocities)
-            .zip(self.present.iter_mut().zip(&mut self.running))
-            .zip(&mut self.outcomes);
-        let (mut arrived, mut parked) = (false, false);
-        for (m, ((((position, centre), velocity), (present, running)), outcome)) in
-            self.moved.iter().zip(published)
-        {
-            if m.outcome == Outcome::Diverged {
-                // Its last finite state stays published; it is no obstacle any more.
-                *present = false;
-                *velocity = [0.0; 2];
-            } else {
-                // Indexed again: a host's `command` may set a diverged
-                // robot running from a sensed state, and it must see (and
-                // be seen by) its neighbours.
-                *present = true;
-                *position = m.position;
-                *centre = m.centre;
-                *velocity = m.velocity;
-            }
-            arrived |= m.outcome == Outcome::Reached && *outcome != Outcome::Reached;
-            parked |= m.outcome == Outcome::Reached;
-            *outcome = m.outcome;
-            *running = self.recipe.steps(m.outcome);
-        }
+        .publish_all(spread, tracked, recipe);
         if arrived {
             self.last_arrival = Some(self.steps);
         }
@@ -410,7 +352,7 @@ impl Swarm {
         let link_within = (r.detection + body).max(points_within) * (1.0 + 1e-9);
         let present = &self.present;
         self.grid
-            .rebuild(&self.positions, link_within / 0.99, |i| present[i]);
+            .rebuild(&self.positions, link_within / 0.99, |i| present[i], spread);
         let bodies = Bodies {
             centres: &self.centres,
             radii: &self.radii,
@@ -418,7 +360,6 @@ impl Swarm {
             reach: r.clearance,
             link_within,
         };
-        let parallel = !self.serial && crate::parallel();
         self.contacts.record(
             self.steps,
             &bodies,
