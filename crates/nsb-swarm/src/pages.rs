@@ -4,11 +4,11 @@
 //! usual 4 KiB pages every third robot is on a page the TLB has not seen:
 //! 64 000 robots span 19 000 pages, far more than a core's TLB holds, and
 //! each miss is a page walk (a nested one in a virtual machine). Backed by
-//! 2 MiB pages the same array is about 40 pages. Measured on the 64 000-robot
-//! tiling (`examples/circle 256 200 default`, one thread, seven runs with
-//! the advice and seven without, interleaved): a median of 6.3 M
-//! robot-steps a second against 5.5 M; 10.1 M against 9.7 M at 16 000
-//! robots; the 6 MB of 4 000 robots the TLB covers.
+//! 2 MiB pages the same array is about 40 pages. Measured (`circle` runs,
+//! one thread, interleaved; the table is in the crate README, "Beyond the
+//! caches"): 4.7 → 5.4 M robot-steps a second at 64 000 robots without the
+//! prefetch, 7.8 → 9.1 M with it; no change at 4 000 robots, whose 5 MB the
+//! TLB covers.
 //!
 //! Linux only (`madvise(MADV_HUGEPAGE)`, honoured when transparent huge
 //! pages are `madvise` or `always`, the distributions' defaults); a no-op

@@ -8,11 +8,11 @@
 //! fit the caches each step then waits on memory at its robot's first line.
 //! Asking for the head of the robot [`AHEAD`] places on (by its address: no
 //! load, nothing waits) hides that wait behind the steps in between.
-//! Measured on the 64 000-robot tiling (`examples/circle 256 200 default`,
-//! one thread, five interleaved runs each): a median of 9.8 M robot-steps a
-//! second against 6.0 M without; at 16 000 robots 10.4–10.8 M against
-//! 10.0–10.1 M; no change at 250 or 4 000 robots, whose robots the caches
-//! hold. Asking for more lines (16) was slower: they crowd out lines in use.
+//! Measured (`circle` runs, one thread, five rounds interleaved; the table
+//! is in the crate README, "Beyond the caches"): with huge pages, 5.4 → 9.1
+//! M robot-steps a second at 64 000 robots; without them 4.7 → 7.8 M; 7.5
+//! → 10.1 M at 4 000 robots. Asking for more lines (16) was slower: they
+//! crowd out lines in use.
 
 /// How many robots ahead of the one stepping the prefetch asks for.
 pub(crate) const AHEAD: usize = 8;
