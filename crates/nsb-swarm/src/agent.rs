@@ -239,7 +239,8 @@ pub(crate) struct Recipe {
     /// Euler step: a unicycle's command is then sought within its wheels'
     /// reach and realised exactly over the step (see `drive`). Off while a
     /// host's [`Swarm::command`](crate::Swarm::command) steps it: the host
-    /// moves the robots by its own model and limits.
+    /// moves the robots by a model of its own, and gets the look-ahead
+    /// model's continuous-time commands.
     pub own_motion: bool,
 }
 

@@ -48,3 +48,36 @@ fn robots_that_arrive_and_give_way_agree_bit_for_bit_too() {
     assert_eq!(one.1, two.1);
     assert!(one.1.contains("reached: 80"), "{}", one.1);
 }
+
+/// From 16 384 robots the publishing and the index's sort are split over
+/// the threads too (in blocks of 4 096 entries): the same bits.
+#[test]
+fn a_swarm_published_on_the_threads_agrees_too() {
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            // 66 classic circles, 16 500 robots 5 m apart along their
+            // rings, 0.5 m a step in cells of about 7.6 m: robots change
+            // cells, so entries move within and across the index's blocks.
+            let (starts, goals) = layout::tiled_circles(66, 250, 200.0, 450.0);
+            let keys = layout::tiled_keys(66, 250);
+            let options = SwarmOptions {
+                neighbours: 10,
+                jitter_keys: Some(keys),
+                ..SwarmOptions::default()
+            };
+            let mut s = Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, options).unwrap();
+            for _ in 0..25 {
+                s.step();
+            }
+            let bits: Vec<u64> = s.positions_flat().iter().map(|x| x.to_bits()).collect();
+            (bits, format!("{:?}", s.report()))
+        })
+    };
+    let (one, two) = (run(1), run(2));
+    assert!(one.0 == two.0, "positions differ");
+    assert_eq!(one.1, two.1);
+}
