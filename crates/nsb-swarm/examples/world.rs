@@ -2,7 +2,9 @@
 //! it (radius 1.5 m, 2 m/s, Δt 0.25 s, 10 neighbours, look-ahead 0.5 m,
 //! wheel base 2 m, nsb's defaults otherwise), from a CSV: the step cap on
 //! the first line, then `sx,sy,gx,gy` for each robot. Prints the report and
-//! the robots not home; with a robot's index, that robot's outcome, point,
+//! the robots not home, each with its point, goal and levels at the end
+//! (`neighbour:gap/activation/escape side`: a knot shows as late robots in
+//! each other's levels); with a robot's index, that robot's outcome, point,
 //! distance to its goal, heading, velocity and levels (`neighbour:gap/
 //! activation`) before every step.
 //!
@@ -96,4 +98,33 @@ fn main() {
         .filter(|&i| swarm.outcomes()[i] != Outcome::Reached)
         .collect();
     println!("not home: {} {late:?}", late.len());
+    // Where each late one ended, and whom it kept apart from.
+    for &i in &late {
+        let (p, g) = (swarm.positions()[i], swarm.goals()[i]);
+        let levels: Vec<String> = swarm
+            .keep_apart(i)
+            .unwrap_or(&[])
+            .iter()
+            .map(|l| {
+                let side = l
+                    .memory()
+                    .escape_side
+                    .map_or("-".into(), |s| format!("{s:+}"));
+                format!(
+                    "{}:{:.2}/{:.0}/{side}",
+                    l.followed().1,
+                    l.gap(),
+                    l.activation()
+                )
+            })
+            .collect();
+        println!(
+            "  {i} p=({:.2},{:.2}) goal=({:.2},{:.2}) [{}]",
+            p[0],
+            p[1],
+            g[0],
+            g[1],
+            levels.join(" ")
+        );
+    }
 }

@@ -235,6 +235,14 @@ pub(crate) struct Recipe {
     pub inequalities: bool,
     pub stall_window: Option<usize>,
     pub parked: Parked,
+    /// A neighbour's escape side is chosen in the neighbour's frame, from
+    /// the robot's reference velocity relative to the neighbour's (see
+    /// `Pass::choose_side`): unicycles. Holonomic robots keep nsb-core's
+    /// side, from the reference velocity alone: the relative side sped up
+    /// holonomic random swaps too, but slowed the classic circle (its last
+    /// robot home at step 2 305 instead of 1 809), and the holonomic runs
+    /// are the benchmarks' reference.
+    pub relative_sides: bool,
     /// The swarm moves its robots itself (its own steps), by nsb-core's
     /// Euler step: a unicycle's command is then sought within its wheels'
     /// reach and realised exactly over the step (see `drive`). Off while a
@@ -495,6 +503,7 @@ impl Agent {
                 previous: self.previous,
             },
             recipe: r,
+            velocities: world.velocities,
             escape: self.escape,
             planes,
             outputs: heapless::Vec::new(),

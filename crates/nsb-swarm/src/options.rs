@@ -23,6 +23,9 @@ pub enum Model {
     /// wheels are set for that displacement over nsb-core's Euler step, and
     /// the command is sought among those the wheels make within
     /// `max_wheel_speed` (see the crate docs, "Unicycles move as planned").
+    /// Its escape side round a neighbour is chosen from its velocity
+    /// relative to the neighbour's, so that two unicycles meeting go round
+    /// each other rather than slide along together (same place).
     Unicycle {
         /// `b > 0`: keep it below the goal tolerance, so that the point can
         /// reach the goal while the body turns.

@@ -607,6 +607,7 @@ fn resolve(
         inequalities: o.inequalities && o.rule == nsb_core::activation::Rule::Damper,
         stall_window: o.stall_window,
         parked: o.parked,
+        relative_sides: matches!(o.model, Model::Unicycle { .. }),
         own_motion: true,
     })
 }

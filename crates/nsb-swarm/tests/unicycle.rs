@@ -126,3 +126,43 @@ fn swap(n: usize, area: f64, seed: u64) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
     let goals = order.iter().map(|&j| starts[j]).collect();
     (starts, goals)
 }
+
+/// Two unicycles head-on whose goals lie off their line on the same side
+/// (south: one's right, the other's left) go round each other: each
+/// takes its escape side from its velocity relative to the other's, so
+/// both pick the same side of their own normals, and both are home by
+/// step 100 (91). By the ground velocity alone each turned towards its
+/// own goal, the same way over the ground: the pair slid south side by
+/// side, face to face, until the goals' pull back balanced the escapes,
+/// and passed only at step 118; with parked robots on either side to
+/// stop the slide, that was a knot for good (`swarm_worlds.py`'s world
+/// 17: two robots 1.5 m apart for the last 1 200 of 3 060 steps).
+#[test]
+fn head_on_unicycles_pick_the_same_side_and_pass() {
+    let starts = [[0.0, 0.0], [30.0, 0.0]];
+    let goals = [[30.0, -1.0], [0.0, -1.0]];
+    let mut s = Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, unicycles()).unwrap();
+    let side = |s: &Swarm, i: usize| {
+        s.keep_apart(i)
+            .unwrap()
+            .iter()
+            .find(|l| l.followed() == (true, 1 - i))
+            .and_then(|l| l.memory().escape_side)
+    };
+    let mut both = 0;
+    for _ in 0..100 {
+        if !s.step() {
+            break;
+        }
+        if let (Some(a), Some(b)) = (side(&s, 0), side(&s, 1)) {
+            assert_eq!(a, b, "opposite sides: the pair slides along together");
+            both += 1;
+        }
+    }
+    assert!(both > 0, "the pair never escaped round each other");
+    assert!(
+        s.outcomes().iter().all(|o| *o == Outcome::Reached),
+        "{}",
+        s.report()
+    );
+}

@@ -2,12 +2,13 @@
 //! neighbour and is measured, the common one (a neighbour under the damper,
 //! inactive under NSB) inline and lean, the others by nsb-core's general path.
 
+use nsb_core::linalg::planar_tangent;
 use nsb_core::nalgebra::Vector2;
 use nsb_core::prelude::*;
 use nsb_core::real::{norm, tolerance};
 use nsb_core::task::{Distance, Measured, Nearest as ShapeNearest};
 
-use super::{KeepApart, LEVELS, LevelPlanes, Planes, Recipe, World};
+use super::{KeepApart, Key, LEVELS, LevelPlanes, Planes, Recipe, World};
 use crate::halfplane::HalfPlane;
 
 /// The command's pass over the levels, from the lowest priority up: what
@@ -17,6 +18,9 @@ pub(super) struct Pass<'a> {
     /// The swarm's parameters: a neighbour's distance task is
     /// [`Recipe::distance`] with the robot's escape.
     pub(super) recipe: &'a Recipe,
+    /// The published velocities at step k: a neighbour's own, which
+    /// [`Pass::choose_side`] reads (a level holds the shared one).
+    pub(super) velocities: &'a [[f64; 2]],
     /// The escape of the levels for neighbours.
     pub(super) escape: Escape<f64>,
     pub(super) planes: &'a mut Planes,
@@ -124,6 +128,9 @@ impl Pass<'_> {
             params.forget(m, &mut level.memory);
             return;
         }
+        if self.recipe.relative_sides && level.memory.escape_side.is_none() {
+            self.choose_side(level, m, params);
+        }
         let out = params.finish(m, &mut level.memory);
         if scheme == Scheme::Nsb {
             // `Scheme::combine` for NSB, with the output kept nowhere else.
@@ -133,6 +140,38 @@ impl Pass<'_> {
         self.ctx.lower = scheme.combine(&out, &Tuning::default(), self.ctx.lower);
         if scheme == Scheme::NsbStrict {
             let _ = self.outputs.push(out);
+        }
+    }
+
+    /// The escape side of a robot's level as it becomes active, in the
+    /// neighbour's frame: the side of the tangent `t` towards which the
+    /// reference velocity `v_ref` passes the neighbour moving at its own
+    /// velocity `u_j`, the sign of `t·(v_ref − u_j)` (nsb-core's rule,
+    /// `t·v_ref`, is this for a neighbour at rest). For a pair the
+    /// relative velocity and the normal both change sign, so the two pick
+    /// the same side of their own normals and go round each other. By the
+    /// ground velocity alone, two robots head-on whose goals lie off their
+    /// line on the same side (one's right is the other's left) each turn
+    /// towards its goal: the same way over the ground, so they slide along
+    /// side by side, face to face, until the goals' pull back balances the
+    /// escapes, a knot no robot leaves (`swarm_worlds.py`'s world 17: two
+    /// unicycles 1.5 m apart between two parked ones for 1 200 steps).
+    /// Left to nsb-core's rule (`v_ref` alone, counter-clockwise on a tie)
+    /// where the relative velocity has no tangential part, and for
+    /// obstacles.
+    #[cold]
+    #[inline(never)]
+    fn choose_side(&self, level: &mut KeepApart, m: &Measured<f64, 2>, params: &Distance<f64>) {
+        let (Key::Robot(j), Escape::Tangential { .. }) = (level.key(), params.escape) else {
+            return;
+        };
+        let Some(t) = planar_tangent(&m.r_hat) else {
+            return;
+        };
+        let u = Vector2::from(self.velocities[j as usize]);
+        let across = t.dot(&(m.v_ref - u));
+        if across != 0.0 {
+            level.memory.escape_side = Some(if across < 0.0 { -1.0 } else { 1.0 });
         }
     }
 

@@ -70,6 +70,8 @@ fn recipe(scheme: Scheme, rule: Rule<f64>, reference: ReferenceVelocity) -> Reci
         inequalities: true,
         stall_window: None,
         parked: Parked::Yield,
+        // nsb-core's escape side, which the controller compared with takes.
+        relative_sides: false,
         own_motion: true,
     }
 }
