@@ -34,18 +34,30 @@ fn main() {
         eprintln!("world: {path}: {e}");
         std::process::exit(2);
     });
-    let mut lines = text.lines().filter(|l| !l.trim().is_empty());
-    let cap: usize = lines
-        .next()
-        .and_then(|l| l.trim().parse().ok())
-        .expect("the step cap on the first line");
+    let fail = |line: usize, what: &str| -> ! {
+        eprintln!("world: {path}:{line}: {what}");
+        std::process::exit(2);
+    };
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty());
+    let cap: usize = match lines.next() {
+        Some((_, l)) => l
+            .trim()
+            .parse()
+            .unwrap_or_else(|_| fail(1, "the step cap, an integer")),
+        None => fail(1, "empty: the step cap, then sx,sy,gx,gy for each robot"),
+    };
     let (mut starts, mut goals) = (Vec::new(), Vec::new());
-    for line in lines {
+    for (k, line) in lines {
         let x: Vec<f64> = line
             .split(',')
-            .map(|f| f.trim().parse().expect("a number"))
+            .filter_map(|f| f.trim().parse().ok())
             .collect();
-        assert_eq!(x.len(), 4, "sx,sy,gx,gy: {line}");
+        if x.len() != 4 || line.split(',').count() != 4 {
+            fail(k + 1, "sx,sy,gx,gy: four numbers");
+        }
         starts.push([x[0], x[1]]);
         goals.push([x[2], x[3]]);
     }
