@@ -2,13 +2,18 @@
 
 use nsb_swarm::{Model, Swarm, SwarmOptions, layout};
 
-/// Everything a run of `steps` publishes, bit for bit.
-fn fingerprint(options: SwarmOptions, threads: usize, steps: usize) -> (Vec<u64>, String) {
+/// `f` run in a pool of `threads` threads.
+fn on<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .unwrap();
-    pool.install(|| {
+    pool.install(f)
+}
+
+/// Everything a run of `steps` publishes, bit for bit.
+fn fingerprint(options: SwarmOptions, threads: usize, steps: usize) -> (Vec<u64>, String) {
+    on(threads, || {
         // Two circles of 40 (80 robots: two work chunks per step).
         let (starts, goals) = layout::tiled_circles(2, 40, 8.0, 20.0);
         let mut s = Swarm::new(&starts, &goals, 0.4, 1.0, 0.1, options).unwrap();
@@ -54,11 +59,7 @@ fn robots_that_arrive_and_give_way_agree_bit_for_bit_too() {
 #[test]
 fn a_swarm_published_on_the_threads_agrees_too() {
     let run = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
-        pool.install(|| {
+        on(threads, || {
             // 66 classic circles, 16 500 robots 5 m apart along their
             // rings, 0.5 m a step in cells of about 7.6 m: robots change
             // cells, so entries move within and across the index's blocks.
