@@ -42,6 +42,13 @@ A last table splits the first layout's run (the classic 250) into windows of
 ``--phases`` steps (250; 0: none): each contestant's median step there, and
 nsb's over ORCA's, to show which phase of the swap the whole-run ratio comes from.
 
+On one thread (``--threads 1``, the default) the process, and so both
+contestants, is pinned to one CPU ("one core" literally; ``--no-pin``: not).
+Unpinned on a 2-vCPU VM, the classic 250's median step was bimodal from run
+to run (nsb over ORCA 8.4×, 11.5×, 11.2× in three runs; pinned, 11.8×,
+11.9×, 11.8×), as was the Rust ``circle 1 400 default`` (5.9–11.0 M
+robot-steps/s over 16 runs unpinned, 7.8–9.7 M over 16 pinned).
+
 Usage: python benches/python/swarm_vs_orca.py [--quick] [--copies 1 4 16] [--capped-copies 64 256]
        [--capped-steps 500] [--crowd 1000] [--max-steps N] [--phases STEPS]
 """
@@ -320,6 +327,16 @@ def phase_table(rows, window: int) -> None:
         print(f"| {start + 1}–{min(start + window, longest)} | " + " | ".join(cells) + " |")
 
 
+def pin_to_one_core() -> str:
+    """Pins this process to the last CPU it may run on, before any thread
+    starts (every later thread inherits it); says where, for the header."""
+    if not hasattr(os, "sched_setaffinity"):
+        return "not pinned (no sched_setaffinity on this platform)"
+    cpu = max(os.sched_getaffinity(0))
+    os.sched_setaffinity(0, {cpu})
+    return f"pinned to CPU {cpu}"
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="small circles, few steps: checks the script runs")
@@ -337,6 +354,12 @@ def main() -> int:
     ap.add_argument("--numpy-max-robots", type=int, default=250, help="skip the all-pairs NumPy controller beyond")
     ap.add_argument("--threads", type=int, default=1, help="nsb.Swarm's threads (default 1: one core)")
     ap.add_argument(
+        "--pin",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="pin the process to one CPU (default: on one thread)",
+    )
+    ap.add_argument(
         "--phases",
         type=int,
         default=250,
@@ -349,13 +372,15 @@ def main() -> int:
         # 40 agents on a 40 m circle (gaps of 3.3 m at the start) cross within the cap.
         per_circle, circle, copies, max_steps, crowds = 40, 40.0, [1, 2], 600, [60]
         args.capped_copies, args.capped_steps = [3], 50
+    pin = args.pin if args.pin is not None else args.threads == 1
+    where = pin_to_one_core() if pin else "not pinned"
     kinds = [NsbSwarm, NsbSwarmRvo2, Orca, PushAway]
     if pyrvo is None:
         print("pyrvo is not installed (pip install pyrvo): ORCA skipped", file=sys.stderr)
         kinds.remove(Orca)
     print(
         f"Python {platform.python_version()}, NumPy {np.__version__}, nsb {nsb.__version__}, "
-        f"pyrvo {'missing' if pyrvo is None else 'present'}; nsb threads {args.threads}; "
+        f"pyrvo {'missing' if pyrvo is None else 'present'}; nsb threads {args.threads}, {where}; "
         f"{per_circle} agents on a {circle:g} m circle, cap {max_steps} steps"
     )
     print(f"load average at the start: {' '.join(f'{x:.1f}' for x in os.getloadavg())}")

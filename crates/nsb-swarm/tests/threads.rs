@@ -82,3 +82,32 @@ fn a_swarm_published_on_the_threads_agrees_too() {
     assert!(one.0 == two.0, "positions differ");
     assert_eq!(one.1, two.1);
 }
+
+/// A loop of steps goes to the pool's workers when the swarm steps on
+/// threads (`Swarm::on_workers`, as `run` steps), and stays on the caller
+/// when the swarm is serial.
+#[test]
+fn a_run_from_outside_the_pool_steps_on_a_worker() {
+    // Two threads if this test is the first to touch the global pool.
+    let _ = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build_global();
+    let mut s = Swarm::new(
+        &[[0.0, 0.0], [4.0, 0.0]],
+        &[[4.0, 0.0], [0.0, 0.0]],
+        0.4,
+        1.0,
+        0.1,
+        SwarmOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(rayon::current_thread_index(), None, "the test's own thread");
+    let (on_threads, worker) = s.on_workers(|s| {
+        assert!(s.step());
+        (rayon::current_num_threads() > 1, rayon::current_thread_index())
+    });
+    assert_eq!(worker.is_some(), on_threads);
+    s.set_serial(true);
+    assert_eq!(s.on_workers(|_| rayon::current_thread_index()), None);
+    assert_eq!(s.steps(), 1);
+}

@@ -64,29 +64,32 @@ pub fn simulate(scenario: &SwarmScenario, scheme: Scheme) -> SwarmTrace {
     let mut path = vec![0.0; n];
     let mut arrival: Vec<Option<usize>> = vec![None; n];
     let max_steps = scenario.max_steps();
-    let mut taken = 0;
-    while taken < max_steps && swarm.step() {
-        taken += 1;
-        let now = swarm.positions();
-        for i in 0..n {
-            let (dx, dy) = (now[i][0] - previous[i][0], now[i][1] - previous[i][1]);
-            path[i] += dx.hypot(dy);
-        }
-        // The step from which a robot stayed home: a parked robot that
-        // yields may be pushed out of its tolerance and arrive again.
-        for (a, o) in arrival.iter_mut().zip(swarm.outcomes()) {
-            if *o != Outcome::Reached {
-                *a = None;
-            } else if a.is_none() {
-                *a = Some(taken);
+    // On the pool's workers, as `Swarm::run` steps (see `Swarm::on_workers`).
+    swarm.on_workers(|swarm| {
+        let mut taken = 0;
+        while taken < max_steps && swarm.step() {
+            taken += 1;
+            let now = swarm.positions();
+            for i in 0..n {
+                let (dx, dy) = (now[i][0] - previous[i][0], now[i][1] - previous[i][1]);
+                path[i] += dx.hypot(dy);
+            }
+            // The step from which a robot stayed home: a parked robot that
+            // yields may be pushed out of its tolerance and arrive again.
+            for (a, o) in arrival.iter_mut().zip(swarm.outcomes()) {
+                if *o != Outcome::Reached {
+                    *a = None;
+                } else if a.is_none() {
+                    *a = Some(taken);
+                }
+            }
+            previous.copy_from_slice(now);
+            if taken % every == 0 {
+                frames.push(taken);
+                positions.push(previous.clone());
             }
         }
-        previous.copy_from_slice(now);
-        if taken % every == 0 {
-            frames.push(taken);
-            positions.push(previous.clone());
-        }
-    }
+    });
     let report = swarm.run(0);
     if frames.last() != Some(&swarm.steps()) {
         frames.push(swarm.steps());
