@@ -548,6 +548,55 @@ impl PySwarm {
         pieces.len()
     }
 
+    /// The gaps a swarm keeps, as its constructor derives them: `clearance`,
+    /// else 3 V Δt; `detection`, else clearance + 3 V Δt (V the fastest
+    /// robot's max speed). A host that wants a wider detection gap builds it
+    /// on this clearance rather than restating the default.
+    ///
+    /// Args:
+    ///     dt: The time step, s (positive).
+    ///     max_speed: The fastest robot's max speed (not negative).
+    ///     clearance: d, or None for the default.
+    ///     detection: thr, or None for the default.
+    ///
+    /// Returns:
+    ///     (clearance, detection).
+    ///
+    /// Raises:
+    ///     ValueError: an argument not finite, dt not positive, or another negative.
+    #[staticmethod]
+    #[pyo3(signature = (dt, max_speed, clearance = None, detection = None))]
+    fn gaps(
+        #[pyo3(from_py_with = real)] dt: f64,
+        #[pyo3(from_py_with = real)] max_speed: f64,
+        #[pyo3(from_py_with = optional_real)] clearance: Option<f64>,
+        #[pyo3(from_py_with = optional_real)] detection: Option<f64>,
+    ) -> PyResult<(f64, f64)> {
+        let given = [("dt", Some(dt)), ("max_speed", Some(max_speed))];
+        let optional = [("clearance", clearance), ("detection", detection)];
+        for (name, value) in given.into_iter().chain(optional) {
+            if let Some(x) = value
+                && !(x.is_finite() && x >= 0.0 && (name != "dt" || x > 0.0))
+            {
+                let need = if name == "dt" {
+                    "positive"
+                } else {
+                    "not negative"
+                };
+                return Err(invalid(
+                    &format!("Swarm.gaps: {name}"),
+                    format!("{x} must be finite and {need}"),
+                ));
+            }
+        }
+        let options = SwarmOptions {
+            clearance,
+            detection,
+            ..SwarmOptions::default()
+        };
+        Ok(options.gaps(dt, &[max_speed]))
+    }
+
     /// The controlled points (a unicycle's look-ahead point), a read-only
     /// float64 copy of shape (n, 2): it does not change as the swarm steps.
     #[getter]

@@ -230,6 +230,23 @@ def test_errors_name_the_argument(kw, message):
         nsb.Swarm(starts, goals, **args)
 
 
+def test_gaps_are_the_constructors_defaults():
+    # d = 3 V Δt and thr = d + 3 V Δt with V the fastest robot's speed.
+    d, thr = nsb.Swarm.gaps(0.25, 2.0)
+    assert d == pytest.approx(1.5) and thr == pytest.approx(3.0)
+    assert nsb.Swarm.gaps(0.1, 1.0, clearance=0.5) == pytest.approx((0.5, 0.8))
+    assert nsb.Swarm.gaps(0.1, 1.0, detection=4.0) == pytest.approx((0.3, 4.0))
+    for kw, message in [
+        ({"dt": 0.0}, r"Swarm.gaps: dt: 0 must be finite and positive"),
+        ({"max_speed": -1.0}, r"Swarm.gaps: max_speed: -1 must be finite and not negative"),
+        ({"clearance": math.nan}, r"Swarm.gaps: clearance: NaN must be finite"),
+        ({"detection": math.inf}, r"Swarm.gaps: detection: inf must be finite"),
+    ]:
+        args = {"dt": 0.1, "max_speed": 1.0, **kw}
+        with pytest.raises(ValueError, match=message):
+            nsb.Swarm.gaps(**args)
+
+
 def test_wrong_types():
     with pytest.raises(TypeError, match="obstacles"):
         small(obstacles=[1, 2])

@@ -20,6 +20,47 @@ use crate::agent::Body;
 use crate::error::SwarmError;
 use crate::options::{Model, Parked};
 
+/// The swarm as a host's [`Swarm::command`] steps it, its own recipe back
+/// when this is dropped (also if the step unwinds):
+/// - The host says who runs: one that does not is held (an obstacle moved
+///   by the host), whatever the swarm's own runs do on arrival.
+/// - The host moves the robots by a model of its own (forward Euler or
+///   not): the commands are the look-ahead model's continuous-time `(v, ω)`
+///   at the sensed heading, without the swarm's discrete inverse or its
+///   wheels' reach (any wheel limit still scales them).
+struct Hosted<'a> {
+    swarm: &'a mut Swarm,
+    parked: Parked,
+}
+
+impl<'a> Hosted<'a> {
+    fn new(swarm: &'a mut Swarm) -> Self {
+        let parked = std::mem::replace(&mut swarm.recipe.parked, Parked::Hold);
+        swarm.recipe.own_motion = false;
+        Self { swarm, parked }
+    }
+}
+
+impl Drop for Hosted<'_> {
+    fn drop(&mut self) {
+        self.swarm.recipe.parked = self.parked;
+        self.swarm.recipe.own_motion = true;
+    }
+}
+
+impl std::ops::Deref for Hosted<'_> {
+    type Target = Swarm;
+    fn deref(&self) -> &Swarm {
+        self.swarm
+    }
+}
+
+impl std::ops::DerefMut for Hosted<'_> {
+    fn deref_mut(&mut self) -> &mut Swarm {
+        self.swarm
+    }
+}
+
 /// A robot's body at the sensed state and its sensed point velocity.
 type SensedBody = (Body, Option<Vector2<f64>>);
 
@@ -118,19 +159,13 @@ impl Swarm {
                 a.velocity = velocity.unwrap_or_else(Vector2::zeros);
             }
         }
-        // The host says who runs: one that does not is held (an obstacle
-        // moved by the host), whatever the swarm's own runs do on arrival.
-        let parked = std::mem::replace(&mut self.recipe.parked, Parked::Hold);
-        // The host moves the robots by a model of its own (forward Euler
-        // or not): the commands are the look-ahead model's continuous-time
-        // `(v, ω)` at the sensed heading, without the swarm's discrete
-        // inverse or its wheels' reach (any wheel limit still scales them).
-        self.recipe.own_motion = false;
-        self.publish();
-        let running: Vec<bool> = self.running.clone();
-        self.step();
-        self.recipe.parked = parked;
-        self.recipe.own_motion = true;
+        let running = {
+            let mut hosted = Hosted::new(self);
+            hosted.publish();
+            let running: Vec<bool> = hosted.running.clone();
+            hosted.step();
+            running
+        };
         // Who runs, as the swarm's own steps will read it (the step above
         // published it under `Hold`); that publishing tracked nothing, so
         // the next step skips no robot and these flags need no tracking.

@@ -104,7 +104,10 @@ fn a_run_from_outside_the_pool_steps_on_a_worker() {
     assert_eq!(rayon::current_thread_index(), None, "the test's own thread");
     let (on_threads, worker) = s.on_workers(|s| {
         assert!(s.step());
-        (rayon::current_num_threads() > 1, rayon::current_thread_index())
+        (
+            rayon::current_num_threads() > 1,
+            rayon::current_thread_index(),
+        )
     });
     assert_eq!(worker.is_some(), on_threads);
     s.set_serial(true);

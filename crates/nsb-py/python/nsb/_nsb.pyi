@@ -506,6 +506,13 @@ class Swarm:
     def move_obstacle(self, i: int, obstacle: Obstacle) -> None: ...
     @staticmethod
     def pieces(obstacle: Obstacle) -> int: ...
+    @staticmethod
+    def gaps(
+        dt: float,
+        max_speed: float,
+        clearance: float | None = None,
+        detection: float | None = None,
+    ) -> tuple[float, float]: ...
     @property
     def report(self) -> dict[str, Any]: ...
     @property

@@ -6,6 +6,8 @@ import math
 from dataclasses import dataclass, fields
 from typing import Any, Optional
 
+from .._nsb import Swarm
+
 # Keys IR-SIM itself reads from a behaviour mapping: accepted, not ours.
 _IRSIM_KEYS = {"name", "target_roles"}
 
@@ -104,9 +106,9 @@ class Config:
         gap when it is left at ``None`` (``clearance + 6 V Δt``)."""
         kw: dict[str, Any] = {"scheme": self.scheme, "activation": self.rule}
         if self.detection is None and fastest is not None and dt is not None:
-            # In the engine's order of operations (`SwarmOptions::gaps`), so
-            # the gap is the one it derived itself before its default changed.
-            clearance = self.clearance if self.clearance is not None else 3.0 * fastest * dt
+            # The engine's clearance (its own default if None), and three
+            # more steps of margin on it than the engine's own detection gap.
+            clearance, _ = Swarm.gaps(dt, fastest, clearance=self.clearance)
             kw["detection"] = clearance + 6.0 * fastest * dt
         for key in (
             "clearance",
