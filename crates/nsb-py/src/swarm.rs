@@ -281,7 +281,9 @@ impl PySwarm {
         let swarm = &mut self.inner;
         match &self.pool {
             Some(pool) => pool.install(|| swarm.step()),
-            None => swarm.step(),
+            // One hand-off to the global pool for the step, not one for
+            // each of its forks (see `Swarm::on_workers`).
+            None => swarm.on_workers(Swarm::step),
         }
     }
 }

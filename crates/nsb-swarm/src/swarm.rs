@@ -375,8 +375,8 @@ impl Swarm {
     /// when the swarm steps on threads (see [`Swarm::set_serial`]), else
     /// here: for a loop of steps, as [`Swarm::run`] runs its own.
     ///
-    /// Each step forks and joins twice (the robots' steps, the pair sweep).
-    /// From a thread outside the pool, each fork hands the work to the pool
+    /// Each step forks and joins twice (the robots' steps, the pair sweep;
+    /// from 16 384 robots also the publishing). From a thread outside the pool, each fork hands the work to the pool
     /// and puts the caller to sleep until a worker wakes it, two thread
     /// switches a fork that cost more than a sparse step of a few hundred
     /// robots. On a worker, the caller takes its share of the work, and
