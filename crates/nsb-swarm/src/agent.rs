@@ -402,9 +402,9 @@ impl Agent {
         let goal = self.goal(&p, r);
         let mut near = Near::new();
         self.gather(i, &p, world, &mut near);
-        self.update_levels(i, world, &near);
+        let distances = self.update_levels(i, world, &near);
         let mut planes = Planes::new();
-        let v = self.command(i, &p, goal, world, &mut planes);
+        let v = self.command(i, &p, goal, world, &distances, &mut planes);
         let drive = self.body.drive(r);
         let v = if r.inequalities {
             self.settle(v, &planes, drive.as_ref())
@@ -476,21 +476,24 @@ impl Agent {
     /// the goal, then each keep-apart level from the lowest priority up, each
     /// seeing what the levels below it propose; saturated at the speed limit;
     /// zero if not finite. Each level first follows its neighbour (see
-    /// [`follow`]); a detected level's half-planes go to `planes`.
+    /// [`follow`], at its neighbour's centre distance in `distances`); a
+    /// detected level's half-planes go to `planes`.
     fn command(
         &mut self,
         i: usize,
         p: &Vector2<f64>,
         goal: Vector2<f64>,
         world: &World<'_>,
+        distances: &[f64; LEVELS],
         planes: &mut Planes,
     ) -> Vector2<f64> {
         let own_velocity = self.velocity;
+        let n = self.levels.len();
         if !nsb_core::limits::in_range(p) {
             // No command, but the levels follow their neighbours all the same.
-            for level in self.levels.iter_mut() {
+            for (level, &distance) in self.levels.iter_mut().zip(&distances[..n]) {
                 if let Key::Robot(j) = level.key() {
-                    let _ = follow(level, i, j as usize, p, &own_velocity, world);
+                    let _ = follow(level, i, j as usize, p, distance, &own_velocity, world);
                 }
             }
             self.previous = Vector2::zeros();
@@ -509,12 +512,12 @@ impl Agent {
             planes,
             outputs: heapless::Vec::new(),
         };
-        for level in self.levels.iter_mut().rev() {
+        for (level, &distance) in self.levels.iter_mut().zip(&distances[..n]).rev() {
             // Each kind of level measured and taken apart: no shape or
             // measure of either kind to pass between them.
             match level.key() {
                 Key::Robot(j) => {
-                    let contact = follow(level, i, j as usize, p, &own_velocity, world);
+                    let contact = follow(level, i, j as usize, p, distance, &own_velocity, world);
                     pass.take_neighbour(level, contact, p);
                 }
                 Key::Obstacle(o) => {
@@ -585,9 +588,11 @@ impl Agent {
             let within = r.detection + contact;
             let d2 = dx * dx + dy * dy;
             if d2 < within * within {
+                let distance = d2.sqrt();
                 found.offer(Candidate {
-                    gap: d2.sqrt() - contact,
+                    gap: distance - contact,
                     code: Key::Robot(j as u32).code(),
+                    distance,
                 });
             }
         }
@@ -599,6 +604,7 @@ impl Agent {
                 found.offer(Candidate {
                     gap,
                     code: Key::Obstacle(s as u32).code(),
+                    distance: 0.0,
                 });
             }
         }
@@ -609,8 +615,10 @@ impl Agent {
     /// fast they move is [`follow`]ed with the command). A kept level never
     /// moves, so its task keeps its state (hysteresis memory, escape side):
     /// the priority among neighbours is the order they came near in (the
-    /// inequality pass takes them nearest first).
-    fn update_levels(&mut self, i: usize, world: &World<'_>, near: &[Candidate]) {
+    /// inequality pass takes them nearest first). Returns each level's
+    /// candidate's centre distance, by level (see [`Candidate::distance`]).
+    fn update_levels(&mut self, i: usize, world: &World<'_>, near: &[Candidate]) -> [f64; LEVELS] {
+        let mut distances = [0.0; LEVELS];
         // Each level finds its candidate (one pass of key comparisons); the
         // levels that keep one close up in order, the others are dropped.
         // One bit per candidate, in a register: an array of flags written
@@ -624,6 +632,7 @@ impl Agent {
                 if kept != l {
                     self.levels[kept] = self.levels[l];
                 }
+                distances[kept] = near[c].distance;
                 kept += 1;
             }
         }
@@ -634,9 +643,13 @@ impl Agent {
                 continue;
             }
             if let Some(level) = self.new_level(i, Key::from_code(c.code), world) {
-                let _ = self.levels.push(level);
+                let at = self.levels.len();
+                if self.levels.push(level).is_ok() {
+                    distances[at] = c.distance;
+                }
             }
         }
+        distances
     }
 
     /// The keep-apart level enforced as inequalities over the stack's command

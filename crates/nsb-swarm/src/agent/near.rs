@@ -9,6 +9,9 @@ pub(super) struct Candidate {
     pub(super) gap: f64,
     /// Its [`Key::code`](super::Key::code).
     pub(super) code: u64,
+    /// A neighbour's centre distance `‖p_j − p_i‖`, the gather's square
+    /// root, which its level's `follow` reads again (0 for an obstacle).
+    pub(super) distance: f64,
 }
 
 /// `a` comes before `b`: by gap, then key (a total order: gaps are finite).
@@ -74,6 +77,7 @@ mod tests {
                     } else {
                         draw() % 50
                     },
+                    distance: 0.0,
                 })
                 .collect();
             let split = all.len() / 2;

@@ -250,7 +250,8 @@ pub(super) fn measure_circle(
 }
 
 /// Level `level`'s neighbour j where it is now and how fast it moves, seen
-/// from robot i at `p` moving at `own_velocity` (see [`share`]). Returns
+/// from robot i at `p` moving at `own_velocity`, `distance` from it (see
+/// [`share`]). Returns
 /// the level's σ at contact: half the clearance for a neighbour that takes
 /// half (see the crate docs), else 0.
 #[inline(always)]
@@ -259,10 +260,11 @@ pub(super) fn follow(
     i: usize,
     j: usize,
     p: &Vector2<f64>,
+    distance: f64,
     own_velocity: &Vector2<f64>,
     world: &World<'_>,
 ) -> f64 {
-    let (centre, velocity, half) = share(level.radius, i, j, p, own_velocity, world);
+    let (centre, velocity, half) = share(level.radius, i, j, p, distance, own_velocity, world);
     // As `Obstacle::set_centre` moves a circle: by the difference.
     level.centre += centre - level.centre;
     level.velocity = velocity;
@@ -282,12 +284,18 @@ pub(super) fn follow(
 /// `σ' − d = α (σ − d)`), moving at `(1 − α) v_i + α v_j`. α = ½ for a
 /// running neighbour (it does its half), 1 for one that has stopped, or
 /// without reciprocity. Whether the avoidance is shared is the third value.
+///
+/// `distance` is `‖p_j − p_i‖` as the gather took it, `√(dx² + dy²)` of the
+/// same differences: nalgebra's norm is `√(0 + (dx² + dy²))`, and `0 + s` is
+/// `s` for every `s` but −0, which a sum of squares never is, so it is the
+/// norm bit for bit, without a second square root on each level's path.
 #[inline(always)]
 fn share(
     reach: f64,
     i: usize,
     j: usize,
     p: &Vector2<f64>,
+    distance: f64,
     own_velocity: &Vector2<f64>,
     world: &World<'_>,
 ) -> (Vector2<f64>, Vector2<f64>, bool) {
@@ -303,7 +311,11 @@ fn share(
         "a neighbour's level holds R"
     );
     let offset = q - p;
-    let distance = offset.norm();
+    debug_assert_eq!(
+        distance.to_bits(),
+        offset.norm().to_bits(),
+        "the gather's distance"
+    );
     if distance <= 0.0 {
         return (q, u, false);
     }
