@@ -619,15 +619,24 @@ impl Agent {
     /// candidate's centre distance, by level (see [`Candidate::distance`]).
     fn update_levels(&mut self, i: usize, world: &World<'_>, near: &[Candidate]) -> [f64; LEVELS] {
         let mut distances = [0.0; LEVELS];
-        // Each level finds its candidate (one pass of key comparisons); the
-        // levels that keep one close up in order, the others are dropped.
-        // One bit per candidate, in a register: an array of flags written
-        // byte by byte and read back as a word stalls the store buffer.
+        // Each level finds its candidate (its key compared with every
+        // candidate's, the first match taken); the levels that keep one
+        // close up in order, the others are dropped. Every candidate, not up
+        // to the match: a scan's exit at a match, at another place for every
+        // level, is a branch the predictor loses, where the full pass ends
+        // alike for all of a robot's levels. One bit per candidate, in a
+        // register: an array of flags written byte by byte and read back as
+        // a word stalls the store buffer.
         let mut matched = 0u32;
         let mut kept = 0;
         for l in 0..self.levels.len() {
             let code = self.levels[l].code;
-            if let Some(c) = near.iter().position(|c| c.code == code) {
+            let hit = near
+                .iter()
+                .enumerate()
+                .fold(0u32, |hit, (k, c)| hit | u32::from(c.code == code) << k);
+            if hit != 0 {
+                let c = hit.trailing_zeros() as usize;
                 matched |= 1 << c;
                 if kept != l {
                     self.levels[kept] = self.levels[l];
