@@ -489,13 +489,19 @@ impl Agent {
     ) -> Vector2<f64> {
         let own_velocity = self.velocity;
         let n = self.levels.len();
-        if !nsb_core::limits::in_range(p) {
-            // No command, but the levels follow their neighbours all the same.
-            for (level, &distance) in self.levels.iter_mut().zip(&distances[..n]) {
-                if let Key::Robot(j) = level.key() {
-                    let _ = follow(level, i, j as usize, p, distance, &own_velocity, world);
-                }
+        // Every level follows its neighbour and is sighted first, in a pass
+        // of its own: neither reads what the levels' pass changes, so their
+        // square roots and divisions no longer wait behind the level above.
+        let damper = world.recipe.distance.rule == Rule::Damper;
+        let mut seen = [(0.0, None); LEVELS];
+        for ((level, &distance), seen) in self.levels.iter_mut().zip(distances).zip(&mut seen) {
+            if let Key::Robot(j) = level.key() {
+                let contact = follow(level, i, j as usize, p, distance, &own_velocity, world);
+                *seen = (contact, if damper { sight(level, p) } else { None });
             }
+        }
+        if !nsb_core::limits::in_range(p) {
+            // No command, but the levels have followed their neighbours all the same.
             self.previous = Vector2::zeros();
             return self.previous;
         }
@@ -512,14 +518,11 @@ impl Agent {
             planes,
             outputs: heapless::Vec::new(),
         };
-        for (level, &distance) in self.levels.iter_mut().zip(&distances[..n]).rev() {
+        for (level, &(contact, sight)) in self.levels.iter_mut().zip(&seen[..n]).rev() {
             // Each kind of level measured and taken apart: no shape or
             // measure of either kind to pass between them.
             match level.key() {
-                Key::Robot(j) => {
-                    let contact = follow(level, i, j as usize, p, distance, &own_velocity, world);
-                    pass.take_neighbour(level, contact, p);
-                }
+                Key::Robot(_) => pass.take_neighbour(level, contact, sight, p),
                 Key::Obstacle(o) => {
                     let zone = obstacle_zone(i, world);
                     let near = world.obstacles[o as usize].nearest(p);
@@ -870,7 +873,7 @@ mod pass;
 
 use drive::Drive;
 use near::{Candidate, Near, Nearest};
-use pass::{Pass, Zone, follow};
+use pass::{Pass, Zone, follow, sight};
 
 #[cfg(test)]
 mod tests;

@@ -66,13 +66,19 @@ impl Pass<'_> {
     /// over the levels below: an inactive one under NSB inline (most
     /// levels), the others out of line.
     #[inline(always)]
-    pub(super) fn take_neighbour(&mut self, level: &mut KeepApart, contact: f64, p: &Vector2<f64>) {
+    pub(super) fn take_neighbour(
+        &mut self,
+        level: &mut KeepApart,
+        contact: f64,
+        sight: Sight,
+        p: &Vector2<f64>,
+    ) {
         let params = &self.recipe.distance;
         let zone = Zone {
             desired: params.desired,
             detection: params.detection,
         };
-        match measure_circle(params, zone, level, p, &self.ctx) {
+        match measure_circle(params, zone, level, sight, &self.ctx) {
             // NSB passes an inactive level's `below` through unchanged.
             Some(m) if self.recipe.scheme == Scheme::Nsb && m.activation <= 0.0 => {
                 self.record(level, &m, contact);
@@ -202,27 +208,40 @@ impl Pass<'_> {
     }
 }
 
-/// nsb-core's `Shape::nearest` of a neighbour level's circle, then
-/// `Distance::measure` at it with `zone`'s `d` and `thr` under the damper
-/// (`params` gives the rest): the same floating-point operations in the same
-/// order, so the same bits, without the general shape's other cases, its
-/// nearest point and the other rules' geometry. `None` under another rule or
-/// where r̂ is undefined (`p` at the circle's centre): the general path
-/// measures those.
+/// Where a neighbour level's circle lies from the robot: `‖p − c‖` and r̂,
+/// or `None` where r̂ is undefined (`p` at the centre). See [`sight`].
+pub(super) type Sight = Option<(f64, Vector2<f64>)>;
+
+/// The [`Sight`] of `level`'s circle from `p`, as nsb-core's
+/// `Shape::nearest` takes it. It reads no other level, so a step takes it
+/// for every level as it follows them, ahead of the levels' pass: its
+/// square root and divisions then wait on nothing the pass computes.
+#[inline(always)]
+pub(super) fn sight(level: &KeepApart, p: &Vector2<f64>) -> Sight {
+    let offset = p - level.centre;
+    let distance = norm(&offset);
+    (distance > tolerance::<f64>()).then(|| (distance, offset / distance))
+}
+
+/// nsb-core's `Shape::nearest` of a neighbour level's circle (its
+/// [`sight`]), then `Distance::measure` at it with `zone`'s `d` and `thr`
+/// under the damper (`params` gives the rest): the same floating-point
+/// operations in the same order, so the same bits, without the general
+/// shape's other cases, its nearest point and the other rules' geometry.
+/// `None` under another rule or where r̂ is undefined (`p` at the circle's
+/// centre): the general path measures those.
 #[inline(always)]
 pub(super) fn measure_circle(
     params: &Distance<f64>,
     zone: Zone,
     level: &KeepApart,
-    p: &Vector2<f64>,
+    sight: Sight,
     ctx: &Context<f64, 2>,
 ) -> Option<Measured<f64, 2>> {
     if params.rule != Rule::Damper {
         return None;
     }
-    let offset = p - level.centre;
-    let distance = norm(&offset);
-    let r_hat = (distance > tolerance::<f64>()).then(|| offset / distance)?;
+    let (distance, r_hat) = sight?;
     let v_ref = ctx.reference(params.reference);
     let towards = r_hat.dot(&level.velocity);
     let approach = Approach::new(

@@ -9,7 +9,7 @@ use nsb_core::nalgebra::Vector2;
 use nsb_core::prelude::*;
 use nsb_core::task::{Distance, Memory};
 
-use super::pass::measure_circle;
+use super::pass::{measure_circle, sight};
 use super::*;
 use crate::neighbours::Neighbours;
 
@@ -308,7 +308,7 @@ fn the_lean_circle_measure_is_the_general_one() {
         };
         let near = Shape::<f64, 2>::Circle { centre, radius }.nearest(&p);
         let general = params.measure(&near, &level.velocity, &level.memory, &ctx);
-        match measure_circle(&params, zone, &level, &p, &ctx) {
+        match measure_circle(&params, zone, &level, sight(&level, &p), &ctx) {
             Some(lean) => {
                 assert_eq!(format!("{lean:?}"), format!("{general:?}"), "case {case}");
                 compared += 1;
