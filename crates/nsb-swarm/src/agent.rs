@@ -680,10 +680,13 @@ impl Agent {
         // A unicycle's command is also what its wheels can do (see `drive`).
         let clipped = drive.map_or(clipped, |d| d.clip(clipped));
         // Where no plane binds the command (most robots of a sparse swarm),
-        // the pass keeps it as it is: no order to build.
-        let binds = planes.iter().any(|l| {
-            l.damper.violated(&clipped)
-                || l.guard.is_some_and(|bound| {
+        // the pass keeps it as it is: no order to build. Every plane tested,
+        // not up to the first that binds: that exit, at another plane for
+        // every robot, is a branch the predictor loses.
+        let binds = planes.iter().fold(false, |binds, l| {
+            binds
+                | l.damper.violated(&clipped)
+                | l.guard.is_some_and(|bound| {
                     HalfPlane {
                         normal: l.damper.normal,
                         bound,
