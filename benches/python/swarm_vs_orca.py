@@ -47,7 +47,9 @@ contestants, is pinned to one CPU ("one core" literally; ``--no-pin``: not).
 Unpinned on a 2-vCPU VM, the classic 250's median step was bimodal from run
 to run (nsb over ORCA 8.4×, 11.5×, 11.2× in three runs; pinned, 11.8×,
 11.9×, 11.8×), as was the Rust ``circle 1 400 default`` (5.9–11.0 M
-robot-steps/s over 16 runs unpinned, 7.8–9.7 M over 16 pinned).
+robot-steps/s over 16 runs unpinned, 7.8–9.7 M over 16 pinned). Pinning
+does not shield a run from the host's other tenants: one pinned run later
+gave 8.6×, with ORCA's own rate 17 % below the runs before it.
 
 Usage: python benches/python/swarm_vs_orca.py [--quick] [--copies 1 4 16] [--capped-copies 64 256]
        [--capped-steps 500] [--crowd 1000] [--max-steps N] [--phases STEPS]
