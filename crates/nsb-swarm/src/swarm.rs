@@ -376,13 +376,13 @@ impl Swarm {
     /// here: for a loop of steps, as [`Swarm::run`] runs its own.
     ///
     /// Each step forks and joins twice (the robots' steps, the pair sweep;
-    /// from 16 384 robots also the publishing). From a thread outside the pool, each fork hands the work to the pool
-    /// and puts the caller to sleep until a worker wakes it, two thread
-    /// switches a fork that cost more than a sparse step of a few hundred
-    /// robots. On a worker, the caller takes its share of the work, and
-    /// only the other workers wake: 1 000 robots of the tiled circle, on
-    /// two threads, went from 0.68 s to 0.54 s for the whole run (one
-    /// thread: 0.70 s).
+    /// from 16 384 robots also the publishing). From a thread outside the
+    /// pool, each fork hands the work to the pool and puts the caller to
+    /// sleep until a worker wakes it, two thread switches a fork that cost
+    /// more than a sparse step of a few hundred robots. On a worker, the
+    /// caller takes its share of the work, and only the other workers
+    /// wake: 1 000 robots of the tiled circle, on two threads, went from
+    /// 0.68 s to 0.54 s for the whole run (one thread: 0.70 s).
     ///
     /// ```
     /// use nsb_swarm::{Swarm, SwarmOptions};
