@@ -254,7 +254,7 @@ impl Swarm {
                 }
             }
         };
-        if !self.serial && crate::parallel() {
+        if self.on_threads() {
             self.agents
                 .par_chunks_mut(CHUNK)
                 .zip(self.moved.par_chunks_mut(CHUNK))
@@ -325,7 +325,7 @@ impl Swarm {
     /// (a robot that did not run left what it had).
     fn publish_moved(&mut self) {
         self.tracked = self.tracking;
-        let parallel = !self.serial && crate::parallel();
+        let parallel = self.on_threads();
         let spread = parallel && self.moved.len() >= crate::PUBLISH_IN_PARALLEL;
         let (tracked, recipe) = (self.tracked, &self.recipe);
         let (arrived, parked) = Published {
@@ -403,11 +403,16 @@ impl Swarm {
     /// assert_eq!(swarm.report().reached, 2);
     /// ```
     pub fn on_workers<R: Send>(&mut self, f: impl FnOnce(&mut Self) -> R + Send) -> R {
-        if !self.serial && crate::parallel() {
+        if self.on_threads() {
             rayon::scope(|_| f(self))
         } else {
             f(self)
         }
+    }
+
+    /// Whether this swarm's steps split their work over rayon's threads.
+    fn on_threads(&self) -> bool {
+        !self.serial && crate::parallel()
     }
 
     /// With `serial`, every step runs on the calling thread alone, whatever
