@@ -574,17 +574,18 @@ impl PySwarm {
         #[pyo3(from_py_with = optional_real)] clearance: Option<f64>,
         #[pyo3(from_py_with = optional_real)] detection: Option<f64>,
     ) -> PyResult<(f64, f64)> {
-        let given = [("dt", Some(dt)), ("max_speed", Some(max_speed))];
-        let optional = [("clearance", clearance), ("detection", detection)];
-        for (name, value) in given.into_iter().chain(optional) {
+        // (name, value, whether 0 is refused too)
+        let checked = [
+            ("dt", Some(dt), true),
+            ("max_speed", Some(max_speed), false),
+            ("clearance", clearance, false),
+            ("detection", detection, false),
+        ];
+        for (name, value, positive) in checked {
             if let Some(x) = value
-                && !(x.is_finite() && x >= 0.0 && (name != "dt" || x > 0.0))
+                && !(x.is_finite() && (x > 0.0 || (x == 0.0 && !positive)))
             {
-                let need = if name == "dt" {
-                    "positive"
-                } else {
-                    "not negative"
-                };
+                let need = if positive { "positive" } else { "not negative" };
                 return Err(invalid(
                     &format!("Swarm.gaps: {name}"),
                     format!("{x} must be finite and {need}"),
