@@ -86,7 +86,6 @@ fn dense_unicycle_swaps_get_home() {
         let (starts, goals) = swap(20, 45.0, seed);
         let mut s = Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, unicycles()).unwrap();
         let report = s.run(1500);
-        eprintln!("REPORT seed {seed}: {report}");
         assert!(
             s.outcomes().iter().all(|o| *o == Outcome::Reached),
             "seed {seed}: {report}"
