@@ -77,47 +77,51 @@ pub(crate) fn solve(
 /// The velocity within the disc and `taken` that goes furthest along
 /// `h.normal` (`current` satisfies `taken` and is the fallback): the robot
 /// leaves an overlap as fast as the constraints above it let it.
+///
+/// Seidel's incremental linear program, as RVO2's `linearProgram2` with
+/// `directionOpt`: start at full speed along the normal; a taken plane that
+/// the point violates has the optimum over the planes up to it on its line
+/// (the region is convex and the objective linear), so the point moves to
+/// the end of that line's feasible segment furthest along the normal. Each
+/// violated plane costs one clip per plane before it, where enumerating
+/// every corner cost one per pair (a crowd's squeezed robot calls this about
+/// once a step, with four or five planes taken).
 fn best_effort(
     h: &HalfPlane,
     taken: &[HalfPlane],
     current: Vector2<f64>,
     max_speed: f64,
 ) -> Vector2<f64> {
-    let fits = |w: &Vector2<f64>| taken.iter().all(|g| g.normal.dot(w) >= g.bound - 1e-9);
-    let mut best = current;
-    let mut consider = |w: Vector2<f64>| {
-        if h.normal.dot(&w) > h.normal.dot(&best) && fits(&w) {
-            best = w;
-        }
-    };
-    consider(h.normal * max_speed);
-    // Otherwise the optimum is a corner: an end of some taken line's feasible segment.
+    let mut best = h.normal * max_speed;
     for (j, g) in taken.iter().enumerate() {
-        if let Some((a, b)) = segment(g, &taken[..j], &taken[j + 1..], max_speed) {
-            consider(a);
-            consider(b);
+        if g.violated(&best) {
+            // Empty only by rounding: `current` lies in the region.
+            let Some((p, d, lo, hi)) = chord(g, &taken[..j], max_speed) else {
+                return current;
+            };
+            best = p + d * if h.normal.dot(&d) > 0.0 { hi } else { lo };
         }
     }
-    best
+    // Rounding may leave the point a hair worse than where the robot is.
+    if h.normal.dot(&best) > h.normal.dot(&current) {
+        best
+    } else {
+        current
+    }
 }
 
-/// The part of `h`'s boundary line within the disc and the `others`, as its two ends.
-fn segment(
+/// The part of `h`'s boundary line within the disc and the planes `taken`,
+/// as `p + t d` for `t` in `[lo, hi]`; `None` if there is none.
+fn chord(
     h: &HalfPlane,
-    before: &[HalfPlane],
-    after: &[HalfPlane],
+    taken: &[HalfPlane],
     max_speed: f64,
-) -> Option<(Vector2<f64>, Vector2<f64>)> {
+) -> Option<(Vector2<f64>, Vector2<f64>, f64, f64)> {
     let (p, d, mut lo, mut hi) = line_in_disc(h, max_speed)?;
-    // Two loops, not a chain: the same clips in the same order, without the
-    // chain's test per plane (this is the inner loop of a crowd's pass).
-    for g in before {
+    for g in taken {
         (lo, hi) = clip(g, &p, &d, lo, hi)?;
     }
-    for g in after {
-        (lo, hi) = clip(g, &p, &d, lo, hi)?;
-    }
-    Some((p + d * lo, p + d * hi))
+    Some((p, d, lo, hi))
 }
 
 /// The line `h.normal · v = h.bound` as `p + t d` and its range of `t` within the disc.
@@ -157,10 +161,7 @@ fn on_line(
     preferred: Vector2<f64>,
     max_speed: f64,
 ) -> Option<Vector2<f64>> {
-    let (p, d, mut lo, mut hi) = line_in_disc(h, max_speed)?;
-    for g in taken {
-        (lo, hi) = clip(g, &p, &d, lo, hi)?;
-    }
+    let (p, d, lo, hi) = chord(h, taken, max_speed)?;
     let t = d.dot(&(preferred - p)).clamp(lo, hi);
     Some(p + d * t)
 }
@@ -168,6 +169,7 @@ fn on_line(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
 
     fn plane(angle: f64, bound: f64) -> HalfPlane {
         HalfPlane {
@@ -212,5 +214,66 @@ mod tests {
         // Unconstrained: the preferred velocity, clipped to the disc.
         let v = solve(Vector2::new(3.0, 4.0), &mut [], 1.0);
         assert!((v - Vector2::new(0.6, 0.8)).norm() < 1e-15, "{v}");
+    }
+
+    /// The brute force [`best_effort`] replaces: the optimum of a linear
+    /// objective over a convex region is its point along the objective's
+    /// direction or a corner, an end of some plane's chord within the others.
+    fn best_by_corners(
+        h: &HalfPlane,
+        taken: &[HalfPlane],
+        current: Vector2<f64>,
+        max_speed: f64,
+    ) -> f64 {
+        let fits = |w: &Vector2<f64>| {
+            w.norm() <= max_speed + 1e-9 && taken.iter().all(|g| g.normal.dot(w) >= g.bound - 1e-9)
+        };
+        let mut ends = vec![current, h.normal * max_speed];
+        for (j, g) in taken.iter().enumerate() {
+            let others: Vec<HalfPlane> = taken
+                .iter()
+                .enumerate()
+                .filter(|&(k, _)| k != j)
+                .map(|(_, g)| *g)
+                .collect();
+            if let Some((p, d, lo, hi)) = chord(g, &others, max_speed) {
+                ends.extend([p + d * lo, p + d * hi]);
+            }
+        }
+        ends.iter()
+            .filter(|w| fits(w))
+            .map(|w| h.normal.dot(w))
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    proptest! {
+        /// Up to twelve planes through or short of a point in the disc (so
+        /// the region is never empty, as in `solve`, whose `current` meets
+        /// every plane taken): the incremental program lands in the region
+        /// and goes as far along the normal as the best corner.
+        #[test]
+        fn best_effort_is_the_best_corner(
+            (fraction, heading) in (0.0f64..1.0, -3.2f64..3.2),
+            planes in prop::collection::vec((-3.2f64..3.2, 0.0f64..1.5), 0..12),
+            angle in -3.2f64..3.2,
+            max_speed in 0.1f64..5.0,
+        ) {
+            let current = Vector2::new(heading.cos(), heading.sin()) * (fraction * max_speed);
+            let taken: Vec<HalfPlane> = planes
+                .iter()
+                .map(|&(a, slack)| {
+                    let normal = Vector2::new(a.cos(), a.sin());
+                    HalfPlane { normal, bound: normal.dot(&current) - slack * max_speed }
+                })
+                .collect();
+            let h = plane(angle, 2.0 * max_speed);
+            let v = best_effort(&h, &taken, current, max_speed);
+            prop_assert!(v.norm() <= max_speed * (1.0 + 1e-9), "{v} outside the disc");
+            for g in &taken {
+                prop_assert!(g.normal.dot(&v) >= g.bound - 1e-9, "{v} outside {g:?}");
+            }
+            let best = best_by_corners(&h, &taken, current, max_speed);
+            prop_assert!(h.normal.dot(&v) >= best - 1e-9 * max_speed, "{} short of {best}", h.normal.dot(&v));
+        }
     }
 }
