@@ -31,7 +31,9 @@ For one big crowd (``--crowd``): a single circle swap whose radius grows with
 the number of agents, so that neighbours start as far apart as in the classic.
 Two nsb settings: its default detection gap (``thr = d + 3 V Δt``, 3 m) and
 RVO2's neighbour distance (a 12 m gap). The ratio rows divide each nsb rate by
-ORCA's measured in the same process, and give nsb's makespan over ORCA's.
+ORCA's measured in the same process, and give nsb's makespan over ORCA's
+and its stepping time until all arrived over ORCA's (the time each took to
+get every agent home: the whole-run rate's ratio divided by the makespan's).
 
 The largest tilings (``--capped-copies``, by default 64 and 256 copies:
 16 000 and 64 000 agents) run only their first ``--capped-steps`` steps
@@ -292,6 +294,9 @@ def race(kind, layout, max_steps: int, threads):
         "counted_median_rate": n / statistics.median(counted[:BUSY_STEPS]),
         "steps": steps,
         "makespan": makespan,
+        # The timed run's stepping, all of it: with a makespan, the time
+        # the contestant took to get every agent home.
+        "total": total,
         "never": int((~c.arrived()).sum()),
         "pair_steps": tally.pair_steps,
         "touched": int(tally.touched.sum()),
@@ -389,12 +394,12 @@ def main() -> int:
     header = (
         f"| robots | contestant | agent-steps/s, median step of the first {BUSY_STEPS} "
         f"| agent-steps/s, first {BUSY_STEPS} steps | agent-steps/s, whole run "
-        "| median step | all arrived at | never arrived "
+        "| median step | all arrived at | stepping until all arrived | never arrived "
         "| collision pair-steps | robots touched | closest pair "
         f"| agent-steps/s, median step of the first {BUSY_STEPS}, with the count between steps |"
     )
     print(header)
-    print("|" + " --- |" * 12)
+    print("|" + " --- |" * 13)
     layouts = [(f"{k * per_circle}", tiled_circles(k, per_circle, circle, SPACING), max_steps) for k in copies]
     layouts += [
         (f"{k * per_circle} (first {args.capped_steps} steps)", tiled_circles(k, per_circle, circle, SPACING), args.capped_steps)
@@ -410,10 +415,13 @@ def main() -> int:
                 continue
             r = race(kind, layout, cap, args.threads)
             rows.append(r)
+            took = f"{r['total']:.2f} s" if r["makespan"] else "—"
             print(
                 f"| {label} | {r['contestant']} | {r['busy_median_rate'] / 1e6:.3f} M "
                 f"| {r['busy_rate'] / 1e6:.3f} M | {r['rate'] / 1e6:.3f} M | "
-                f"{r['median_step_us']:.0f} µs | {r['makespan'] or '—'} | {r['never'] if cap == max_steps else '—'} | "
+                f"{r['median_step_us']:.0f} µs | {r['makespan'] or '—'} | "
+                f"{took} | "
+                f"{r['never'] if cap == max_steps else '—'} | "
                 f"{r['pair_steps']} | {r['touched']} | {r['closest']:.4f} m "
                 f"| {r['counted_median_rate'] / 1e6:.3f} M |",
                 flush=True,
@@ -423,15 +431,13 @@ def main() -> int:
             orca = by[Orca.name]
             for kind in (NsbSwarm, NsbSwarmRvo2):
                 nsb_r = by[kind.name]
-                span = (
-                    f"{nsb_r['makespan'] / orca['makespan']:.2f}×"
-                    if nsb_r["makespan"] and orca["makespan"]
-                    else "—"
-                )
+                both = nsb_r["makespan"] and orca["makespan"]
+                span = f"{nsb_r['makespan'] / orca['makespan']:.2f}×" if both else "—"
+                took = f"{nsb_r['total'] / orca['total']:.3f}×" if both else "—"
                 print(
                     f"|   | {kind.name} / ORCA | {nsb_r['busy_median_rate'] / orca['busy_median_rate']:.2f}× "
                     f"| {nsb_r['busy_rate'] / orca['busy_rate']:.2f}× "
-                    f"| {nsb_r['rate'] / orca['rate']:.2f}× | | {span} | | | | "
+                    f"| {nsb_r['rate'] / orca['rate']:.2f}× | | {span} | {took} | | | | "
                     f"| {nsb_r['counted_median_rate'] / orca['counted_median_rate']:.2f}× |",
                     flush=True,
                 )
