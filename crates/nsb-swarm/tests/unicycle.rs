@@ -94,6 +94,27 @@ fn dense_unicycle_swaps_get_home() {
     }
 }
 
+/// Forty dense swaps of 40 unicycles (58 m² each, near the most that
+/// starts 6 m apart leave room for): every robot home within 3 000 steps,
+/// no contact, in every draw. Each level takes its escape side from the
+/// pair's relative velocity of the step before, the same for both robots
+/// of a pair; from the reference velocity relative to the neighbour's
+/// (before), the pairs of a jam could disagree, and draws 9 and 32 left
+/// one and three robots out at the cap.
+#[test]
+fn the_pairs_of_a_jam_pick_the_same_side() {
+    for seed in 1..=40 {
+        let (starts, goals) = swap(40, 58.0, seed);
+        let mut s = Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, unicycles()).unwrap();
+        let report = s.run(3000);
+        assert!(
+            s.outcomes().iter().all(|o| *o == Outcome::Reached),
+            "seed {seed}: {report}"
+        );
+        assert_eq!(report.contacts.pair_steps, 0, "seed {seed}: {report}");
+    }
+}
+
 /// `n` starts uniform in a square of `n · area`, pairwise 6 m apart
 /// (rejection sampling, SplitMix64 from `seed`), and a random permutation
 /// of them as the goals.

@@ -151,20 +151,26 @@ impl Pass<'_> {
 
     /// The escape side of a robot's level as it becomes active, in the
     /// neighbour's frame: the side of the tangent `t` towards which the
-    /// reference velocity `v_ref` passes the neighbour moving at its own
-    /// velocity `u_j`, the sign of `t·(v_ref − u_j)` (nsb-core's rule,
-    /// `t·v_ref`, is this for a neighbour at rest). For a pair the
-    /// relative velocity and the normal both change sign, so the two pick
-    /// the same side of their own normals and go round each other. By the
-    /// ground velocity alone, two robots head-on whose goals lie off their
-    /// line on the same side (one's right is the other's left) each turn
-    /// towards its goal: the same way over the ground, so they slide along
-    /// side by side, face to face, until the goals' pull back balances the
-    /// escapes, a knot no robot leaves (`swarm_worlds.py`'s world 17: two
-    /// unicycles 1.5 m apart between two parked ones for 1 200 steps).
-    /// Left to nsb-core's rule (`v_ref` alone, counter-clockwise on a tie)
-    /// where the relative velocity has no tangential part, and for
-    /// obstacles.
+    /// pair's relative velocity of the step before points, the sign of
+    /// `t·(u_i − u_j)` (`u_i` this robot's stack command then, `ctx.previous`;
+    /// `u_j` the neighbour's published velocity). For a pair both the
+    /// relative velocity and the normal change sign, so two robots that
+    /// choose in the same step, each having moved as its stack commanded
+    /// (no plane of the inequality pass binding, no wheel limit), pick the
+    /// same side of their own normals and go round each other. By the ground
+    /// velocity alone, two robots head-on whose goals lie off their line on
+    /// the same side (one's right is the other's left) each turn towards its
+    /// goal: the same way over the ground, so they slide along side by side,
+    /// face to face, until the goals' pull back balances the escapes, a knot
+    /// no robot leaves (`swarm_worlds.py`'s world 17: two unicycles 1.5 m
+    /// apart between two parked ones for 1 200 steps). The reference
+    /// velocity passing the neighbour, `t·(v_ref − u_j)`, undid that knot
+    /// but mixes one robot's wish with the other's motion, so in a jam the
+    /// two of a pair could still disagree (world 80's knots). Where the
+    /// pair's motion has no tangential part (exactly head-on, or both at
+    /// rest): `t·(v_ref − u_j)`; where that has none either, nsb-core's rule
+    /// (`v_ref` alone, counter-clockwise on a tie). Obstacles keep
+    /// nsb-core's rule.
     #[cold]
     #[inline(never)]
     fn choose_side(&self, level: &mut KeepApart, m: &Measured<f64, 2>, params: &Distance<f64>) {
@@ -175,7 +181,12 @@ impl Pass<'_> {
             return;
         };
         let u = Vector2::from(self.velocities[j as usize]);
-        let across = t.dot(&(m.v_ref - u));
+        let pair = t.dot(&(self.ctx.previous - u));
+        let across = if pair != 0.0 {
+            pair
+        } else {
+            t.dot(&(m.v_ref - u))
+        };
         if across != 0.0 {
             level.memory.escape_side = Some(if across < 0.0 { -1.0 } else { 1.0 });
         }
