@@ -82,16 +82,7 @@ fn the_swarm_steps_exactly_again_after_a_host_command() {
 /// room.)
 #[test]
 fn dense_unicycle_swaps_get_home() {
-    for seed in 11..15 {
-        let (starts, goals) = swap(20, 45.0, seed);
-        let mut s = Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, unicycles()).unwrap();
-        let report = s.run(1500);
-        assert!(
-            s.outcomes().iter().all(|o| *o == Outcome::Reached),
-            "seed {seed}: {report}"
-        );
-        assert_eq!(report.contacts.pair_steps, 0, "seed {seed}: {report}");
-    }
+    all_home(20, 45.0, 11..15, 1500);
 }
 
 /// Forty dense swaps of 40 unicycles (58 m² each, near the most that
@@ -103,10 +94,15 @@ fn dense_unicycle_swaps_get_home() {
 /// one and three robots out at the cap.
 #[test]
 fn the_pairs_of_a_jam_pick_the_same_side() {
-    for seed in 1..=40 {
-        let (starts, goals) = swap(40, 58.0, seed);
+    all_home(40, 58.0, 1..41, 3000);
+}
+
+/// Every robot of each draw's [`swap`] home within `cap` steps, no contact.
+fn all_home(n: usize, area: f64, seeds: std::ops::Range<u64>, cap: usize) {
+    for seed in seeds {
+        let (starts, goals) = swap(n, area, seed);
         let mut s = Swarm::new(&starts, &goals, 1.5, 2.0, 0.25, unicycles()).unwrap();
-        let report = s.run(3000);
+        let report = s.run(cap);
         assert!(
             s.outcomes().iter().all(|o| *o == Outcome::Reached),
             "seed {seed}: {report}"
