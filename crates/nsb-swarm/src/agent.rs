@@ -236,11 +236,13 @@ pub(crate) struct Recipe {
     pub stall_window: Option<usize>,
     pub parked: Parked,
     /// A neighbour's escape side is chosen in the neighbour's frame, from
-    /// the robot's reference velocity relative to the neighbour's (see
+    /// the pair's relative velocity of the step before (see
     /// `Pass::choose_side`): unicycles. Holonomic robots keep nsb-core's
-    /// side, from the reference velocity alone: the relative side sped up
-    /// holonomic random swaps too, but slowed the classic circle (its last
-    /// robot home at step 2 305 instead of 1 809), and the holonomic runs
+    /// side, from the reference velocity alone: a relative side (then from
+    /// the reference velocity relative to the neighbour's) sped up holonomic
+    /// random swaps too, but slowed the classic circle (its last robot home
+    /// at step 2 305 instead of 1 809); the pair's side moved the circles'
+    /// makespans by −12 % to +7 % (chaos, no trend), and the holonomic runs
     /// are the benchmarks' reference.
     pub relative_sides: bool,
     /// The swarm moves its robots itself (its own steps), by nsb-core's

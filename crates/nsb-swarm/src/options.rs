@@ -23,9 +23,10 @@ pub enum Model {
     /// wheels are set for that displacement over nsb-core's Euler step, and
     /// the command is sought among those the wheels make within
     /// `max_wheel_speed` (see the crate docs, "Unicycles move as planned").
-    /// Its escape side round a neighbour is chosen from its velocity
-    /// relative to the neighbour's, so that two unicycles meeting go round
-    /// each other rather than slide along together (same place).
+    /// Its escape side round a neighbour is chosen from the pair's relative
+    /// velocity of the step before, the same for both, so that two
+    /// unicycles meeting go round each other rather than slide along
+    /// together (the crate docs, "The pair's side").
     Unicycle {
         /// `b > 0`: keep it below the goal tolerance, so that the point can
         /// reach the goal while the body turns.

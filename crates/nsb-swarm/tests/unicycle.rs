@@ -145,9 +145,10 @@ fn swap(n: usize, area: f64, seed: u64) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
 
 /// Two unicycles head-on whose goals lie off their line on the same side
 /// (south: one's right, the other's left) go round each other: each
-/// takes its escape side from its velocity relative to the other's, so
-/// both pick the same side of their own normals, and both are home by
-/// step 100 (91). By the ground velocity alone each turned towards its
+/// takes its escape side from the pair's relative velocity of the step
+/// before, so both pick the same side of their own normals, and both are
+/// home by step 100 (91, as with the side from the reference velocity
+/// relative to the other's, the rule before). By the ground velocity alone each turned towards its
 /// own goal, the same way over the ground: the pair slid south side by
 /// side, face to face, until the goals' pull back balanced the escapes,
 /// and passed only at step 118; with parked robots on either side to
