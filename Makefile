@@ -29,9 +29,10 @@ test:
 	$(CARGO) test --workspace
 
 ## The swarm tests that need an optimised build: the 500-robot circle swap
-## (every robot arrives, no contact), skipped by the debug `make test`.
+## and the dense unicycle knots (every robot arrives, no contact), skipped
+## by the debug `make test`.
 swarm:
-	$(CARGO) test --release -p nsb-swarm --test circle
+	$(CARGO) test --release -p nsb-swarm --test circle --test unicycle
 
 ## The mutation fuzz (crates/nsb-cli/tests/mutation): every shipped scenario
 ## with each number set to nan, ±inf, ±1e308, 1e-300, 0, -1, ±1e9, 1e-9, a

@@ -92,6 +92,12 @@ impl Body {
     }
 }
 
+/// A unicycle's knot window, in steps (50 s at the benchmarks' Δt of
+/// 0.25 s): `swarm_worlds.py`'s generator's unicycle worlds, 700 runs,
+/// finish 699 times with it and 686 without, 100 steps 694 (the crate
+/// docs, "Knots").
+pub(crate) const UNKNOT_WINDOW: usize = 200;
+
 /// The most keep-apart levels a robot holds: one slot of [`MAX_TASKS`] is its goal.
 const LEVELS: usize = MAX_TASKS - 1;
 
@@ -245,6 +251,12 @@ pub(crate) struct Recipe {
     /// makespans by −12 % to +7 % (chaos, no trend), and the holonomic runs
     /// are the benchmarks' reference.
     pub relative_sides: bool,
+    /// The window, in steps, of a unicycle's way out of a knot (see
+    /// [`Agent::unknot`]): [`UNKNOT_WINDOW`]; `None` for holonomic robots,
+    /// whose 150 random worlds all finish without it (and whose runs are the
+    /// benchmarks' reference: with it, the circles' makespans moved by
+    /// −19 % to +24 %, chaos without a trend).
+    pub unknot: Option<usize>,
     /// The swarm moves its robots itself (its own steps), by nsb-core's
     /// Euler step: a unicycle's command is then sought within its wheels'
     /// reach and realised exactly over the step (see `drive`). Off while a
@@ -311,6 +323,9 @@ pub(crate) struct Agent {
     /// boundary, untested (the robot has just set off again, see
     /// [`Agent::depart`]).
     checkpoint: Option<Vector2<f64>>,
+    /// Where the knot window began (see [`Agent::unknot`]); `None`: a
+    /// window begins at the next boundary, untested.
+    knot_from: Option<Vector2<f64>>,
     /// The steps skipped at rest, for the tests that they are taken.
     #[cfg(test)]
     pub(crate) skipped: usize,
@@ -333,6 +348,7 @@ impl Agent {
             speed_limit,
             previous: Vector2::zeros(),
             checkpoint: Some(body.position()),
+            knot_from: Some(body.position()),
             #[cfg(test)]
             skipped: 0,
             body,
@@ -436,6 +452,11 @@ impl Agent {
             self.depart();
         }
         let k = world.step + 1;
+        if let (Outcome::Running, Some(window)) = (self.outcome, r.unknot)
+            && k.is_multiple_of(window)
+        {
+            self.unknot(moved);
+        }
         if let (Outcome::Running, Some(window)) = (self.outcome, r.stall_window)
             && k.is_multiple_of(window)
         {
@@ -453,6 +474,30 @@ impl Agent {
         }
     }
 
+    /// A knot's way out, at the end of each window of [`Recipe::unknot`]
+    /// steps: a robot on its way that moved less than `stall_distance` over
+    /// the window, and is not within that of its goal, reverses the escape
+    /// side of each neighbour's level. A knot (robots at `d` from each
+    /// other, each escape balanced by the goals' pull and the parked robots
+    /// around) holds its robots as long as each other, so the partners
+    /// reverse theirs at the same step and a pair's sides stay alike; the
+    /// knot then turns the other way round. Not the stall detector: a robot
+    /// waiting its turn in a crowd that reverses gives way the other way,
+    /// and nothing stops.
+    fn unknot(&mut self, moved: Vector2<f64>) {
+        if let Some(from) = self.knot_from
+            && (moved - from).norm() < self.stall_distance
+            && (moved - self.goal_task.target()).norm() >= self.stall_distance
+        {
+            for level in &mut self.levels {
+                if let Key::Robot(_) = level.key() {
+                    level.memory.escape_side = level.memory.escape_side.map(|s| -s);
+                }
+            }
+        }
+        self.knot_from = Some(moved);
+    }
+
     /// An arrived robot on its way again (pushed out of its goal tolerance,
     /// or given a new goal). Its stall window restarts: measured from where
     /// it stood before it arrived, a robot pushed a little off its goal
@@ -460,6 +505,7 @@ impl Agent {
     pub(crate) fn depart(&mut self) {
         self.outcome = Outcome::Running;
         self.checkpoint = None;
+        self.knot_from = None;
     }
 
     /// Marks the robot changed from outside a step: its next step is taken

@@ -654,6 +654,7 @@ fn resolve(
         stall_window: o.stall_window,
         parked: o.parked,
         relative_sides: matches!(o.model, Model::Unicycle { .. }),
+        unknot: matches!(o.model, Model::Unicycle { .. }).then_some(crate::agent::UNKNOT_WINDOW),
         own_motion: true,
     })
 }

@@ -97,6 +97,21 @@ fn the_pairs_of_a_jam_pick_the_same_side() {
     all_home(40, 58.0, 1..41, 3000);
 }
 
+/// Forty swaps of 80 unicycles as dense: the same, where a few knots of
+/// three or more robots formed whatever sides the pairs took, and held
+/// (three draws with robots out at the cap with the pairs' sides alone).
+/// A robot that moves less than its radius over a window of 200 steps, away
+/// from its goal, reverses its escape sides, and so do its partners, held
+/// as long: the knot turns the other way round and comes undone.
+#[test]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "a minute unoptimised; `make swarm` runs it in release"
+)]
+fn knots_come_undone() {
+    all_home(80, 58.0, 1..41, 3000);
+}
+
 /// Every robot of each draw's [`swap`] home within `cap` steps, no contact.
 fn all_home(n: usize, area: f64, seeds: std::ops::Range<u64>, cap: usize) {
     for seed in seeds {

@@ -72,6 +72,7 @@ fn recipe(scheme: Scheme, rule: Rule<f64>, reference: ReferenceVelocity) -> Reci
         parked: Parked::Yield,
         // nsb-core's escape side, which the controller compared with takes.
         relative_sides: false,
+        unknot: None,
         own_motion: true,
     }
 }
