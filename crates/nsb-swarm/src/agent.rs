@@ -93,9 +93,9 @@ impl Body {
 }
 
 /// A unicycle's knot window, in steps (50 s at the benchmarks' Δt of
-/// 0.25 s): `swarm_worlds.py`'s generator's unicycle worlds, 700 runs,
-/// finish 699 times with it and 686 without, 100 steps 694 (the crate
-/// docs, "Knots").
+/// 0.25 s): chosen on 700 runs of `swarm_worlds.py`'s generator's unicycle
+/// worlds (699 finish with it, 694 with 100 steps, 686 without), then run
+/// on 300 fresh ones (299 finish, 293 without). See the crate docs, "Knots".
 pub(crate) const UNKNOT_WINDOW: usize = 200;
 
 /// The most keep-apart levels a robot holds: one slot of [`MAX_TASKS`] is its goal.
@@ -323,8 +323,12 @@ pub(crate) struct Agent {
     /// boundary, untested (the robot has just set off again, see
     /// [`Agent::depart`]).
     checkpoint: Option<Vector2<f64>>,
-    /// Where the knot window began (see [`Agent::unknot`]); `None`: a
-    /// window begins at the next boundary, untested.
+    /// Where the robot was at the latest knot window's boundary it ran
+    /// through (see [`Agent::unknot`]); `None` until the first, so the
+    /// window from the start, while a crowd spreads out, goes untested. An
+    /// arrival does not reset it: a robot pushed off its goal and on its
+    /// way again is tested at the next boundary against where it was
+    /// before it arrived (and within `stall_distance` of its goal, not at all).
     knot_from: Option<Vector2<f64>>,
     /// The steps skipped at rest, for the tests that they are taken.
     #[cfg(test)]
@@ -348,7 +352,7 @@ impl Agent {
             speed_limit,
             previous: Vector2::zeros(),
             checkpoint: Some(body.position()),
-            knot_from: Some(body.position()),
+            knot_from: None,
             #[cfg(test)]
             skipped: 0,
             body,
@@ -505,7 +509,6 @@ impl Agent {
     pub(crate) fn depart(&mut self) {
         self.outcome = Outcome::Running;
         self.checkpoint = None;
-        self.knot_from = None;
     }
 
     /// Marks the robot changed from outside a step: its next step is taken
