@@ -94,7 +94,7 @@ impl Body {
 
 /// A unicycle's knot window, in steps (50 s at the benchmarks' Δt of
 /// 0.25 s): chosen on 700 runs of `swarm_worlds.py`'s generator's unicycle
-/// worlds (699 finish with it, 694 with 100 steps, 686 without), then run
+/// worlds (699 finish with it, 696 with 100 steps, 686 without), then run
 /// on 300 fresh ones (299 finish, 293 without). See the crate docs, "Knots".
 pub(crate) const UNKNOT_WINDOW: usize = 200;
 

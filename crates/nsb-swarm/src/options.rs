@@ -26,7 +26,9 @@ pub enum Model {
     /// Its escape side round a neighbour is chosen from the pair's relative
     /// velocity of the step before, the same for both, so that two
     /// unicycles meeting go round each other rather than slide along
-    /// together (the crate docs, "The pair's side").
+    /// together (the crate docs, "The pair's side"), and one held in a
+    /// knot (less than `stall_distance` moved over 200 steps, away from its
+    /// goal) reverses its sides, as its partners do (same docs, "Knots").
     Unicycle {
         /// `b > 0`: keep it below the goal tolerance, so that the point can
         /// reach the goal while the body turns.
