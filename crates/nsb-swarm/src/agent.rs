@@ -248,7 +248,7 @@ pub(crate) struct Recipe {
     /// the reference velocity relative to the neighbour's) sped up holonomic
     /// random swaps too, but slowed the classic circle (its last robot home
     /// at step 2 305 instead of 1 809); the pair's side moved the circles'
-    /// makespans by −12 % to +7 % (chaos, no trend), and the holonomic runs
+    /// makespans by −10 % to +7 % (chaos, no trend), and the holonomic runs
     /// are the benchmarks' reference.
     pub relative_sides: bool,
     /// The window, in steps, of a unicycle's way out of a knot (see
