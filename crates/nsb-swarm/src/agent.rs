@@ -464,13 +464,7 @@ impl Agent {
         if let (Outcome::Running, Some(window)) = (self.outcome, r.stall_window)
             && k.is_multiple_of(window)
         {
-            // Nearer its goal than the progress a window asks for, a robot
-            // cannot make that progress: held there (pushed off its goal by
-            // a passing neighbour, say), it is not in a local minimum.
-            if let Some(from) = self.checkpoint
-                && (moved - from).norm() < self.stall_distance
-                && (moved - self.goal_task.target()).norm() >= self.stall_distance
-            {
+            if self.held(self.checkpoint, moved) {
                 self.outcome = Outcome::Stuck;
                 self.velocity = Vector2::zeros();
             }
@@ -489,10 +483,7 @@ impl Agent {
     /// waiting its turn in a crowd that reverses gives way the other way,
     /// and nothing stops.
     fn unknot(&mut self, moved: Vector2<f64>) {
-        if let Some(from) = self.knot_from
-            && (moved - from).norm() < self.stall_distance
-            && (moved - self.goal_task.target()).norm() >= self.stall_distance
-        {
+        if self.held(self.knot_from, moved) {
             for level in &mut self.levels {
                 if let Key::Robot(_) = level.key() {
                     level.memory.escape_side = level.memory.escape_side.map(|s| -s);
@@ -500,6 +491,19 @@ impl Agent {
             }
         }
         self.knot_from = Some(moved);
+    }
+
+    /// Whether a window that began at `from` (`None`: untested) and ends at
+    /// `moved` held the robot: less than `stall_distance` travelled, and
+    /// not within that of its goal. Nearer its goal than the progress a
+    /// window asks for, a robot cannot make that progress: held there
+    /// (pushed off its goal by a passing neighbour, say), it is not in a
+    /// local minimum.
+    fn held(&self, from: Option<Vector2<f64>>, moved: Vector2<f64>) -> bool {
+        from.is_some_and(|from| {
+            (moved - from).norm() < self.stall_distance
+                && (moved - self.goal_task.target()).norm() >= self.stall_distance
+        })
     }
 
     /// An arrived robot on its way again (pushed out of its goal tolerance,

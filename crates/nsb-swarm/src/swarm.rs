@@ -637,6 +637,7 @@ fn resolve(
         .with_gain(gain)
         .map_err(core_err("gain"))?
         .with_rule(o.rule);
+    let unicycle = matches!(o.model, Model::Unicycle { .. });
     Ok(Recipe {
         dt,
         scheme: o.scheme,
@@ -653,8 +654,8 @@ fn resolve(
         inequalities: o.inequalities && o.rule == nsb_core::activation::Rule::Damper,
         stall_window: o.stall_window,
         parked: o.parked,
-        relative_sides: matches!(o.model, Model::Unicycle { .. }),
-        unknot: matches!(o.model, Model::Unicycle { .. }).then_some(crate::agent::UNKNOT_WINDOW),
+        relative_sides: unicycle,
+        unknot: unicycle.then_some(crate::agent::UNKNOT_WINDOW),
         own_motion: true,
     })
 }
